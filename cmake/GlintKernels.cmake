@@ -18,6 +18,9 @@ add_library(glint STATIC
   src/placement.cpp
   src/prepared.cpp
   src/halfway.cpp
+  src/cube_map.cpp
+  src/region_caps.cpp
+  src/normal_index.cpp
   dispatch/cpu_features.cpp
   dispatch/select.cpp
   dispatch/scalar.cpp

@@ -9,24 +9,9 @@
 #include "dispatch/kernels.hpp"
 #include "kernels/margins.hpp"
 #include "kernels/reference/geometry.hpp"
+#include "spot_limits.hpp"
 
 namespace glint {
-namespace {
-
-placement::SpotLimits limits(Spot spot) {
-  const double rho = spot_radius(spot);
-  const double chord = 2.0 * std::sin(rho / 2.0);
-  const double rel = 1.0 + double(margins::spot_relative), abs = double(margins::spot_absolute);
-  placement::SpotLimits s;
-  s.cover_chord2 = float(chord * chord);
-  const double reach = chord * rel + abs;
-  s.reach_chord = float(reach);
-  s.reach_chord2 = float(reach * reach);
-  s.reach_sine = float(std::sin(rho) * rel + abs);
-  return s;
-}
-
-}  // namespace
 
 double spot_radius(Spot spot) {
   if (!std::isfinite(spot.shininess) || !(spot.shininess > 0.0f))
@@ -40,7 +25,7 @@ double spot_radius(Spot spot) {
 
 void place(const TriangleNormalsView& tris, const glm::vec3& h, Spot spot, std::span<Placement> out) {
   constexpr const char* who = "glint::place";
-  const placement::SpotLimits s = limits(spot);
+  const placement::SpotLimits s = detail::spot_limits(spot);
   checks::output(out.size(), tris.count, who);
   checks::triangles(tris, who);
   const dispatch::Kernels& k = dispatch::active_kernels();
@@ -56,7 +41,7 @@ void place(const TriangleNormalsView& tris, const glm::vec3& h, Spot spot, std::
 
 void place(const TriangleNormalsView& tris, const VectorsView& h, Spot spot, std::span<Placement> out) {
   constexpr const char* who = "glint::place";
-  const placement::SpotLimits s = limits(spot);
+  const placement::SpotLimits s = detail::spot_limits(spot);
   checks::output(out.size(), tris.count, who);
   checks::triangles(tris, who);
   checks::vectors(h, tris.count, who);

@@ -266,3 +266,7 @@ std::string_view to_string(Isa);
 std::optional<Isa> parse_isa(std::string_view);
 
 }  // namespace glint
+
+// The normal-space index for static meshes: queries in time proportional to
+// their answer.
+#include "glint/index.hpp"

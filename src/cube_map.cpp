@@ -1,0 +1,91 @@
+// Cell lookup and the cells a cap may meet (src/cube_map.hpp).
+#include "cube_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kQuarter = kPi / 4;
+
+// alpha -> cell step, clamped: an angle a hair outside the face (rounding at
+// a seam) still lands on the face's border cell.
+std::uint32_t step_of(double angle, std::uint32_t r) {
+  const double t = std::floor((angle + kQuarter) * (double(r) / (kPi / 2)));
+  return t <= 0.0 ? 0u : t >= double(r - 1) ? r - 1 : std::uint32_t(t);
+}
+
+struct Range {
+  double lo, hi;
+  bool empty;
+};
+
+// The range of atan2(x_s, x_w) over the points x of the cap, as seen on one
+// face (s = the face's u or v coordinate, w = its axis coordinate times the
+// face's sign), intersected with the face's [-pi/4, pi/4].
+//
+// The directions with atan2(x_s, x_w) = phi form a half great circle through
+// the poles +-e_t of the third axis. Unless the cap holds a pole, phi is
+// continuous on it and its extremes are the two half circles tangent to the
+// cap: with c the cap's centre, r = |(c_s, c_w)| = sin(angle(c, e_t)), they
+// are at phi_c +- asin(sin(radius) / r), phi_c = atan2(c_s, c_w). When the
+// cap holds a pole (sin(radius) >= r) every phi occurs.
+Range face_range(double cs, double cw, double radius) {
+  const double r = std::hypot(cs, cw);
+  const double sin_radius = radius >= kPi / 2 ? 1.0 : std::sin(radius);
+  if (sin_radius >= r) return {-kQuarter, kQuarter, false};
+  const double centre = std::atan2(cs, cw);
+  const double half = std::asin(sin_radius / r);  // < pi/2
+  // The interval [centre - half, centre + half] lives on a circle: try it at
+  // its three 2*pi shifts that can meet [-pi/4, pi/4]; only one can (it is
+  // shorter than pi and the face range is pi/2 wide).
+  for (int k = -1; k <= 1; ++k) {
+    const double lo = centre - half + 2 * kPi * k, hi = centre + half + 2 * kPi * k;
+    if (hi >= -kQuarter - 1e-12 && lo <= kQuarter + 1e-12)
+      return {std::max(lo, -kQuarter), std::min(hi, kQuarter), false};
+  }
+  return {0, 0, true};
+}
+
+}  // namespace
+
+std::uint32_t CubeMap::cell_of(double x, double y, double z) const {
+  const double c[3] = {x, y, z};
+  const double m[3] = {std::fabs(x), std::fabs(y), std::fabs(z)};
+  int axis = 0;  // ties go to the lower axis
+  if (m[1] > m[0]) axis = 1;
+  if (m[2] > m[axis]) axis = 2;
+  const std::uint32_t face = 2 * axis + (c[axis] < 0 ? 1 : 0);
+  const double w = m[axis];
+  const std::uint32_t i = step_of(std::atan2(c[(axis + 1) % 3], w), r_);
+  const std::uint32_t j = step_of(std::atan2(c[(axis + 2) % 3], w), r_);
+  return cell(face, i, j);
+}
+
+int CubeMap::boxes(const Cap& cap, CellBox out[6]) const {
+  const double* c = cap.centre;
+  // A cap meets face (axis, sign) only if some x in it has
+  // sign*x[axis] >= |x[u]| and >= |x[v]|: each of the linear functionals
+  // g = sign*e_axis -+ e_u (and e_v) must be >= 0 somewhere on the cap, and
+  // max over the cap of g.x >= 0 needs g.c >= -|g| sin(radius), |g| = sqrt 2.
+  const double reach = cap.radius >= kPi / 2 ? 2.0 : std::sqrt(2.0) * std::sin(cap.radius) + 1e-12;
+  int n = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int negative = 0; negative < 2; ++negative) {
+      const double w = negative ? -c[axis] : c[axis];
+      if (w - std::fabs(c[u]) < -reach || w - std::fabs(c[v]) < -reach) continue;
+      const Range a = face_range(c[u], w, cap.radius), b = face_range(c[v], w, cap.radius);
+      if (a.empty || b.empty) continue;
+      // The lookup computes its angles to ~1e-16; the caps carry a 1e-6 slack,
+      // and a further 1e-9 here keeps an angle on a cell border on both sides.
+      out[n++] = {std::uint32_t(2 * axis + negative), step_of(a.lo - 1e-9, r_), step_of(a.hi + 1e-9, r_),
+                  step_of(b.lo - 1e-9, r_), step_of(b.hi + 1e-9, r_)};
+    }
+  }
+  return n;
+}
+
+}  // namespace glint::detail

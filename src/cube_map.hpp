@@ -1,0 +1,49 @@
+// The cell grid of the normal index: an equal-angle cube map of 6 x R x R
+// cells over the sphere of directions.
+//
+// A direction x belongs to the face of its largest |component| (ties: the
+// lower axis), f = 2 * axis + (x[axis] < 0), and on that face to the cell of
+// the two angles
+//   alpha = atan2(x[u], |x[axis]|),  beta = atan2(x[v], |x[axis]|),
+// u = (axis + 1) % 3, v = (axis + 2) % 3, both in [-pi/4, pi/4], cut into R
+// equal steps. Equal angles (rather than equal tangents) keep the cells of a
+// face within a factor ~1.4 of each other in size, so one R suits the whole
+// sphere.
+#pragma once
+
+#include <cstdint>
+
+namespace glint::detail {
+
+struct Cap {
+  double centre[3];  // unit
+  double radius;     // angular radius in radians, in [0, pi]
+};
+
+// A rectangle of cells on one face: i in [i0, i1] along alpha, j in [j0, j1].
+struct CellBox {
+  std::uint32_t face, i0, i1, j0, j1;
+  std::uint32_t cells() const { return (i1 - i0 + 1) * (j1 - j0 + 1); }
+};
+
+class CubeMap {
+ public:
+  explicit CubeMap(std::uint32_t resolution) : r_(resolution) {}
+  std::uint32_t resolution() const { return r_; }
+  std::uint32_t cell_count() const { return 6 * r_ * r_; }
+  std::uint32_t cell(std::uint32_t face, std::uint32_t i, std::uint32_t j) const { return (face * r_ + j) * r_ + i; }
+
+  // The cell holding direction x (finite, not zero; any length).
+  std::uint32_t cell_of(double x, double y, double z) const;
+
+  // Boxes (at most one per face) whose union holds every cell that meets the
+  // closed cap, i.e. every cell that cell_of() can return for a direction in
+  // the cap; returns how many were written to out[0..5]. Conservative: it
+  // may include cells the cap misses, never the other way round.
+  int boxes(const Cap& cap, CellBox out[6]) const;
+
+ private:
+  std::uint32_t r_;
+};
+
+}  // namespace glint::detail

@@ -1,0 +1,172 @@
+// Proven filing caps of the normal index (src/region_caps.hpp). All in
+// double from the kernels' own floats. Notation: h is the float unit vector
+// the kernels use (reference::normalize: each component within 4.5u of the
+// true direction, so |h| = 1 +- 5e-7), dir(h) = h / |h| what the index's cell
+// lookup sees, u = 2^-24.
+#include "region_caps.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "kernels/prepared_layout.hpp"
+
+namespace glint::detail {
+namespace {
+
+using glm::dvec2;
+using glm::dvec3;
+
+// Beyond this a cap is no use to the index (and the arguments below want
+// every corner within 90° of the centre).
+constexpr double kLargestCentreCosine = 0.17;  // ~80°
+
+bool finite(double x) { return std::isfinite(x); }
+
+// Rounding of the double arithmetic below (relative ~1e-16, amplified at
+// most 1e9 by the conditioning limits) and of storing nothing else: 1e-6 rad
+// is four orders above it and below a cell (~1.4° at R = 64) by four more.
+Cap with_slack(Cap c) {
+  c.radius = c.radius * (1 + 1e-6) + 1e-6;
+  return c;
+}
+
+// The cap centred on normalize(sum of the points) through the farthest one.
+// For unit points p with c.p >= m >= 0, every unit x = sum l_i p_i / |...|
+// (l >= 0) has c.x >= m sum l_i / |sum l_i p_i| >= m: the cap holds the
+// points' whole positive hull on the sphere.
+std::optional<Cap> cap_through(const dvec3* p, int n) {
+  dvec3 sum(0.0);
+  for (int i = 0; i < n; ++i) sum += p[i];
+  const double length = glm::length(sum);
+  if (!(length > 0)) return std::nullopt;
+  const dvec3 c = sum / length;
+  double lowest = 1.0;
+  for (int i = 0; i < n; ++i) lowest = std::min(lowest, glm::dot(c, glm::normalize(p[i])));
+  if (!(lowest >= kLargestCentreCosine)) return std::nullopt;
+  return with_slack({{c.x, c.y, c.z}, std::acos(std::min(1.0, lowest))});
+}
+
+}  // namespace
+
+// The kernel accepts when fl(n.h) >= -tau. The dot product's rounding is at
+// most gamma_3 sum |n_i h_i| <= 1.8e-7 |n|_1 (|h_i| <= 1 + 3e-7), and
+// dividing by |h| scales by at most 1 + 6e-7, so every accepted h has
+//   n_e . dir(h) >= -delta_e,  delta_e = tau_e (1 + 1e-5) + 4e-7 |n_e|_1.
+// That set is (x0 + K) on the sphere: K = {x : n_e.x >= 0} the simplicial
+// cone spanned by w_e = n_f x n_g (cyclic, signed by det), and x0 the
+// apex with n_e.x0 = -delta_e. Its corners p_e = x0 + t_e w_e/|w_e| (t_e > 0,
+// |p_e| = 1) span it: write -x0 = sum eps_e w_e/|w_e| (eps_e = delta_e |w_e|
+// / |det| >= 0); if S = sum eps_e / t_e < 1, -x0 is a non-negative mix of
+// the p_e, and any unit x = x0 + sum mu_e w_e/|w_e| is sum (mu_e/t_e) p_e +
+// (1 - W) x0 with W = sum mu_e/t_e >= 1 (else |x| < 1): a non-negative mix
+// of the p_e. So the cap through the three corners holds every accepted h.
+std::optional<Cap> exact_region(const float normal[9], const float tolerance[3]) {
+  dvec3 n[3];
+  double delta[3];
+  for (int e = 0; e < 3; ++e) {
+    n[e] = dvec3(normal[3 * e], normal[3 * e + 1], normal[3 * e + 2]);
+    const double tau = tolerance[e];
+    if (!finite(tau) || !finite(n[e].x) || !finite(n[e].y) || !finite(n[e].z)) return std::nullopt;
+    delta[e] = tau * (1 + 1e-5) + 4e-7 * (std::fabs(n[e].x) + std::fabs(n[e].y) + std::fabs(n[e].z));
+  }
+  const dvec3 w[3] = {glm::cross(n[1], n[2]), glm::cross(n[2], n[0]), glm::cross(n[0], n[1])};
+  const double det = glm::dot(n[0], w[0]);
+  const double scale = glm::length(n[0]) * glm::length(n[1]) * glm::length(n[2]);
+  // An ill-conditioned corner would make the double arithmetic too coarse
+  // for the 1e-6 slack: leave such triangles to the overflow list.
+  if (!(scale > 0) || !(std::fabs(det) >= 1e-9 * scale)) return std::nullopt;
+  const double sign = det > 0 ? 1.0 : -1.0;
+  const dvec3 x0 = -(delta[0] * w[0] + delta[1] * w[1] + delta[2] * w[2]) / det;
+  const double x0_2 = glm::dot(x0, x0);
+  if (!(x0_2 < 0.81)) return std::nullopt;  // the argument needs |x0| < 1
+  dvec3 corner[3];
+  double s = 0;
+  for (int e = 0; e < 3; ++e) {
+    const double wl = glm::length(w[e]);
+    const dvec3 unit = w[e] * (sign / wl);
+    const double b = glm::dot(x0, unit);
+    const double t = -b + std::sqrt(b * b - x0_2 + 1);
+    corner[e] = x0 + t * unit;
+    s += delta[e] * wl / std::fabs(det) / t;
+  }
+  if (!(s < 0.9)) return std::nullopt;  // ... and S < 1
+  return cap_through(corner, 3);
+}
+
+// The kernel accepts when h is on the triangle's side of the projection
+// plane and, for each line, f = fl(fl(primary - fl(k*secondary)) - b) is on
+// the kept side. The rounding of f is at most gamma_3 (|primary| + |k
+// secondary| + |b|) <= 1.8e-7 (1 + |k| + |b|), and dividing h by |h| moves
+// primary - k*secondary by at most 6e-7 (1 + |k|): every accepted h has its
+// projection dir(h)' within delta = 1e-6 (1 + |k| + |b|) of each kept side.
+// Those three pushed half-planes meet in a triangle Q (checked: each vertex
+// strictly inside the third) that must lie inside the unit disc; the
+// accepted directions are then lifts L(x') = (x', side*sqrt(1 - |x'|^2)) of
+// points of Q. For a centre c on the triangle's side, c.L(x') is concave in
+// x' (linear plus a non-negative multiple of sqrt(1 - |x'|^2)), so its
+// minimum over Q is at a vertex: the cap through the three lifted vertices
+// holds every accepted h.
+std::optional<Cap> projected_region(const float k[3], const float b[3], std::uint16_t flags) {
+  if (flags & prepared::accept_all) return std::nullopt;
+  const int axis = (flags & prepared::axis_z) ? 2 : (flags & prepared::axis_y) ? 1 : 0;
+  const double side = (flags & prepared::positive) ? 1.0 : -1.0;
+  // Line l as g.x' >= c in the plane's (x, y) = (dir[axis+1], dir[axis+2]).
+  dvec2 g[3];
+  double c[3];
+  for (int l = 0; l < 3; ++l) {
+    const double kl = k[l], bl = b[l];
+    if (!finite(kl) || !finite(bl)) return std::nullopt;
+    const double delta = 1e-6 * (1 + std::fabs(kl) + std::fabs(bl));
+    const bool steep = flags & (prepared::steep0 << l);
+    const bool keep = flags & (prepared::keep0 << l);
+    // f = primary - k*secondary - b, primary = y (x when steep).
+    const dvec2 gradient = steep ? dvec2(1, -kl) : dvec2(-kl, 1);
+    g[l] = keep ? gradient : -gradient;
+    c[l] = (keep ? bl : -bl) - delta;
+  }
+  dvec2 q[3];
+  for (int l = 0; l < 3; ++l) {
+    const int i = (l + 1) % 3, j = (l + 2) % 3;  // q[l]: where lines i and j meet
+    const double det = g[i].x * g[j].y - g[i].y * g[j].x;
+    if (!(std::fabs(det) >= 1e-9 * glm::length(g[i]) * glm::length(g[j]))) return std::nullopt;
+    q[l] = dvec2((c[i] * g[j].y - c[j] * g[i].y) / det, (g[i].x * c[j] - g[j].x * c[i]) / det);
+    const double inside = glm::dot(g[l], q[l]) - c[l];
+    if (!(inside > 1e-12 * (glm::length(g[l]) * glm::length(q[l]) + std::fabs(c[l])))) return std::nullopt;
+    if (!(glm::dot(q[l], q[l]) <= (1 - 1e-6) * (1 - 1e-6))) return std::nullopt;
+  }
+  dvec3 lifted[3];
+  for (int l = 0; l < 3; ++l) {
+    double x[3];
+    x[(axis + 1) % 3] = q[l].x;
+    x[(axis + 2) % 3] = q[l].y;
+    x[axis] = side * std::sqrt(1 - glm::dot(q[l], q[l]));
+    lifted[l] = dvec3(x[0], x[1], x[2]);
+  }
+  return cap_through(lifted, 3);
+}
+
+// The kernel accepts when fl(|h - axis|^2) <= limit2: then |h - axis| <=
+// sqrt(limit2) (1 + 2e-7), and dir(h), dir(axis) are each within 5e-7 of
+// h, axis (axis is a float unit vector too).
+std::optional<Cap> cone_region(const float axis[3], float limit2) {
+  const dvec3 a(axis[0], axis[1], axis[2]);
+  if (!finite(limit2) || !finite(a.x) || !finite(a.y) || !finite(a.z)) return std::nullopt;
+  const double length = glm::length(a);
+  if (!(length > 0.5)) return std::nullopt;
+  const double chord = std::sqrt(double(limit2)) * (1 + 1e-6) + 1.5e-6;
+  if (!(chord < 1.28)) return std::nullopt;  // ~80°
+  const dvec3 c = a / length;
+  return with_slack({{c.x, c.y, c.z}, 2 * std::asin(chord / 2)});
+}
+
+Cap enclosing(const Cap& a, const Cap& b) {
+  const dvec3 ca(a.centre[0], a.centre[1], a.centre[2]), cb(b.centre[0], b.centre[1], b.centre[2]);
+  const double between = std::acos(std::clamp(glm::dot(ca, cb), -1.0, 1.0));
+  return with_slack({{ca.x, ca.y, ca.z}, std::max(a.radius, between + b.radius)});
+}
+
+}  // namespace glint::detail

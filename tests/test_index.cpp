@@ -1,0 +1,334 @@
+// NormalIndex: every query equals the full scan it replaces (detect for
+// query, place for query_spot), on every ISA, for meshes and soups and for h
+// where a grid is most likely to be wrong: cube-face seams, cube corners,
+// poles, cell corners and cell edges of the index's own grid, the exact
+// normals of the vertices, and hostile h.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "glint/glint.hpp"
+#include "support/generators.hpp"
+#include "support/obj_mesh.hpp"
+#include "support/soa.hpp"
+#include "tools/default_scene.hpp"
+
+using glint::Method;
+using glint::NormalIndex;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Owns nine SoA arrays.
+struct Soup {
+  std::vector<float> c[9];
+  void push(glm::vec3 a, glm::vec3 b, glm::vec3 cc) {
+    const float v[9] = {a.x, a.y, a.z, b.x, b.y, b.z, cc.x, cc.y, cc.z};
+    for (int i = 0; i < 9; ++i) c[i].push_back(v[i]);
+  }
+  std::size_t size() const { return c[0].size(); }
+  glint::TriangleNormalsView view() const {
+    return {c[0].data(), c[1].data(), c[2].data(), c[3].data(), c[4].data(),
+            c[5].data(), c[6].data(), c[7].data(), c[8].data(), size()};
+  }
+  glm::vec3 corner(std::size_t i, int k) const { return {c[3 * k][i], c[3 * k + 1][i], c[3 * k + 2][i]}; }
+};
+
+Soup from_mesh(const std::vector<glm::vec3>& normals, const std::vector<std::uint32_t>& indices) {
+  Soup s;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+    s.push(normals[indices[t]], normals[indices[t + 1]], normals[indices[t + 2]]);
+  return s;
+}
+
+Soup tiled_sphere() {
+  const auto m = glint::tools::bumpy_sphere(5);  // 20,480 triangles
+  return from_mesh(m.normals, m.indices);
+}
+
+Soup bunny() {
+  const auto m = glint::test::load_obj(GLINT_TEST_DATA "/bunny.obj");
+  return from_mesh(m.normals, m.indices);
+}
+
+// Random triangles from 0.01° to 120° across, a tenth with non-unit corners,
+// plus degenerate ones (repeated, collinear, antipodal corners), flat
+// patches (three equal normals) and a slice of the hostile corpus (NaN, Inf,
+// zero, denormal and huge normals).
+Soup random_soup(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Soup s;
+  for (int i = 0; i < 3000; ++i) {
+    const double radius = glint::test::log_uniform(rng, 1e-4 * kPi / 180, 60 * kPi / 180);
+    const auto t = glint::test::random_triangle(rng, radius, i % 10 == 0);
+    s.push(t.a, t.b, t.c);
+  }
+  for (int i = 0; i < 300; ++i) {
+    const glm::vec3 a = glint::test::detail::to_f(glint::test::random_unit_d(rng));
+    const glm::vec3 b = glint::test::detail::to_f(glint::test::random_unit_d(rng));
+    switch (i % 5) {
+      case 0: s.push(a, a, a); break;            // flat patch
+      case 1: s.push(a, a, b); break;            // two equal corners
+      case 2: s.push(a, -a, b); break;           // antipodal corners
+      case 3: s.push(a, glm::normalize(a + b), b); break;  // (nearly) on one great circle
+      default: s.push(a, b, a * 2.0f); break;    // repeated direction, other length
+    }
+  }
+  const auto hostile = glint::test::adversarial_corpus();
+  for (std::size_t i = 0; i < hostile.size(); i += 37) s.push(hostile.corner(i, 0), hostile.corner(i, 1), hostile.corner(i, 2));
+  return s;
+}
+
+glm::vec3 on_face(int face, double alpha, double beta) {
+  const int axis = face / 2;
+  double x[3];
+  x[axis] = face % 2 ? -1.0 : 1.0;
+  x[(axis + 1) % 3] = std::tan(alpha);
+  x[(axis + 2) % 3] = std::tan(beta);
+  return {float(x[0]), float(x[1]), float(x[2])};
+}
+
+// The h of the tests: random, seams, corners, poles, the grid's own cell
+// corners and edges, vertex normals (and their float neighbours), hostile.
+std::vector<glm::vec3> probe_directions(const Soup& s, std::uint32_t resolution, std::uint64_t seed, int random_count) {
+  std::mt19937_64 rng(seed);
+  std::vector<glm::vec3> h;
+  const auto unit = [&] { return glint::test::detail::to_f(glint::test::random_unit_d(rng)); };
+  for (int i = 0; i < random_count; ++i) h.push_back(unit());
+  for (int sx : {-1, 1})
+    for (int sy : {-1, 1})
+      for (int sz : {-1, 1}) h.push_back({float(sx), float(sy), float(sz)});  // cube corners
+  for (int axis = 0; axis < 3; ++axis)
+    for (float sign : {-1.0f, 1.0f}) {
+      glm::vec3 p(0.0f);
+      p[axis] = sign;
+      h.push_back(p);  // poles
+    }
+  for (int i = 0; i < random_count / 4; ++i) {  // face seams |x_a| == |x_b| >= |x_c|
+    const int a = glint::test::uniform_int(rng, 3), b = (a + 1 + glint::test::uniform_int(rng, 2)) % 3;
+    glm::vec3 p;
+    p[a] = glint::test::uniform01(rng) < 0.5 ? -1.0f : 1.0f;
+    p[b] = glint::test::uniform01(rng) < 0.5 ? -1.0f : 1.0f;
+    p[3 - a - b] = float(glint::test::uniform(rng, -1, 1));
+    h.push_back(p * float(glint::test::log_uniform(rng, 1e-3, 1e3)));
+  }
+  const double step = (kPi / 2) / resolution;
+  for (int i = 0; i < random_count / 4; ++i) {  // cell corners and cell edges
+    const int face = glint::test::uniform_int(rng, 6);
+    const int ci = glint::test::uniform_int(rng, int(resolution) + 1), cj = glint::test::uniform_int(rng, int(resolution) + 1);
+    const double alpha = -kPi / 4 + ci * step;
+    const double beta = i % 2 ? -kPi / 4 + cj * step : glint::test::uniform(rng, -kPi / 4, kPi / 4);
+    glm::vec3 p = on_face(face, alpha, beta);
+    h.push_back(p);
+    h.push_back(glm::vec3(std::nextafter(p.x, 2.0f), p.y, p.z));
+    h.push_back(glm::vec3(p.x, std::nextafter(p.y, -2.0f), p.z));
+  }
+  for (int i = 0; i < random_count / 4 && s.size() > 0; ++i) {  // vertex normals, exactly and one ulp off
+    const std::size_t t = std::size_t(rng() % s.size());
+    const glm::vec3 v = s.corner(t, glint::test::uniform_int(rng, 3));
+    h.push_back(v);
+    h.push_back(glm::vec3(v.x, std::nextafter(v.y, 2.0f), v.z));
+  }
+  const float nan = NAN, inf = INFINITY;
+  for (glm::vec3 p : {glm::vec3(0.0f), glm::vec3(nan, 0, 1), glm::vec3(inf, 0, 0), glm::vec3(1e-45f, 0, 0),
+                      glm::vec3(1e-40f, 1e-40f, 0), glm::vec3(3e38f, 3e38f, 3e38f), glm::vec3(-0.0f, 0.0f, -1.0f)})
+    h.push_back(p);
+  return h;
+}
+
+std::vector<std::uint32_t> detect_scan(Method m, const glint::TriangleNormalsView& v, glm::vec3 h) {
+  std::vector<std::uint8_t> out(v.count);
+  glint::detect(m, v, h, out);
+  std::vector<std::uint32_t> ids;
+  for (std::size_t i = 0; i < v.count; ++i)
+    if (out[i]) ids.push_back(std::uint32_t(i));
+  return ids;
+}
+
+std::vector<std::uint32_t> place_scan(const glint::TriangleNormalsView& v, glm::vec3 h, glint::Spot spot) {
+  std::vector<glint::Placement> out(v.count);
+  glint::place(v, h, spot, out);
+  std::vector<std::uint32_t> ids;
+  for (std::size_t i = 0; i < v.count; ++i)
+    if (out[i] != glint::Placement::outside) ids.push_back(std::uint32_t(i));
+  return ids;
+}
+
+struct IsaGuard {
+  ~IsaGuard() { glint::reset_isa(); }
+};
+
+// query == scan for every probe h, on every ISA; the scan is recomputed on
+// each ISA for every `rescan`-th h (the conformance tests prove the scans
+// byte-identical across ISAs; this keeps the test direct without paying a
+// scalar scan per h).
+void check_queries(const Soup& soup, Method method, glint::IndexOptions options, int random_count, int rescan) {
+  IsaGuard guard;
+  const auto v = soup.view();
+  glint::reset_isa();
+  const NormalIndex index = NormalIndex::build(method, v, options);
+  REQUIRE(index.size() == v.count);
+  const auto probes = probe_directions(soup, index.resolution(), 7 + options.resolution, random_count);
+  std::vector<std::vector<std::uint32_t>> expected;
+  for (glm::vec3 h : probes) expected.push_back(detect_scan(method, v, h));
+  std::size_t hits_total = 0;
+  for (glint::Isa isa : glint::supported_isas()) {
+    glint::force_isa(isa);
+    CAPTURE(glint::to_string(isa));
+    std::vector<std::uint32_t> hits;
+    for (std::size_t p = 0; p < probes.size(); ++p) {
+      CAPTURE(probes[p].x);
+      CAPTURE(probes[p].y);
+      CAPTURE(probes[p].z);
+      const std::size_t n = index.query(probes[p], hits);
+      REQUIRE(n == hits.size());
+      REQUIRE(hits == expected[p]);
+      if (p % std::size_t(rescan) == 0) REQUIRE(hits == detect_scan(method, v, probes[p]));
+      hits_total += n;
+    }
+  }
+  MESSAGE(glint::to_string(method) << " R=" << index.resolution() << " entries/triangle="
+          << double(index.filed_entries()) / double(std::max<std::size_t>(v.count, 1))
+          << " overflow=" << index.overflow_count() << " largest cell=" << index.largest_cell()
+          << " probes=" << probes.size() << " mean hits=" << double(hits_total) / double(probes.size()) / double(glint::supported_isas().size()));
+}
+
+void check_spots(const Soup& soup, Method method, int random_count, int rescan) {
+  IsaGuard guard;
+  const auto v = soup.view();
+  glint::reset_isa();
+  const NormalIndex index = NormalIndex::build(method, v);
+  const auto probes = probe_directions(soup, index.resolution(), 11, random_count);
+  for (float shininess : {8.0f, 64.0f, 512.0f}) {
+    const glint::Spot spot{shininess};
+    CAPTURE(shininess);
+    std::vector<std::vector<std::uint32_t>> expected;
+    for (glm::vec3 h : probes) expected.push_back(place_scan(v, h, spot));
+    for (glint::Isa isa : glint::supported_isas()) {
+      glint::force_isa(isa);
+      CAPTURE(glint::to_string(isa));
+      std::vector<std::uint32_t> lit;
+      for (std::size_t p = 0; p < probes.size(); ++p) {
+        CAPTURE(probes[p].x);
+        CAPTURE(probes[p].y);
+        CAPTURE(probes[p].z);
+        const std::size_t n = index.query_spot(probes[p], spot, lit);
+        REQUIRE(n == lit.size());
+        REQUIRE(lit == expected[p]);
+        if (p % std::size_t(rescan) == 0) REQUIRE(lit == place_scan(v, probes[p], spot));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("index: query equals the detect scan on the tiled sphere, every ISA") {
+  const Soup s = tiled_sphere();
+  for (Method m : {Method::safe, Method::exact}) check_queries(s, m, {}, 1200, 16);
+}
+
+TEST_CASE("index: query equals the detect scan on the bunny, every ISA") {
+  const Soup s = bunny();
+  for (Method m : {Method::safe, Method::exact}) check_queries(s, m, {}, 1200, 8);
+}
+
+TEST_CASE("index: query equals the detect scan on random soups with wide, degenerate and hostile triangles") {
+  for (std::uint64_t seed : {1u, 2u}) {
+    const Soup s = random_soup(seed);
+    for (Method m : {Method::safe, Method::exact}) check_queries(s, m, {}, 800, 8);
+  }
+}
+
+TEST_CASE("index: exact at explicit resolutions, the coarsest and finer than the default") {
+  const Soup sphere = tiled_sphere();
+  const Soup soup = random_soup(3);
+  for (std::uint32_t r : {1u, 2u, 5u, 64u, 301u}) {
+    CAPTURE(r);
+    check_queries(sphere, Method::safe, {r}, 300, 64);
+    check_queries(soup, Method::exact, {r}, 300, 64);
+  }
+}
+
+TEST_CASE("index: query_spot equals the place scan for shininess 8, 64 and 512, every ISA") {
+  check_spots(tiled_sphere(), Method::safe, 150, 16);
+  check_spots(bunny(), Method::exact, 150, 16);
+  check_spots(random_soup(4), Method::safe, 150, 16);
+}
+
+TEST_CASE("index: a query touches a small part of the mesh, within twice the prepared memory") {
+  const Soup s = tiled_sphere();
+  for (Method m : {Method::safe, Method::exact}) {
+    const NormalIndex index = NormalIndex::build(m, s.view());
+    const glint::Prepared prepared = glint::prepare(m, s.view());
+    CAPTURE(glint::to_string(m));
+    CHECK(index.overflow_count() * 200 < s.size());
+    CHECK(index.largest_cell() * 20 < s.size());
+    CHECK(index.filed_entries() < s.size() * 3);
+    CHECK(index.memory_bytes() <= 2 * prepared.memory_bytes());
+  }
+}
+
+TEST_CASE("index: queries from many threads at once") {
+  const Soup s = bunny();
+  const auto v = s.view();
+  const NormalIndex index = NormalIndex::build(Method::safe, v);
+  const auto probes = probe_directions(s, index.resolution(), 3, 400);
+  std::vector<std::vector<std::uint32_t>> expected;
+  for (glm::vec3 h : probes) expected.push_back(detect_scan(Method::safe, v, h));
+  std::vector<int> failures(4, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      std::vector<std::uint32_t> hits, lit;
+      for (int round = 0; round < 3; ++round)
+        for (std::size_t p = 0; p < probes.size(); ++p) {
+          index.query(probes[(p + std::size_t(t) * 97) % probes.size()], hits);
+          failures[t] += hits != expected[(p + std::size_t(t) * 97) % probes.size()];
+          index.query_spot(probes[p], glint::Spot{64.0f}, lit);
+        }
+    });
+  for (auto& th : threads) th.join();
+  for (int f : failures) CHECK(f == 0);
+}
+
+TEST_CASE("index: contract") {
+  const Soup s = bunny();
+  const auto v = s.view();
+  for (Method m : {Method::paper_xoy, Method::paper, Method::cone, Method(17)})
+    CHECK_THROWS_AS(NormalIndex::build(m, v), std::invalid_argument);
+  CHECK_THROWS_AS(NormalIndex::build(Method::safe, v, {4097}), std::invalid_argument);
+  glint::TriangleNormalsView null_view = v;
+  null_view.by = nullptr;
+  CHECK_THROWS_AS(NormalIndex::build(Method::exact, null_view), std::invalid_argument);
+
+  std::vector<std::uint32_t> out{1, 2, 3};
+  const NormalIndex empty;
+  CHECK(empty.query({0, 0, 1}, out) == 0);
+  CHECK(out.empty());
+  CHECK(empty.memory_bytes() == 0);
+  const NormalIndex none = NormalIndex::build(Method::safe, glint::TriangleNormalsView{});
+  CHECK(none.query({0, 0, 1}, out) == 0);
+  CHECK(none.query({NAN, 0, 1}, out) == 0);
+  CHECK(none.query_spot({0, 0, 1}, glint::Spot{8.0f}, out) == 0);
+
+  NormalIndex index = NormalIndex::build(Method::exact, v);
+  CHECK(index.method() == Method::exact);
+  out = {42};
+  CHECK_THROWS_AS(index.query_spot({0, 0, 1}, glint::Spot{-1.0f}, out), std::invalid_argument);
+  CHECK_THROWS_AS(index.query_spot({0, 0, 1}, glint::Spot{8.0f, 1.5f}, out), std::invalid_argument);
+  CHECK(out == std::vector<std::uint32_t>{42});  // untouched by a rejected spot
+  CHECK(index.query({0, 0, 0}, out) == v.count);  // hostile h: everything, like detect()
+  CHECK(out.front() == 0);
+  CHECK(out.back() == v.count - 1);
+  NormalIndex moved = std::move(index);
+  CHECK(moved.size() == v.count);
+  CHECK(index.size() == 0);
+  CHECK(index.query({0, 0, 1}, out) == 0);
+}
