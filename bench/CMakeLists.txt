@@ -1,8 +1,8 @@
 find_package(benchmark REQUIRED CONFIG)
-add_executable(glint_bench main.cpp bench_detect.cpp bench_baselines.cpp naive.cpp)
-target_link_libraries(glint_bench PRIVATE glint::glint benchmark::benchmark)
+add_executable(glint_bench main.cpp bench_detect.cpp bench_baselines.cpp bench_index.cpp naive.cpp)
+target_link_libraries(glint_bench PRIVATE glint::glint glint_scene benchmark::benchmark)
 target_compile_options(glint_bench PRIVATE -O3)
 # Smoke test: every benchmark once on the smallest size, no timing asserted.
 if(GLINT_BUILD_TESTS)
-  add_test(NAME bench_smoke COMMAND glint_bench --benchmark_filter=/1024$ --benchmark_min_time=0)
+  add_test(NAME bench_smoke COMMAND glint_bench --benchmark_filter=/1024$|index/.*/61440$ --benchmark_min_time=0)
 endif()

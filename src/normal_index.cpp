@@ -31,7 +31,7 @@ using detail::CubeMap;
 constexpr std::uint32_t kMaxResolution = 4096;
 // A triangle whose cap meets more cells than this is scanned by every query
 // instead (copies in many cells would cost more memory than one scan costs).
-constexpr std::uint32_t kMaxCellsPerTriangle = 16;
+constexpr std::uint32_t kMaxCellsPerTriangle = 128;
 // The default resolution aims at this many cells per triangle on average: a
 // triangle costs 40 bytes in its home cell and 4 in each further cell, so
 // 2.5 cells cost 46 bytes per triangle, under twice safe's prepared 26.
@@ -53,20 +53,29 @@ TriangleNormalsView view_of(const AlignedFloats& f, std::size_t n) {
   return {f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8], n};
 }
 
+// Where a triangle is filed (filing_of below).
+struct Filing {
+  std::optional<Cap> cap;
+  bool holds_inside = true;  // the cap holds place()'s "inside" region too
+};
+
 // A cap kept as floats during the build: the centre rounded (moving it by at
 // most 1e-7 rad) and the radius widened by 5e-7 to cover that.
 struct StoredCap {
   float centre[3];
   float radius;  // < 0: no cap, the overflow list
+  bool holds_inside;
   Cap widened() const {
     const glm::dvec3 c = glm::normalize(glm::dvec3(centre[0], centre[1], centre[2]));
     return {{c.x, c.y, c.z}, double(radius) + 5e-7};
   }
 };
 
-StoredCap store(const std::optional<Cap>& cap) {
-  if (!cap) return {{0, 0, 0}, -1.0f};
-  StoredCap s{{float(cap->centre[0]), float(cap->centre[1]), float(cap->centre[2])}, float(cap->radius)};
+StoredCap store(const Filing& filing) {
+  const std::optional<Cap>& cap = filing.cap;
+  if (!cap) return {{0, 0, 0}, -1.0f, false};
+  StoredCap s{{float(cap->centre[0]), float(cap->centre[1]), float(cap->centre[2])}, float(cap->radius),
+              filing.holds_inside};
   if (double(s.radius) < cap->radius) s.radius = std::nextafter(s.radius, INFINITY);
   return s;
 }
@@ -87,22 +96,27 @@ struct ChunkForms {
   prepared::ConeCaps cone() { return {{cones[0], cones[1], cones[2]}, cones[3]}; }
 };
 
-// The cap of everything `method` can accept for triangle i of the chunk and,
-// for query_spot, everything place() counts as "h inside" (detect(exact), or
-// the cone rule for a degenerate triangle).
-std::optional<Cap> filing_cap(Method method, ChunkForms& f, std::size_t i) {
+// Where triangle i of the chunk is filed: a cap holding everything `method`
+// can accept and, when it can be bounded too, everything place() counts as
+// "h inside" (detect(exact), or the cone rule for a degenerate triangle).
+// exact's region of a sliver can have a second piece near the antipode (its
+// tolerances then let -h pass: the pushed planes' apex lies outside the
+// sphere); such a triangle is filed by safe's region alone and scanned by
+// every query_spot.
+Filing filing_of(Method method, ChunkForms& f, std::size_t i) {
   float normal[9], tolerance[3];
   for (int c = 0; c < 9; ++c) normal[c] = f.planes[c][i];
   for (int c = 0; c < 3; ++c) tolerance[c] = f.planes[9 + c][i];
   const float axis[3] = {f.cones[0][i], f.cones[1][i], f.cones[2][i]};
-  if (f.plane_route[i] == prepared::to_cone) return detail::cone_region(axis, f.cones[3][i]);
+  if (f.plane_route[i] == prepared::to_cone) return {detail::cone_region(axis, f.cones[3][i])};
   const auto exact = detail::exact_region(normal, tolerance);
-  if (method == Method::exact || !exact || f.line_route[i] == prepared::to_exact) return exact;
+  if (method == Method::exact || f.line_route[i] == prepared::to_exact) return {exact};
   const float k[3] = {f.lines[0][i], f.lines[1][i], f.lines[2][i]};
   const float b[3] = {f.lines[3][i], f.lines[4][i], f.lines[5][i]};
   const auto lines = detail::projected_region(k, b, f.flags[i]);
-  if (!lines) return std::nullopt;
-  return detail::enclosing(*lines, *exact);
+  if (!lines) return {std::nullopt};
+  if (!exact) return {lines, false};
+  return {detail::enclosing(*lines, *exact)};
 }
 
 // The longest chord between the unit corners of triangle i (as place()'s
@@ -173,12 +187,16 @@ struct NormalIndex::Data {
   std::vector<std::uint32_t> home_begin; // cell_count + 1 offsets into records
   std::vector<std::uint32_t> guest_begin;  // cell_count + 1 offsets into guests
   std::vector<std::uint32_t> guests;       // record positions
-  AlignedFloats overflow_normals;          // SoA, scanned by every query
+  AlignedFloats overflow_normals;          // SoA, scanned by every query_spot
+  Prepared overflow_prepared;              // the same triangles prepared: query's scan
   std::vector<std::uint32_t> overflow_ids;  // ascending
+  AlignedFloats spot_normals;               // filed, but scanned by every query_spot too
+  std::vector<std::uint32_t> spot_ids;      // ascending
   double longest_filed_chord = 0;           // over triangles filed in cells
   std::size_t largest_cell = 0;
 
   TriangleNormalsView overflow_view() const { return view_of(overflow_normals, overflow_ids.size()); }
+  TriangleNormalsView spot_view() const { return view_of(spot_normals, spot_ids.size()); }
 
   // Runs `run(view, out)` over the triangles of `cell` (home records, then
   // guests), staged kStage at a time into SoA, and appends the triangle
@@ -247,7 +265,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
       if (method == Method::safe) k.prepare_projected(Method::safe, v, f.projected(), f.line_route);
       k.prepare_exact(v, f.exact(), f.plane_route);
       k.prepare_cone(v, f.cone());
-      for (std::size_t i = 0; i < m; ++i) caps[first + i] = store(filing_cap(method, f, i));
+      for (std::size_t i = 0; i < m; ++i) caps[first + i] = store(filing_of(method, f, i));
     }
   }
 
@@ -257,7 +275,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
 
   // 3. Count home records and guests per cell; wide triangles overflow.
   std::vector<std::uint32_t> homes(cells, 0), guests(cells, 0), home_of(n);
-  std::size_t overflow = 0, filed = 0, guest_total = 0;
+  std::size_t overflow = 0, filed = 0, guest_total = 0, spot_only = 0;
   CellBox box[6];
   for (std::size_t t = 0; t < n; ++t) {
     std::uint32_t touched = 0;
@@ -270,6 +288,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const std::uint32_t home = d.map.cell_of(caps[t].centre[0], caps[t].centre[1], caps[t].centre[2]);
     home_of[t] = home;
     ++homes[home];
+    spot_only += !caps[t].holds_inside;
     ++filed;
     for (int b = 0; b < boxes; ++b)
       for_each_cell(d.map, box[b], [&](std::uint32_t c) {
@@ -294,6 +313,8 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   d.guests.resize(guest_total);
   d.overflow_normals = AlignedFloats(9, overflow);
   d.overflow_ids.reserve(overflow);
+  d.spot_normals = AlignedFloats(9, spot_only);
+  d.spot_ids.reserve(spot_only);
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
   std::copy(d.home_begin.begin(), d.home_begin.end() - 1, homes.begin());    // next free record per cell
   std::copy(d.guest_begin.begin(), d.guest_begin.end() - 1, guests.begin());  // next free guest per cell
@@ -303,6 +324,11 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
       for (int c = 0; c < 9; ++c) d.overflow_normals[c][e] = src[c][t];
       d.overflow_ids.push_back(std::uint32_t(t));
       continue;
+    }
+    if (!caps[t].holds_inside) {
+      const std::size_t e = d.spot_ids.size();
+      for (int c = 0; c < 9; ++c) d.spot_normals[c][e] = src[c][t];
+      d.spot_ids.push_back(std::uint32_t(t));
     }
     const std::uint32_t home = home_of[t], record = homes[home]++;
     for (int c = 0; c < 9; ++c) d.records[std::size_t(record) * 9 + std::size_t(c)] = src[c][t];
@@ -314,6 +340,9 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
         if (c != home) d.guests[guests[c]++] = record;
       });
   }
+  // The overflow list is scanned by every query: in prepared form that costs
+  // a tenth of the fused kernels (same bytes out, by construction).
+  d.overflow_prepared = prepare(method, d.overflow_view());
   return index;
 }
 
@@ -356,7 +385,12 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
   };
   const auto accepted = [](std::uint8_t b) { return b != 0; };
   d.scan_cell(d.map.cell_of(unit.n.x, unit.n.y, unit.n.z), run, accepted, hits);
-  scan(d.overflow_view(), d.overflow_ids.data(), run, accepted, hits);
+  if (!d.overflow_ids.empty()) {
+    std::vector<std::uint8_t> out(d.overflow_ids.size());
+    detect(d.overflow_prepared, h, out);
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (out[i]) hits.push_back(d.overflow_ids[i]);
+  }
   // Each triangle once (its home, a guest entry or the overflow list): the
   // few hits only need sorting.
   std::sort(hits.begin(), hits.end());
@@ -391,17 +425,13 @@ std::size_t NormalIndex::query_spot(const glm::vec3& h, Spot spot, std::vector<s
   const Cap around{{c.x, c.y, c.z}, reach >= 2 ? kPi : 2 * std::asin(reach / 2) + 2e-6};
   CellBox box[6];
   const int boxes = d.map.boxes(around, box);
-  bool several_cells = false;
   for (int b = 0; b < boxes; ++b) {
-    several_cells = several_cells || boxes > 1 || box[b].cells() > 1;
     for_each_cell(d.map, box[b], [&](std::uint32_t cell) { d.scan_cell(cell, run, lit_class, lit); });
   }
   scan(d.overflow_view(), d.overflow_ids.data(), run, lit_class, lit);
-  if (!several_cells) {  // one cell and the overflow list: each triangle once
-    std::sort(lit.begin(), lit.end());
-    return lit.size();
-  }
-  // A triangle filed in several of the visited cells appears once per cell.
+  scan(d.spot_view(), d.spot_ids.data(), run, lit_class, lit);
+  // A triangle filed in several of the visited cells appears once per cell
+  // (and once more if it is on the spot list).
   if (lit.size() > d.count / 32) {
     std::vector<std::uint64_t> seen((d.count + 63) / 64, 0);
     for (std::uint32_t i : lit) seen[i / 64] |= std::uint64_t{1} << (i % 64);
@@ -420,9 +450,9 @@ std::size_t NormalIndex::memory_bytes() const noexcept {
   if (!data_) return 0;
   const Data& d = *data_;
   const std::size_t words = d.ids.size() + d.home_begin.size() + d.guest_begin.size() + d.guests.size() +
-                            d.overflow_ids.size();
+                            d.overflow_ids.size() + d.spot_ids.size();
   return sizeof(Data) + d.records.size() * sizeof(float) + words * sizeof(std::uint32_t) +
-         d.overflow_normals.bytes();
+         d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() + d.spot_normals.bytes();
 }
 
 Method NormalIndex::method() const noexcept { return data_ ? data_->method : Method::safe; }
