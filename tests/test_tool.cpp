@@ -127,6 +127,30 @@ TEST_CASE("--json prints one object with the summary; --isa is honoured") {
   CHECK(info.out.find("supported") != std::string::npos);
 }
 
+TEST_CASE("detect --index answers like the scan and reports both timings") {
+  const std::string bunny = std::string(GLINT_TEST_DATA) + "/bunny.obj";
+  for (const char* method : {"safe", "exact"}) {
+    for (const char* h : {"0.3,0.5,0.8", "1,0,0", "-1,1,1"}) {
+      const Run r = run(std::string("detect ") + bunny + " --index --json --method " + method + " --h " + h);
+      REQUIRE(r.code == 0);
+      const auto j = nlohmann::json::parse(r.out);
+      const auto& ix = j["index"];
+      CHECK(ix["agrees_with_scan"] == true);
+      CHECK(ix["hits"] == j["flagged"]);
+      CHECK(ix["query_microseconds"].get<double>() > 0);
+      CHECK(ix["build_milliseconds"].get<double>() > 0);
+      CHECK(ix["prepared_scan_microseconds"].get<double>() > 0);
+      CHECK(ix["memory_bytes"].get<double>() > 0);
+    }
+  }
+  const Run text = run("detect " + bunny + " --index");
+  CHECK(text.code == 0);
+  CHECK(text.out.find("the same as the scan") != std::string::npos);
+  const Run wrong = run("detect " + bunny + " --index --method paper");
+  CHECK(wrong.code == 2);
+  CHECK(wrong.err.find("--index") != std::string::npos);
+}
+
 TEST_CASE("place --out writes the library's Placement codes") {
   const std::string bunny = std::string(GLINT_TEST_DATA) + "/bunny.obj";
   const fs::path out = scratch() / "place.bin";

@@ -129,9 +129,60 @@ void print_common(const CommonArgs& a, const Prepared& p, double seconds) {
 
 }  // namespace
 
+namespace {
+
+// The index's answer and timings next to the scans' (glint detect --index).
+struct IndexReport {
+  double build_seconds = 0, query_seconds = 0, prepared_scan_seconds = 0;
+  std::size_t hits = 0, memory_bytes = 0, prepared_bytes = 0, entries = 0, overflow = 0;
+  std::uint32_t resolution = 0;
+  bool agrees = false;  // the same triangles as the fused scan
+};
+
+// Mean time of fn() over repeats filling at least ~20 ms (at least 3 runs).
+template <class F>
+double mean_seconds(F&& fn) {
+  int runs = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  do {
+    fn();
+    ++runs;
+  } while (runs < 3 || seconds_since(t0) < 0.02);
+  return seconds_since(t0) / runs;
+}
+
+IndexReport run_index(Method method, const Prepared& p, const std::vector<std::uint8_t>& scan) {
+  IndexReport r;
+  const auto t0 = std::chrono::steady_clock::now();
+  const NormalIndex index = NormalIndex::build(method, p.tris.view());
+  r.build_seconds = seconds_since(t0);
+  std::vector<std::uint32_t> hits;
+  index.query(p.h, hits);  // warm-up
+  r.query_seconds = mean_seconds([&] { index.query(p.h, hits); });
+  r.hits = hits.size();
+  std::vector<std::uint32_t> expected;
+  for (std::size_t i = 0; i < scan.size(); ++i)
+    if (scan[i]) expected.push_back(std::uint32_t(i));
+  r.agrees = hits == expected;
+  const glint::Prepared prepared = prepare(method, p.tris.view());
+  std::vector<std::uint8_t> out(p.tris.size());
+  detect(prepared, p.h, out);
+  r.prepared_scan_seconds = mean_seconds([&] { detect(prepared, p.h, out); });
+  r.memory_bytes = index.memory_bytes();
+  r.prepared_bytes = prepared.memory_bytes();
+  r.entries = index.filed_entries();
+  r.overflow = index.overflow_count();
+  r.resolution = index.resolution();
+  return r;
+}
+
+}  // namespace
+
 int run_detect(const DetectArgs& args) {
   const auto method = parse_method(args.method);
   if (!method) throw UsageError("--method: unknown method '" + args.method + "' (paper_xoy, paper, safe, exact, cone)");
+  if (args.index && *method != Method::safe && *method != Method::exact)
+    throw UsageError("--index: the index serves --method safe or exact, not " + args.method);
   const Prepared p = prepare_inputs(args.common);
   std::vector<std::uint8_t> out(p.tris.size());
   detect(*method, p.tris.view(), p.h, out);  // warm-up: page in, resolve dispatch
@@ -141,18 +192,43 @@ int run_detect(const DetectArgs& args) {
   std::size_t flagged = 0;
   for (auto b : out) flagged += b;
   if (!args.common.out.empty()) write_bytes(args.common.out, out.data(), out.size());
+  IndexReport ix;
+  if (args.index) ix = run_index(*method, p, out);
   if (args.common.json) {
     auto j = common_json("detect", args.common, p, seconds);
     j["method"] = args.method;
     j["flagged"] = flagged;
+    if (args.index)
+      j["index"] = {{"build_milliseconds", ix.build_seconds * 1e3},
+                    {"query_microseconds", ix.query_seconds * 1e6},
+                    {"prepared_scan_microseconds", ix.prepared_scan_seconds * 1e6},
+                    {"fused_scan_microseconds", seconds * 1e6},
+                    {"hits", ix.hits},
+                    {"agrees_with_scan", ix.agrees},
+                    {"resolution", ix.resolution},
+                    {"memory_bytes", ix.memory_bytes},
+                    {"prepared_bytes", ix.prepared_bytes},
+                    {"entries_per_triangle", double(ix.entries) / double(std::max<std::size_t>(p.tris.size(), 1))},
+                    {"overflow", ix.overflow}};
     std::printf("%s\n", j.dump().c_str());
   } else {
     print_common(args.common, p, seconds);
     std::printf("method     %s\n", args.method.c_str());
     std::printf("flagged    %zu (%.4f%%) may hold the highlight centre\n", flagged,
                 100.0 * double(flagged) / double(out.size()));
+    if (args.index) {
+      std::printf("index      R = %u, %.2f entries per triangle, %zu in overflow, %.1f MB (prepared: %.1f MB)\n",
+                  ix.resolution, double(ix.entries) / double(std::max<std::size_t>(p.tris.size(), 1)), ix.overflow,
+                  double(ix.memory_bytes) / 1e6, double(ix.prepared_bytes) / 1e6);
+      std::printf("  build    %.3f ms\n", ix.build_seconds * 1e3);
+      std::printf("  query    %.3f us: %zu triangles, %s the scan\n", ix.query_seconds * 1e6, ix.hits,
+                  ix.agrees ? "the same as" : "DIFFERENT FROM");
+      std::printf("  scans    fused %.3f us, prepared %.3f us: query %.2fx the speed of the prepared scan\n",
+                  seconds * 1e6, ix.prepared_scan_seconds * 1e6, ix.prepared_scan_seconds / ix.query_seconds);
+    }
   }
-  return 0;
+  // The index promises the scan's exact answer: a difference is a bug.
+  return args.index && !ix.agrees ? 3 : 0;
 }
 
 int run_place(const PlaceArgs& args) {

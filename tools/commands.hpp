@@ -30,6 +30,7 @@ void add_common_options(CLI::App&, CommonArgs&);
 struct DetectArgs {
   CommonArgs common;
   std::string method;
+  bool index = false;  // also answer through a NormalIndex and time it against the scans
 };
 struct PlaceArgs {
   CommonArgs common;

@@ -1,7 +1,7 @@
 // glint: the command-line tool. Classifies real meshes with glint's kernels
 // and renders the highlight picture with and without glint's culling.
 //
-//   glint detect MESH [--method safe] [--h X,Y,Z | --light X,Y,Z --view X,Y,Z] [--isa ISA] [--out FILE] [--json]
+//   glint detect MESH [--method safe] [--index] [--h X,Y,Z | --light X,Y,Z --view X,Y,Z] [--isa ISA] [--out FILE] [--json]
 //   glint place  MESH --shininess N [--cutoff C] [--h ... | --light ... --view ...] [--isa ISA] [--out FILE] [--json]
 //   glint render [MESH] [--out DIR] [--size WxH] [--shininess N] [--light X,Y,Z] [--eye X,Y,Z] [--json]
 //   glint info
@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   auto* d = app.add_subcommand("detect", "flag the triangles that may hold the highlight centre");
   d->add_option("mesh", detect.common.mesh, "mesh file (OBJ, PLY, OFF, STL, glTF, ... anything assimp reads)")->required();
   d->add_option("--method", detect.method, "paper_xoy, paper, safe, exact or cone")->default_val("safe");
+  d->add_flag("--index", detect.index,
+              "also build a NormalIndex (safe or exact) and time its query against the fused and prepared scans");
   add_common_options(*d, detect.common);
 
   PlaceArgs place;
