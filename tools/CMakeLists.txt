@@ -17,7 +17,14 @@ if(GLINT_BUILD_TOOLS)
   find_package(nlohmann_json REQUIRED CONFIG)
   find_package(PNG REQUIRED)
   set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
-  add_executable(glint_tool main.cpp commands.cpp cmd_render.cpp render.cpp culling.cpp font.cpp png.cpp)
+  add_executable(glint_tool main.cpp commands.cpp cmd_render.cpp render.cpp culling.cpp font.cpp png.cpp
+                 truth.cpp cmd_figure.cpp svg.cpp raster.cpp figures/plane.cpp figures/construction.cpp
+                 figures/projection.cpp figures/miss.cpp figures/placements.cpp figures/accuracy.cpp)
+  # The figures evaluate the reference's inline formulas (kernels/reference)
+  # and the oracle: they must round exactly as the library does.
+  set_source_files_properties(truth.cpp figures/plane.cpp figures/construction.cpp figures/projection.cpp
+                              figures/miss.cpp figures/placements.cpp figures/accuracy.cpp
+                              PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   set_target_properties(glint_tool PROPERTIES OUTPUT_NAME glint)
   target_link_libraries(glint_tool PRIVATE glint::glint glint_mesh_io CLI11::CLI11 nlohmann_json::nlohmann_json PNG::PNG)
   target_compile_definitions(glint_tool PRIVATE GLINT_TOOL_BUILD_TYPE="$<IF:$<CONFIG:>,unspecified,$<CONFIG>>")

@@ -15,6 +15,7 @@
 #include "glint/glint.hpp"
 #include "mesh_io.hpp"
 #include "scene_defaults.hpp"
+#include "truth.hpp"
 
 namespace glint::tools {
 
@@ -140,17 +141,27 @@ int run_detect(const DetectArgs& args) {
   const double seconds = seconds_since(t0);
   std::size_t flagged = 0;
   for (auto b : out) flagged += b;
+  if (args.truth_samples < 0) throw UsageError("--truth-samples must be >= 0");
+  const std::optional<TruthTally> truth =
+      args.truth_samples > 0 ? std::optional(tally_against_truth(std::span(&*method, 1), p.tris,
+                                                                 {args.truth_samples, args.truth_seed})[0])
+                             : std::nullopt;
   if (!args.common.out.empty()) write_bytes(args.common.out, out.data(), out.size());
   if (args.common.json) {
     auto j = common_json("detect", args.common, p, seconds);
     j["method"] = args.method;
     j["flagged"] = flagged;
+    if (truth) j["truth"] = truth_json(*truth, args.truth_samples, args.truth_seed);
     std::printf("%s\n", j.dump().c_str());
   } else {
     print_common(args.common, p, seconds);
     std::printf("method     %s\n", args.method.c_str());
     std::printf("flagged    %zu (%.4f%%) may hold the highlight centre\n", flagged,
                 100.0 * double(flagged) / double(out.size()));
+    if (truth)
+      std::printf("truth      %d h per triangle (seed %llu): %zu truly inside, accepted %.4fx that, missed %zu "
+                  "(%.4f%%)\n", args.truth_samples, static_cast<unsigned long long>(args.truth_seed),
+                  truth->truly_inside, truth->accepted_per_true(), truth->missed, 100.0 * truth->miss_rate());
   }
   return 0;
 }

@@ -1,9 +1,11 @@
 // The tool's subcommands (tools/main.cpp parses, these run).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -30,11 +32,21 @@ void add_common_options(CLI::App&, CommonArgs&);
 struct DetectArgs {
   CommonArgs common;
   std::string method;
+  int truth_samples = 0;        // > 0: also tally against the exact oracle (tools/truth.hpp)
+  std::uint64_t truth_seed = 1;
 };
 struct PlaceArgs {
   CommonArgs common;
   double shininess = 0;
   double cutoff = 1.0 / 255.0;
+};
+struct FigureArgs {
+  std::string kind, out;
+  std::string normals, h;          // "ax,ay,az:bx,by,bz:cx,cy,cz" and "X,Y,Z": replace the built-in example
+  std::vector<std::string> meshes;  // accuracy: the meshes to measure
+  int samples = 20;                 // accuracy: h per triangle
+  std::uint64_t seed = 1;           // accuracy and the miss search
+  std::string data;                 // accuracy: also write the bars' numbers as JSON here
 };
 struct RenderArgs {
   std::string mesh, out_dir, size, light, eye;
@@ -45,6 +57,7 @@ struct RenderArgs {
 int run_detect(const DetectArgs&);
 int run_place(const PlaceArgs&);
 int run_render(const RenderArgs&);
+int run_figure(const FigureArgs&);
 int run_info();
 
 // "X,Y,Z": three finite numbers; `what` names the option in errors.

@@ -2,8 +2,10 @@
 // and renders the highlight picture with and without glint's culling.
 //
 //   glint detect MESH [--method safe] [--h X,Y,Z | --light X,Y,Z --view X,Y,Z] [--isa ISA] [--out FILE] [--json]
+//                [--truth-samples N [--seed S]]
 //   glint place  MESH --shininess N [--cutoff C] [--h ... | --light ... --view ...] [--isa ISA] [--out FILE] [--json]
 //   glint render [MESH] [--out DIR] [--size WxH] [--shininess N] [--light X,Y,Z] [--eye X,Y,Z] [--json]
+//   glint figure projection|miss|placements|accuracy --out FILE.svg|png [options]
 //   glint info
 //
 // Bad input of any kind: one line on stderr, exit code 2, nothing written.
@@ -25,6 +27,8 @@ int main(int argc, char** argv) {
   auto* d = app.add_subcommand("detect", "flag the triangles that may hold the highlight centre");
   d->add_option("mesh", detect.common.mesh, "mesh file (OBJ, PLY, OFF, STL, glTF, ... anything assimp reads)")->required();
   d->add_option("--method", detect.method, "paper_xoy, paper, safe, exact or cone")->default_val("safe");
+  d->add_option("--truth-samples", detect.truth_samples, "also count truly-inside h and misses with the exact oracle, N h per triangle");
+  d->add_option("--seed", detect.truth_seed, "seed of the --truth-samples h")->default_val(1);
   add_common_options(*d, detect.common);
 
   PlaceArgs place;
@@ -44,6 +48,17 @@ int main(int argc, char** argv) {
   r->add_option("--eye", render.eye, "eye position X,Y,Z (default: in front of the mesh)");
   r->add_flag("--json", render.json, "print the numbers as one JSON object");
 
+  FigureArgs figure;
+  auto* f = app.add_subcommand("figure", "draw a figure of docs/method.md from glint's own computations");
+  f->add_option("kind", figure.kind, "projection, miss, placements or accuracy")->required();
+  f->add_option("--out", figure.out, "output file, .svg or .png")->required();
+  f->add_option("--normals", figure.normals, "projection, miss: the triangle's normals ax,ay,az:bx,by,bz:cx,cy,cz");
+  f->add_option("--h", figure.h, "projection, miss: the halfway vector X,Y,Z");
+  f->add_option("--mesh", figure.meshes, "accuracy: a mesh to measure (repeatable)");
+  f->add_option("--samples", figure.samples, "accuracy: h per triangle")->default_val(20);
+  f->add_option("--seed", figure.seed, "accuracy: seed of the h; miss: seed of the search")->default_val(1);
+  f->add_option("--data", figure.data, "accuracy: also write the bars' numbers as JSON");
+
   auto* info = app.add_subcommand("info", "version, ISAs of this CPU, the active one, build flags");
 
   try {
@@ -60,6 +75,7 @@ int main(int argc, char** argv) {
     if (*d) return run_detect(detect);
     if (*p) return run_place(place);
     if (*r) return run_render(render);
+    if (*f) return run_figure(figure);
     if (*info) return run_info();
   } catch (const UsageError& e) {
     std::fprintf(stderr, "glint: %s\n", e.what());

@@ -71,14 +71,16 @@ bool safe_decidable(const SphericalTriangle& t, const Projection& p) {
   return inside(t.a) && inside(t.b) && inside(t.c);
 }
 
-BoundingLines safe_lines(const SphericalTriangle& t, const Projection& p) {
+namespace {
+
+// Nine points whose convex hull holds the projected spherical triangle: the
+// three corners and, for each arc p'q' with projected bisector M, the far
+// corners M -/+ (q'-p')/2 of the parallelogram p', q', q'+v, p'+v that holds
+// the projected arc (v = M - (p'+q')/2; METHOD.md §3). Also the smallest
+// |from + to|^2 over the edges, which sizes the rounding margin.
+float safe_hull(const SphericalTriangle& t, const Projection& p, vec2 hull[9], vec2 bisectors[3]) {
   Edge e[3];
   edges(t, e);
-  // Nine points whose convex hull holds the projected spherical triangle: the
-  // three corners and, for each arc p'q' with projected bisector M, the far
-  // corners M -/+ (q'-p')/2 of the parallelogram p', q', q'+v, p'+v that holds
-  // the projected arc (v = M - (p'+q')/2; METHOD.md §3).
-  vec2 hull[9];
   float shortest_sum2 = 0.0f;
   for (int i = 0; i < 3; ++i) {
     const vec3 sum = *e[i].from + *e[i].to;
@@ -87,12 +89,33 @@ BoundingLines safe_lines(const SphericalTriangle& t, const Projection& p) {
     const vec2 m = project(normalize(sum).n, p.axis);  // formula (3)
     const vec2 from = project(*e[i].from, p.axis), to = project(*e[i].to, p.axis);
     const vec2 half_chord = (to - from) * 0.5f;
+    bisectors[i] = m;
     hull[i] = from;
     hull[3 + 2 * i] = m - half_chord;
     hull[4 + 2 * i] = m + half_chord;
   }
-  const float margin =
-      margins::safe_absolute + margins::safe_per_bisector / std::sqrt(shortest_sum2);
+  return shortest_sum2;
+}
+
+// The rounding margin of safe's lines (docs/margins.md, safe).
+float margin_for(float shortest_sum2) {
+  return margins::safe_absolute + margins::safe_per_bisector / std::sqrt(shortest_sum2);
+}
+
+}  // namespace
+
+ProjectedConstruction projected_construction(const SphericalTriangle& t, const Projection& p) {
+  ProjectedConstruction c;
+  c.safe_margin = margin_for(safe_hull(t, p, c.hull, c.bisector));
+  for (int i = 0; i < 3; ++i) c.corner[i] = c.hull[i];
+  return c;
+}
+
+BoundingLines safe_lines(const SphericalTriangle& t, const Projection& p) {
+  Edge e[3];
+  edges(t, e);
+  vec2 hull[9], bisectors[3];
+  const float margin = margin_for(safe_hull(t, p, hull, bisectors));
 
   BoundingLines lines;
   for (int i = 0; i < 3; ++i) {

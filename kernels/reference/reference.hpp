@@ -81,6 +81,17 @@ BoundingLines safe_lines(const SphericalTriangle&, const Projection&);
 bool safe_decidable(const SphericalTriangle&, const Projection&);
 bool inside_lines(const BoundingLines&, const vec2& h_projected);
 
+// What the projection methods build their lines from, exposed for drawing
+// and inspection (the `glint figure` command); computing it changes nothing.
+// In BoundingLines' edge order (a'b', b'c', c'a'):
+struct ProjectedConstruction {
+  vec2 corner[3];    // a', b', c'
+  vec2 bisector[3];  // M_ab, M_bc, M_ca: projected arc bisectors, formula (3) (paper's and safe's)
+  vec2 hull[9];      // safe's nine points: the corners, then M -/+ half chord per edge
+  float safe_margin; // the rounding margin safe_lines() adds beyond the nine points
+};
+ProjectedConstruction projected_construction(const SphericalTriangle&, const Projection&);
+
 // 1 when the highlight centre may be on the triangle, 0 when it cannot.
 // h is normalized first; the overload taking a Unit uses it as given (the
 // uniform-h entry points normalize h once per call).
