@@ -61,3 +61,18 @@ if(GLINT_BUILD_TOOLS)
   add_dependencies(glint_tool_tests glint_tool)
   add_test(NAME tool COMMAND glint_tool_tests)
 endif()
+
+# `glint figure`: every kind in both formats, the accuracy chart against
+# `glint detect --truth-samples`, and the committed docs/figures regenerated
+# byte for byte (its own test, so a stale figure is named as such).
+if(GLINT_BUILD_TOOLS)
+  add_executable(glint_figure_tests test_figures.cpp ${PROJECT_SOURCE_DIR}/tools/png.cpp
+                 ${PROJECT_SOURCE_DIR}/tools/svg.cpp)
+  target_link_libraries(glint_figure_tests PRIVATE glint::glint doctest::doctest nlohmann_json::nlohmann_json PNG::PNG)
+  target_include_directories(glint_figure_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(glint_figure_tests PRIVATE GLINT_TOOL="$<TARGET_FILE:glint_tool>"
+                             GLINT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(glint_figure_tests glint_tool)
+  add_test(NAME figures COMMAND glint_figure_tests --test-case-exclude=regenerate*)
+  add_test(NAME figures.regenerate COMMAND glint_figure_tests --test-case=regenerate*)
+endif()

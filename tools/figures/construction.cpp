@@ -1,5 +1,6 @@
 #include "construction.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -78,16 +79,20 @@ void add_region(draw::Drawing& d, const Frame& f, const Construction& c) {
 }
 
 void add_lines(draw::Drawing& d, const Frame& f, const reference::BoundingLines& lines, draw::Colour colour,
-               double width, double dash, bool labels) {
+               double width, double dash, const std::vector<glm::dvec2>& label_clear_of) {
   for (int i = 0; i < 3; ++i) {
     const auto ends = clipped_line(lines.line[i], f);
     if (ends.empty()) continue;
     d.add(draw::Path{map_all(f, ends), false, draw::stroked(colour, width, dash)});
-    if (!labels) continue;
-    // The label sits 8% in from the segment's first end, beside the line.
-    const glm::dvec2 along = ends[1] - ends[0];
-    const draw::Point p = f.map(ends[0] + 0.08 * along);
-    const draw::Point q = f.map(ends[1]);
+    if (label_clear_of.empty()) continue;
+    const auto clearance = [&](glm::dvec2 p) {
+      double nearest = 1e300;
+      for (const auto& q : label_clear_of) nearest = std::min(nearest, glm::length(p - q));
+      return nearest;
+    };
+    const glm::dvec2 near_first = ends[0] + 0.07 * (ends[1] - ends[0]), near_second = ends[1] + 0.07 * (ends[0] - ends[1]);
+    const bool first = clearance(near_first) >= clearance(near_second);
+    const draw::Point p = f.map(first ? near_first : near_second), q = f.map(first ? ends[1] : ends[0]);
     const double dx = q.x - p.x, dy = q.y - p.y, l = std::hypot(dx, dy);
     add_text(d, p.x - dy / l * 12, p.y + dx / l * 12 + 5, std::string(1, paper_line_name(i)), 16,
              draw::Anchor::middle, true, colour);

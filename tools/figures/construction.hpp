@@ -38,9 +38,11 @@ void add_overview(draw::Drawing&, const Construction&, const Frame& zoom, double
 // A frame around the region, H' and safe's points.
 Frame zoom_frame(const Construction&, double left, double top, double width, double height);
 void add_region(draw::Drawing&, const Frame&, const Construction&);
-// Each of the three lines clipped to the frame; `labels` (a, b, c) near their ends when set.
+// Each of the three lines clipped to the frame. With points to keep clear of
+// (the corners), each line is labelled a, b or c near whichever end of its
+// segment lies farther from them.
 void add_lines(draw::Drawing&, const Frame&, const reference::BoundingLines&, draw::Colour, double width,
-               double dash, bool labels);
+               double dash, const std::vector<glm::dvec2>& label_clear_of);
 void add_point(draw::Drawing&, const Frame&, glm::dvec2, double radius, draw::Colour, const std::string& label,
                glm::dvec2 label_direction);
 // "verdict (glint::detect): paper_xoy 1  paper 0 ..." and the oracle's answer, from y down.

@@ -124,8 +124,9 @@ draw::Drawing miss_figure(const Configuration& input) {
     missed_area += area(sliver);
     d.add(draw::Path{map_all(zoom, sliver), true, draw::filled(palette::miss, 0.55)});
   }
-  add_lines(d, zoom, c.safe, palette::safe, 1.6, 0, false);
-  add_lines(d, zoom, c.paper, palette::paper, 2.0, 0, true);
+  add_lines(d, zoom, c.safe, palette::safe, 1.6, 0, {});
+  add_lines(d, zoom, c.paper, palette::paper, 2.0, 0,
+            {glm::dvec2(c.points.corner[0]), glm::dvec2(c.points.corner[1]), glm::dvec2(c.points.corner[2])});
   const auto& q = c.points;
   const glm::dvec2 middle = (glm::dvec2(q.corner[0]) + glm::dvec2(q.corner[1]) + glm::dvec2(q.corner[2])) / 3.0;
   static const char* kCorner[3] = {"N'a", "N'b", "N'c"};
@@ -146,9 +147,11 @@ draw::Drawing miss_figure(const Configuration& input) {
            "shaded: " + fixed(100.0 * missed_area / region_area, 2) + "% of the projected region, rejected by paper",
            13);
   y += 20;
-  add_text(d, 20, y, "Na = " + vector_text(input.a) + "   Nb = " + vector_text(input.b), 13);
+  add_text(d, 20, y, "Na = " + vector_text(input.a), 13);
+  add_text(d, 410, y, "Nb = " + vector_text(input.b), 13);
   y += 20;
-  add_text(d, 20, y, "Nc = " + vector_text(input.c) + "   H = " + vector_text(input.h), 13);
+  add_text(d, 20, y, "Nc = " + vector_text(input.c), 13);
+  add_text(d, 410, y, "H = " + vector_text(input.h), 13);
   add_verdicts(d, c, y + 34);
   return d;
 }

@@ -31,8 +31,9 @@ draw::Drawing projection_figure(const Configuration& input) {
   const glm::dvec2 middle = (corner[0] + corner[1] + corner[2]) / 3.0;
   for (int i = 0; i < 3; ++i)  // chords a'b', b'c', c'a'
     d.add(draw::Path{map_all(zoom, {corner[i], corner[(i + 1) % 3]}), false, draw::stroked(palette::grey, 1.2, 5)});
-  add_lines(d, zoom, c.safe, palette::safe, 1.6, 0, false);
-  add_lines(d, zoom, c.paper, palette::paper, 2.0, 0, true);
+  add_lines(d, zoom, c.safe, palette::safe, 1.6, 0, {});
+  add_lines(d, zoom, c.paper, palette::paper, 2.0, 0,
+            {glm::dvec2(c.points.corner[0]), glm::dvec2(c.points.corner[1]), glm::dvec2(c.points.corner[2])});
   for (int j = 3; j < 9; ++j)
     d.add(draw::Circle{zoom.map({q.hull[j].x, q.hull[j].y}), 3.5, draw::stroked(palette::safe, 1.5)});
   static const char* kCorner[3] = {"N'a", "N'b", "N'c"};
@@ -56,9 +57,11 @@ draw::Drawing projection_figure(const Configuration& input) {
   add_legend_item(d, 605, y, LegendMark::dot, palette::h, "H'");
 
   y += 32;
-  add_text(d, 20, y, "Na = " + vector_text(input.a) + "   Nb = " + vector_text(input.b), 13);
+  add_text(d, 20, y, "Na = " + vector_text(input.a), 13);
+  add_text(d, 410, y, "Nb = " + vector_text(input.b), 13);
   y += 20;
-  add_text(d, 20, y, "Nc = " + vector_text(input.c) + "   H = " + vector_text(input.h), 13);
+  add_text(d, 20, y, "Nc = " + vector_text(input.c), 13);
+  add_text(d, 410, y, "H = " + vector_text(input.h), 13);
 
   // The lines as glint stores them: k from formula (1), b through M (paper, formula (2)) or pushed out (safe).
   y += 32;
