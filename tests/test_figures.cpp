@@ -199,7 +199,7 @@ TEST_CASE("every figure kind writes a well-formed SVG and a valid PNG, 800 px wi
       {"projection", "", {"M_ab", "M_bc", "M_ca", "N'a", "H'", "paper's b", "safe's b", "exact oracle: inside"}, false},
       {"miss", "", {"paper 0", "safe 1", "exact 1", "exact oracle: inside", "% of the projected region"}, false},
       {"placements", "", {"outside", "inside", "crossing", "covering"}, true},
-      {"accuracy", "--mesh " + bunny() + " --samples 2", {"bunny", "accepted / truly inside", "safe"}, true},
+      {"accuracy", "--mesh " + bunny() + " --samples 2", {"bunny", "accepted / truly inside (1 = exact)", "% of truly inside h missed", "safe"}, true},
   };
   for (const auto& k : kinds) {
     CAPTURE(k.kind);
@@ -224,7 +224,14 @@ TEST_CASE("every figure kind writes a well-formed SVG and a valid PNG, 800 px wi
   const fs::path own = scratch() / "own.svg";
   REQUIRE(run("figure projection --normals 0,0,1:1,0.2,1:0.2,1,1 --h 0.3,0.3,1 --out " + own.string()).code == 0);
   CHECK(xml_problem(slurp(own)) == "");
-  REQUIRE(run("figure miss --normals 0.1,0.2,1:0.9,0.3,0.6:0.3,0.8,0.7 --h 0.45,0.45,0.8 --out " + own.string()).code == 0);
+  // The miss figure refuses an h that paper does not miss.
+  fs::remove(own);
+  const Run not_a_miss = run("figure miss --normals 0,0,1:1,0.2,1:0.2,1,1 --h 0.3,0.3,1 --out " + own.string());
+  CHECK(not_a_miss.code == 2);
+  CHECK(not_a_miss.err.find("not a miss") != std::string::npos);
+  CHECK_FALSE(fs::exists(own));
+  // The search finds a miss for other seeds too.
+  CHECK(run("figure miss --seed 2 --out " + own.string()).code == 0);
   CHECK(xml_problem(slurp(own)) == "");
 }
 

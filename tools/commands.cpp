@@ -133,6 +133,7 @@ void print_common(const CommonArgs& a, const Prepared& p, double seconds) {
 int run_detect(const DetectArgs& args) {
   const auto method = parse_method(args.method);
   if (!method) throw UsageError("--method: unknown method '" + args.method + "' (paper_xoy, paper, safe, exact, cone)");
+  if (args.truth_samples < 0) throw UsageError("--truth-samples must be >= 0");
   const Prepared p = prepare_inputs(args.common);
   std::vector<std::uint8_t> out(p.tris.size());
   detect(*method, p.tris.view(), p.h, out);  // warm-up: page in, resolve dispatch
@@ -141,7 +142,6 @@ int run_detect(const DetectArgs& args) {
   const double seconds = seconds_since(t0);
   std::size_t flagged = 0;
   for (auto b : out) flagged += b;
-  if (args.truth_samples < 0) throw UsageError("--truth-samples must be >= 0");
   const std::optional<TruthTally> truth =
       args.truth_samples > 0 ? std::optional(tally_against_truth(std::span(&*method, 1), p.tris,
                                                                  {args.truth_samples, args.truth_seed})[0])

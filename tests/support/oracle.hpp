@@ -1,7 +1,9 @@
 // Independent reference ("oracle") for the question glint answers: does the
 // direction H lie in the closed spherical triangle spanned by the vertex
-// normals Na, Nb, Nc? Test support only: it does not include or use glint, only
-// the standard library and GLM's vector types.
+// normals Na, Nb, Nc? It does not include or use glint, only the standard
+// library and GLM's vector types. Written for the tests; the tool includes it
+// too, as the ground truth of `glint detect --truth-samples` and the figures
+// (tools/truth.cpp), so the shipped numbers and the tests share one oracle.
 //
 // Definition used (METHOD.md §1, §4 `exact` without τ). The closed spherical
 // triangle is the positive hull {αNa + βNb + γNc : α, β, γ >= 0} of the three

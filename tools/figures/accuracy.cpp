@@ -58,7 +58,7 @@ void add_chart(draw::Drawing& d, const Chart& chart, const std::vector<MeshAccur
 
 draw::Drawing accuracy_figure(const std::vector<MeshAccuracy>& meshes, const TruthSampling& sampling) {
   draw::Drawing d;
-  d.width = 800, d.height = 470;
+  d.width = 800, d.height = 690;
   add_text(d, 20, 28, "How often each method is right, on real meshes", 16, draw::Anchor::start, true);
   std::string names;
   std::size_t inside = 0;
@@ -66,22 +66,24 @@ draw::Drawing accuracy_figure(const std::vector<MeshAccuracy>& meshes, const Tru
     names += (names.empty() ? "" : ", ") + m.name + " (" + std::to_string(m.triangles) + " triangles)";
     inside += m.per_method.front().truly_inside;
   }
-  add_text(d, 20, 50,
-           names + " x " + std::to_string(sampling.rounds) + " h in a cap 1.5x its radius, seed " +
-               std::to_string(sampling.seed),
+  add_text(d, 20, 50, names, 13);
+  add_text(d, 20, 70,
+           std::to_string(sampling.rounds) + " h per triangle in a cap 1.5x its radius (seed " +
+               std::to_string(sampling.seed) + ")",
            13);
-  add_text(d, 20, 70, "truth: the exact oracle, " + std::to_string(inside) + " of those h truly inside", 13);
-  const Chart ratio{"accepted / truly inside", 50, 120, 350, 260,
+  add_text(d, 20, 90, "truth: the exact oracle, " + std::to_string(inside) + " of those h truly inside", 13);
+  // Stacked, full width: room for 60 px bars and their labels with several meshes.
+  const Chart ratio{"accepted / truly inside (1 = exact)", 70, 140, 700, 200,
                     [](const TruthTally& t) { return t.accepted_per_true(); },
                     [](const TruthTally& t) { return fixed(t.accepted_per_true(), 2); }};
-  const Chart miss{"% of true hits missed", 460, 120, 320, 260,
+  const Chart miss{"% of truly inside h missed", 70, 420, 700, 200,
                    [](const TruthTally& t) { return 100.0 * t.miss_rate(); },
                    [](const TruthTally& t) { return t.missed == 0 ? std::string("0") : fixed(100.0 * t.miss_rate(), 1); }};
   add_chart(d, ratio, meshes);
   add_chart(d, miss, meshes);
   double x = 20;
   for (Method m : all_methods) {
-    add_legend_item(d, x, 450, LegendMark::patch, palette::method(m), std::string(to_string(m)));
+    add_legend_item(d, x, 674, LegendMark::patch, palette::method(m), std::string(to_string(m)));
     x += 156;
   }
   return d;

@@ -33,6 +33,8 @@ draw::Drawing projection_figure(const Configuration&);
 // cut-off sliver shaded, and an h in it that paper rejects, safe accepts and
 // the oracle puts inside. find_miss() searches seeded random triangles for the
 // one with the most such h and returns its deepest one (deterministic).
+// miss_figure() throws std::invalid_argument for a configuration that is not
+// such a miss.
 Configuration find_miss(std::uint64_t seed);
 draw::Drawing miss_figure(const Configuration&);
 

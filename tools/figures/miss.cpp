@@ -98,6 +98,12 @@ Configuration find_miss(std::uint64_t seed) {
 
 draw::Drawing miss_figure(const Configuration& input) {
   const Construction c = construct(input);
+  // The figure says "missed": hold it to that.
+  if (c.verdict[int(Method::paper)] != 0 || c.verdict[int(Method::safe)] != 1 || !c.truly_inside.value_or(false))
+    throw std::invalid_argument("this h is not a miss (want paper 0, safe 1, truly inside; got paper " +
+                                std::to_string(c.verdict[int(Method::paper)]) + ", safe " +
+                                std::to_string(c.verdict[int(Method::safe)]) + ", " +
+                                (c.truly_inside.value_or(false) ? "inside" : "not inside") + ")");
   draw::Drawing d;
   d.width = 800, d.height = 680;
   add_text(d, 20, 28, "Where the paper's construction misses a highlight", 16, draw::Anchor::start, true);
