@@ -17,11 +17,6 @@ draw::Point Frame::map(glm::dvec2 p) const {
 glm::dvec2 Frame::window_min() const { return centre - glm::dvec2(width, height) / (2.0 * scale()); }
 glm::dvec2 Frame::window_max() const { return centre + glm::dvec2(width, height) / (2.0 * scale()); }
 
-bool Frame::contains(glm::dvec2 p) const {
-  const glm::dvec2 lo = window_min(), hi = window_max();
-  return p.x >= lo.x && p.y >= lo.y && p.x <= hi.x && p.y <= hi.y;
-}
-
 Frame frame_around(const std::vector<glm::dvec2>& points, double pad, double left, double top, double width,
                    double height) {
   glm::dvec2 lo = points.front(), hi = lo;

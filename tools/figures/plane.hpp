@@ -24,7 +24,6 @@ struct Frame {
 
   double scale() const;  // pixels per plane unit
   draw::Point map(glm::dvec2 p) const;
-  bool contains(glm::dvec2 p) const;  // inside the window the frame shows
   glm::dvec2 window_min() const;
   glm::dvec2 window_max() const;
 };
