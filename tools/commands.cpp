@@ -15,6 +15,7 @@
 #include "glint/glint.hpp"
 #include "mesh_io.hpp"
 #include "scene_defaults.hpp"
+#include "truth.hpp"
 
 namespace glint::tools {
 
@@ -183,6 +184,7 @@ int run_detect(const DetectArgs& args) {
   if (!method) throw UsageError("--method: unknown method '" + args.method + "' (paper_xoy, paper, safe, exact, cone)");
   if (args.index && *method != Method::safe && *method != Method::exact)
     throw UsageError("--index: the index serves --method safe or exact, not " + args.method);
+  if (args.truth_samples < 0) throw UsageError("--truth-samples must be >= 0");
   const Prepared p = prepare_inputs(args.common);
   std::vector<std::uint8_t> out(p.tris.size());
   detect(*method, p.tris.view(), p.h, out);  // warm-up: page in, resolve dispatch
@@ -191,6 +193,10 @@ int run_detect(const DetectArgs& args) {
   const double seconds = seconds_since(t0);
   std::size_t flagged = 0;
   for (auto b : out) flagged += b;
+  const std::optional<TruthTally> truth =
+      args.truth_samples > 0 ? std::optional(tally_against_truth(std::span(&*method, 1), p.tris,
+                                                                 {args.truth_samples, args.truth_seed})[0])
+                             : std::nullopt;
   if (!args.common.out.empty()) write_bytes(args.common.out, out.data(), out.size());
   IndexReport ix;
   if (args.index) ix = run_index(*method, p, out);
@@ -210,6 +216,7 @@ int run_detect(const DetectArgs& args) {
                     {"prepared_bytes", ix.prepared_bytes},
                     {"entries_per_triangle", double(ix.entries) / double(std::max<std::size_t>(p.tris.size(), 1))},
                     {"overflow", ix.overflow}};
+    if (truth) j["truth"] = truth_json(*truth, args.truth_samples, args.truth_seed);
     std::printf("%s\n", j.dump().c_str());
   } else {
     print_common(args.common, p, seconds);
@@ -226,6 +233,10 @@ int run_detect(const DetectArgs& args) {
       std::printf("  scans    fused %.3f us, prepared %.3f us: query %.2fx the speed of the prepared scan\n",
                   seconds * 1e6, ix.prepared_scan_seconds * 1e6, ix.prepared_scan_seconds / ix.query_seconds);
     }
+    if (truth)
+      std::printf("truth      %d h per triangle (seed %llu): %zu truly inside, accepted %.4fx that, missed %zu "
+                  "(%.4f%%)\n", args.truth_samples, static_cast<unsigned long long>(args.truth_seed),
+                  truth->truly_inside, truth->accepted_per_true(), truth->missed, 100.0 * truth->miss_rate());
   }
   // The index promises the scan's exact answer: a difference is a bug.
   return args.index && !ix.agrees ? 3 : 0;
