@@ -58,6 +58,98 @@ def roofline(rows, bpt, n):
     return bytes_rate(rows, f"roofline/read/{nearest}/{n}")
 
 
+INDEX_SIZES = [61440, 983040, 7864320]
+INDEX_TARGETS = {983040: 100, 7864320: 500}
+
+
+def real_us(b):
+    """Mean real time of one iteration in microseconds."""
+    scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}[b.get("time_unit", "ns")]
+    return b["real_time"] * scale
+
+
+def index_section(md, rows, isas, out_png):
+    """NormalIndex against the prepared scan (bench/bench_index.cpp)."""
+    if not any(k.startswith("index/") for k in rows):
+        return
+    md.append("## Normal-space index (`NormalIndex`)\n")
+    md.append("The default scene (three bumpy spheres) at subdivision level 5, 7 and twice level 8, random h "
+              "(4096, cycled). `query` is `NormalIndex::query`; `scan` is `detect(Prepared, h)` of the same method "
+              "on the same ISA, the scan it replaces. Both in one run.\n")
+    md.append("### Targets\n")
+    md.append("| target | measured | |")
+    md.append("|---|---|---|")
+    best = isas[0]
+    for m in ("safe", "exact"):
+        for n, want in INDEX_TARGETS.items():
+            q, sc = rows.get(f"index/{m}/{best}/query/{n}"), rows.get(f"index/{m}/{best}/scan/{n}")
+            if q and sc:
+                ratio = real_us(sc) / real_us(q)
+                md.append(f"| `{m}` query ≥ {want}× the prepared scan at {n:,}, {best} | {ratio:.0f}× "
+                          f"({real_us(q):.1f} µs vs {real_us(sc):.0f} µs) | {'achieved' if ratio >= want else 'missed'} |")
+        for n in INDEX_SIZES:
+            b = rows.get(f"index/{m}/build/{n}")
+            sc = rows.get(f"index/{m}/{best}/scan/{n}")
+            if not b:
+                continue
+            ratio = b["memory_ratio"]
+            md.append(f"| `{m}` memory ≤ 2× the prepared data at {n:,} | {ratio:.2f}× "
+                      f"({b['memory_bytes'] / 1e6:.1f} MB vs {b['prepared_bytes'] / 1e6:.1f} MB) | "
+                      f"{'achieved' if ratio <= 2 else 'missed'} |")
+            if sc:
+                build_ratio = real_us(b) / real_us(sc)
+                md.append(f"| `{m}` build ≤ 10× one prepared scan at {n:,} | {build_ratio:.0f}× "
+                          f"({real_us(b) / 1e3:.0f} ms) | {'achieved' if build_ratio <= 10 else 'missed'} |")
+    md.append("")
+    md.append("### Query and scan time per ISA (µs per h)\n")
+    md.append("| method | ISA | " + " | ".join(f"query {n:,} | scan {n:,} | ratio" for n in INDEX_SIZES) + " |")
+    md.append("|---|---|" + "---|---|---|" * len(INDEX_SIZES))
+    for m in ("safe", "exact"):
+        for isa in isas:
+            cells = []
+            for n in INDEX_SIZES:
+                q, sc = rows.get(f"index/{m}/{isa}/query/{n}"), rows.get(f"index/{m}/{isa}/scan/{n}")
+                if q and sc:
+                    cells += [f"{real_us(q):.1f}", f"{real_us(sc):.0f}", f"{real_us(sc) / real_us(q):.0f}×"]
+                else:
+                    cells += ["–", "–", "–"]
+            md.append(f"| {m} | {isa} | " + " | ".join(cells) + " |")
+    md.append("")
+    md.append("### The index itself\n")
+    md.append("| method | triangles | R | cells per triangle | overflow | largest cell | hits per query | build | "
+              "memory | prepared |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|")
+    for m in ("safe", "exact"):
+        for n in INDEX_SIZES:
+            b = rows.get(f"index/{m}/build/{n}")
+            q = rows.get(f"index/{m}/{best}/query/{n}")
+            if not b:
+                continue
+            md.append(f"| {m} | {n:,} | {b['resolution']:.0f} | {b['entries_per_triangle']:.2f} | {b['overflow']:.0f} | "
+                      f"{b['largest_cell']:.0f} | {q['hits_per_query']:.1f} | {real_us(b) / 1e3:.0f} ms | "
+                      f"{b['memory_bytes'] / 1e6:.1f} MB | {b['prepared_bytes'] / 1e6:.1f} MB |" if q else "")
+    md.append("")
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+    for ax, m in zip(axes, ("safe", "exact")):
+        for isa in isas:
+            qs = [rows.get(f"index/{m}/{isa}/query/{n}") for n in INDEX_SIZES]
+            ss = [rows.get(f"index/{m}/{isa}/scan/{n}") for n in INDEX_SIZES]
+            line, = ax.plot(INDEX_SIZES, [real_us(b) if b else None for b in qs], marker="o", label=f"query, {isa}")
+            ax.plot(INDEX_SIZES, [real_us(b) if b else None for b in ss], marker="s", linestyle="--",
+                    color=line.get_color(), label=f"prepared scan, {isa}")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("triangles")
+        ax.set_ylabel("µs per h")
+        ax.set_title(f"{m}: NormalIndex query vs prepared scan")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+    fig.suptitle("glint NormalIndex: query time against triangle count (one run, shared machine)")
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=100)
+    md.append("![index query time against triangle count](index_performance.png)\n")
+
+
 def main():
     results, out_md, out_png = sys.argv[1:4]
     context, rows = load(results)
@@ -205,6 +297,8 @@ def main():
                 cells.append(fmt_rate(b["items_per_second"]) if b else "–")
             md.append(f"| {isa} | {t} | " + " | ".join(cells) + " |")
     md.append("")
+
+    index_section(md, rows, isas, out_png.replace("performance.png", "index_performance.png"))
 
     # Plot
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))

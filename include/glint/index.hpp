@@ -22,11 +22,11 @@ namespace glint {
 // whole mesh, and only a handful of triangles can hold the highlight centre.
 // The index files every triangle under the cells of a cube map over the
 // sphere of directions (6 x R x R cells, equal-angle) that the region where
-// detect() can answer 1 may touch, and stores, cell by cell, a copy of the
-// triangles' normals (SoA) with their indices. A query finds the one cell
-// holding h and runs the same kernels over that cell and over a short
-// overflow list (triangles too wide to file: they would touch more than 16
-// cells, or their region cannot be bounded, e.g. hostile normals).
+// detect() can answer 1 may touch: its normals are stored once, in the cell
+// holding the region's centre, and the other cells it touches refer to them.
+// A query finds the one cell holding h and runs the same kernels over that
+// cell and a short overflow list (triangles whose region cannot be bounded
+// by a small cap, e.g. hostile normals, or that touch more than 128 cells).
 //
 // Exactness: the filing region of each triangle is a cap proven to contain
 // every direction for which the float kernels can accept it (the rounding of
