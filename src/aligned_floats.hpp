@@ -1,6 +1,14 @@
 // `arrays` float arrays of `count` entries in one zero-filled allocation,
-// each 64-byte aligned and padded to a multiple of 16 floats.
+// each 64-byte aligned and padded to a multiple of 16 floats; and
+// AlignedArray<T>, a fixed-size uninitialised array for data written once.
+//
+// Large allocations (>= 4 MiB) are 2 MiB aligned and offered to the kernel's
+// transparent huge pages: on a VM a first-touch page fault costs
+// microseconds, and 4 KiB pages made prepare() and NormalIndex::build()
+// spend most of their time faulting in their own fresh output.
 #pragma once
+
+#include <sys/mman.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -10,6 +18,24 @@
 #include <stdexcept>
 
 namespace glint::detail {
+
+inline void* allocate_aligned(std::size_t bytes) {
+  constexpr std::size_t huge = std::size_t{2} << 20;
+  if (bytes >= 2 * huge) {
+    const std::size_t rounded = (bytes + huge - 1) / huge * huge;
+    void* p = std::aligned_alloc(huge, rounded);
+    if (!p) throw std::bad_alloc();
+    madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
+    return p;
+  }
+  void* p = std::aligned_alloc(64, (bytes + 63) / 64 * 64);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+
+struct FreeAligned {
+  void operator()(void* p) const noexcept { std::free(p); }
+};
 
 class AlignedFloats {
  public:
@@ -21,8 +47,7 @@ class AlignedFloats {
     if (arrays != 0 && stride_ > max / sizeof(float) / arrays) throw std::length_error("glint: too many triangles");
     const std::size_t bytes = stride_ * arrays * sizeof(float);
     if (bytes == 0) return;
-    data_.reset(static_cast<float*>(std::aligned_alloc(64, bytes)));
-    if (!data_) throw std::bad_alloc();
+    data_.reset(static_cast<float*>(allocate_aligned(bytes)));
     std::memset(data_.get(), 0, bytes);
   }
   AlignedFloats clone() const {
@@ -34,12 +59,28 @@ class AlignedFloats {
   std::size_t bytes() const noexcept { return stride_ * arrays_ * sizeof(float); }
 
  private:
-  struct Free {
-    void operator()(float* p) const noexcept { std::free(p); }
-  };
-  std::unique_ptr<float, Free> data_;
+  std::unique_ptr<float, FreeAligned> data_;
   std::size_t arrays_ = 0;
   std::size_t stride_ = 0;
+};
+
+// `count` T's, not initialised: for arrays the caller fills completely.
+template <class T>
+class AlignedArray {
+ public:
+  AlignedArray() = default;
+  explicit AlignedArray(std::size_t count) : count_(count) {
+    if (count > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::length_error("glint: too many triangles");
+    if (count) data_.reset(static_cast<T*>(allocate_aligned(count * sizeof(T))));
+  }
+  T* data() const noexcept { return data_.get(); }
+  T& operator[](std::size_t i) const noexcept { return data_.get()[i]; }
+  std::size_t size() const noexcept { return count_; }
+  bool empty() const noexcept { return count_ == 0; }
+
+ private:
+  std::unique_ptr<T, FreeAligned> data_;
+  std::size_t count_ = 0;
 };
 
 }  // namespace glint::detail

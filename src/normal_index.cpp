@@ -23,6 +23,7 @@
 namespace glint {
 namespace {
 
+using detail::AlignedArray;
 using detail::AlignedFloats;
 using detail::Cap;
 using detail::CellBox;
@@ -182,11 +183,11 @@ struct NormalIndex::Data {
   // components, in the cell holding its cap's centre (its home); the other
   // cells its cap meets list the record's position (guests). Within a cell
   // both runs ascend in triangle index.
-  std::vector<float> records;            // 9 floats per filed triangle, in home-cell order
-  std::vector<std::uint32_t> ids;        // record -> triangle index
+  AlignedArray<float> records;           // 9 floats per filed triangle, in home-cell order
+  AlignedArray<std::uint32_t> ids;       // record -> triangle index
   std::vector<std::uint32_t> home_begin; // cell_count + 1 offsets into records
   std::vector<std::uint32_t> guest_begin;  // cell_count + 1 offsets into guests
-  std::vector<std::uint32_t> guests;       // record positions
+  AlignedArray<std::uint32_t> guests;      // record positions
   AlignedFloats overflow_normals;          // SoA, scanned by every query_spot
   Prepared overflow_prepared;              // the same triangles prepared: query's scan
   std::vector<std::uint32_t> overflow_ids;  // ascending
@@ -275,7 +276,12 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
 
   // 3. Count home records and guests per cell; wide triangles overflow.
   std::vector<std::uint32_t> homes(cells, 0), guests(cells, 0), home_of(n);
-  std::size_t overflow = 0, filed = 0, guest_total = 0, spot_only = 0;
+  // Each filed triangle's guest cells, in triangle order, so step 4 need not
+  // recompute them.
+  std::vector<std::uint32_t> guest_cells;
+  guest_cells.reserve(n + n / 2);
+  std::vector<std::uint8_t> guest_count(n, 0);  // <= kMaxCellsPerTriangle - 1
+  std::size_t overflow = 0, filed = 0, spot_only = 0;
   CellBox box[6];
   for (std::size_t t = 0; t < n; ++t) {
     std::uint32_t touched = 0;
@@ -292,10 +298,14 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     ++filed;
     for (int b = 0; b < boxes; ++b)
       for_each_cell(d.map, box[b], [&](std::uint32_t c) {
-        if (c != home) ++guests[c], ++guest_total;
+        if (c == home) return;
+        ++guests[c];
+        ++guest_count[t];
+        guest_cells.push_back(c);
       });
     d.longest_filed_chord = std::max(d.longest_filed_chord, longest_chord(tris, t));
   }
+  const std::size_t guest_total = guest_cells.size();
   if (guest_total > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error(std::string(who) + ": more than 2^32 - 1 cell entries");
 
@@ -308,9 +318,9 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     d.guest_begin[c + 1] = d.guest_begin[c] + guests[c];
     d.largest_cell = std::max<std::size_t>(d.largest_cell, std::size_t(homes[c]) + guests[c]);
   }
-  d.records.resize(filed * 9);
-  d.ids.resize(filed);
-  d.guests.resize(guest_total);
+  d.records = AlignedArray<float>(filed * 9);
+  d.ids = AlignedArray<std::uint32_t>(filed);
+  d.guests = AlignedArray<std::uint32_t>(guest_total);
   d.overflow_normals = AlignedFloats(9, overflow);
   d.overflow_ids.reserve(overflow);
   d.spot_normals = AlignedFloats(9, spot_only);
@@ -318,6 +328,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
   std::copy(d.home_begin.begin(), d.home_begin.end() - 1, homes.begin());    // next free record per cell
   std::copy(d.guest_begin.begin(), d.guest_begin.end() - 1, guests.begin());  // next free guest per cell
+  std::size_t next_guest = 0;  // into guest_cells
   for (std::size_t t = 0; t < n; ++t) {
     if (caps[t].radius < 0) {
       const std::size_t e = d.overflow_ids.size();
@@ -333,12 +344,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const std::uint32_t home = home_of[t], record = homes[home]++;
     for (int c = 0; c < 9; ++c) d.records[std::size_t(record) * 9 + std::size_t(c)] = src[c][t];
     d.ids[record] = std::uint32_t(t);
-    std::uint32_t touched = 0;
-    const int boxes = boxes_of(d.map, caps[t], box, touched);
-    for (int b = 0; b < boxes; ++b)
-      for_each_cell(d.map, box[b], [&](std::uint32_t c) {
-        if (c != home) d.guests[guests[c]++] = record;
-      });
+    for (std::uint8_t g = 0; g < guest_count[t]; ++g) d.guests[guests[guest_cells[next_guest++]]++] = record;
   }
   // The overflow list is scanned by every query: in prepared form that costs
   // a tenth of the fused kernels (same bytes out, by construction).
