@@ -26,6 +26,11 @@
 //   clearly (by a double-precision margin) reaches the triangle; `inside` and
 //   `inside_crossing` only where detect(exact) gives 1.
 //
+// - NormalIndex (safe, exact; resolution from layout bits 5-7): query(h)
+//   lists exactly the triangles detect() gives 1, for the uniform h and
+//   every per-triangle h, and query_spot(h, spot) exactly those place()
+//   does not class `outside`, on scalar and the widest ISA.
+//
 // Built with -DGLINT_FUZZ_REPLAY the entry point is named
 // glint_fuzz_kernels_one_input instead (tests/fuzz/replay_main.cpp).
 #include <algorithm>
@@ -340,6 +345,37 @@ void check_guarantees(const Case& c, const Results& r, double rho) {
   }
 }
 
+void check_index(const Case& c, std::uint32_t resolution) {
+  const std::vector<Isa> isas = glint::supported_isas();
+  for (Method m : {Method::safe, Method::exact}) {
+    const glint::NormalIndex index = glint::NormalIndex::build(m, c.tris, {resolution});
+    for (Isa isa : {isas.front(), Isa::scalar}) {
+      glint::force_isa(isa);
+      std::vector<std::uint32_t> hits, expected;
+      std::vector<std::uint8_t> out(c.count);
+      for (std::size_t probe = 0; probe <= c.count; ++probe) {
+        const vec3 h = probe == c.count ? c.h_uniform : c.h_of(probe);
+        glint::detect(m, c.tris, h, out);
+        expected.clear();
+        for (std::size_t i = 0; i < c.count; ++i)
+          if (out[i]) expected.push_back(std::uint32_t(i));
+        if (index.query(h, hits) != hits.size() || hits != expected)
+          fail(c, "NormalIndex(" + std::string(glint::to_string(m)) + ")::query(" + describe(h) + ") on " +
+                      std::string(glint::to_string(isa)) + " differs from detect()");
+      }
+      std::vector<Placement> placed(c.count);
+      glint::place(c.tris, c.h_uniform, c.spot, placed);
+      expected.clear();
+      for (std::size_t i = 0; i < c.count; ++i)
+        if (placed[i] != Placement::outside) expected.push_back(std::uint32_t(i));
+      if (index.query_spot(c.h_uniform, c.spot, hits) != hits.size() || hits != expected)
+        fail(c, "NormalIndex(" + std::string(glint::to_string(m)) + ")::query_spot on " +
+                    std::string(glint::to_string(isa)) + " differs from place()");
+    }
+  }
+  glint::reset_isa();
+}
+
 }  // namespace
 
 extern "C" int GLINT_FUZZ_KERNELS_ENTRY(const std::uint8_t* data, std::size_t size) {
@@ -383,5 +419,6 @@ extern "C" int GLINT_FUZZ_KERNELS_ENTRY(const std::uint8_t* data, std::size_t si
     if (isa != Isa::scalar) compare(c, scalar, run_isa(c, isa), isa);
   glint::reset_isa();
   check_guarantees(c, scalar, rho);
+  check_index(c, std::uint32_t(layout >> 5) * 7);
   return 0;
 }
