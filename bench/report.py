@@ -79,7 +79,7 @@ def index_section(md, rows, isas, out_png):
     md.append("### Targets\n")
     md.append("| target | measured | |")
     md.append("|---|---|---|")
-    best = isas[0]
+    best = max(isas, key=lambda i: LANES[i])  # the targets are for the widest path of the run
     for m in ("safe", "exact"):
         for n, want in INDEX_TARGETS.items():
             q, sc = rows.get(f"index/{m}/{best}/query/{n}"), rows.get(f"index/{m}/{best}/scan/{n}")

@@ -57,7 +57,8 @@ TriangleNormalsView view_of(const AlignedFloats& f, std::size_t n) {
 // Where a triangle is filed (filing_of below).
 struct Filing {
   std::optional<Cap> cap;
-  bool holds_inside = true;  // the cap holds place()'s "inside" region too
+  bool holds_inside = true;       // the caps hold place()'s "inside" region too
+  std::optional<Cap> antipodal;   // a second cap (exact's second piece), filed like the first
 };
 
 // A cap kept as floats during the build: the centre rounded (moving it by at
@@ -110,14 +111,21 @@ Filing filing_of(Method method, ChunkForms& f, std::size_t i) {
   for (int c = 0; c < 3; ++c) tolerance[c] = f.planes[9 + c][i];
   const float axis[3] = {f.cones[0][i], f.cones[1][i], f.cones[2][i]};
   if (f.plane_route[i] == prepared::to_cone) return {detail::cone_region(axis, f.cones[3][i])};
-  const auto exact = detail::exact_region(normal, tolerance);
-  if (method == Method::exact || f.line_route[i] == prepared::to_exact) return {exact};
+  std::optional<Cap> exact = detail::exact_region(normal, tolerance), antipodal;
+  if (!exact) {
+    if (const auto pieces = detail::exact_region_pieces(normal, tolerance)) {
+      exact = pieces->front;
+      antipodal = pieces->back;
+    }
+  }
+  if (method == Method::exact || f.line_route[i] == prepared::to_exact) return {exact, true, antipodal};
   const float k[3] = {f.lines[0][i], f.lines[1][i], f.lines[2][i]};
   const float b[3] = {f.lines[3][i], f.lines[4][i], f.lines[5][i]};
   const auto lines = detail::projected_region(k, b, f.flags[i]);
   if (!lines) return {std::nullopt};
   if (!exact) return {lines, false};
-  return {detail::enclosing(*lines, *exact)};
+  // safe's own region is one piece; the second piece is exact's, for query_spot.
+  return {detail::enclosing(*lines, *exact), true, antipodal};
 }
 
 // The longest chord between the unit corners of triangle i (as place()'s
@@ -258,6 +266,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
 
   // 1. Each triangle's filing cap, from its prepared forms.
   std::vector<StoredCap> caps(n);
+  std::vector<std::pair<std::uint32_t, StoredCap>> antipodal;  // second caps, ascending triangle
   {
     ChunkForms f;
     for (std::size_t first = 0; first < n; first += kChunk) {
@@ -266,7 +275,12 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
       if (method == Method::safe) k.prepare_projected(Method::safe, v, f.projected(), f.line_route);
       k.prepare_exact(v, f.exact(), f.plane_route);
       k.prepare_cone(v, f.cone());
-      for (std::size_t i = 0; i < m; ++i) caps[first + i] = store(filing_of(method, f, i));
+      for (std::size_t i = 0; i < m; ++i) {
+        const Filing filing = filing_of(method, f, i);
+        caps[first + i] = store(filing);
+        if (filing.cap && filing.antipodal)
+          antipodal.emplace_back(std::uint32_t(first + i), store({filing.antipodal}));
+      }
     }
   }
 
@@ -282,11 +296,16 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   guest_cells.reserve(n + n / 2);
   std::vector<std::uint8_t> guest_count(n, 0);  // <= kMaxCellsPerTriangle - 1
   std::size_t overflow = 0, filed = 0, spot_only = 0;
-  CellBox box[6];
+  CellBox box[6], second[6];
+  std::vector<std::uint32_t> cells_of_t;
+  std::size_t next_antipodal = 0;
   for (std::size_t t = 0; t < n; ++t) {
-    std::uint32_t touched = 0;
+    std::uint32_t touched = 0, touched_second = 0;
     const int boxes = boxes_of(d.map, caps[t], box, touched);
-    if (boxes == 0 || touched > kMaxCellsPerTriangle) {
+    int boxes_second = 0;
+    if (next_antipodal < antipodal.size() && antipodal[next_antipodal].first == t)
+      boxes_second = boxes_of(d.map, antipodal[next_antipodal++].second, second, touched_second);
+    if (boxes == 0 || touched + touched_second > kMaxCellsPerTriangle) {
       caps[t].radius = -1.0f;
       ++overflow;
       continue;
@@ -296,13 +315,21 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     ++homes[home];
     spot_only += !caps[t].holds_inside;
     ++filed;
-    for (int b = 0; b < boxes; ++b)
-      for_each_cell(d.map, box[b], [&](std::uint32_t c) {
-        if (c == home) return;
-        ++guests[c];
-        ++guest_count[t];
-        guest_cells.push_back(c);
-      });
+    // One box per face: a cap's boxes never share a cell, two caps' may.
+    cells_of_t.clear();
+    for (int b = 0; b < boxes; ++b) for_each_cell(d.map, box[b], [&](std::uint32_t c) { cells_of_t.push_back(c); });
+    for (int b = 0; b < boxes_second; ++b)
+      for_each_cell(d.map, second[b], [&](std::uint32_t c) { cells_of_t.push_back(c); });
+    if (boxes_second) {
+      std::sort(cells_of_t.begin(), cells_of_t.end());
+      cells_of_t.erase(std::unique(cells_of_t.begin(), cells_of_t.end()), cells_of_t.end());
+    }
+    for (std::uint32_t c : cells_of_t) {
+      if (c == home) continue;
+      ++guests[c];
+      ++guest_count[t];
+      guest_cells.push_back(c);
+    }
     d.longest_filed_chord = std::max(d.longest_filed_chord, longest_chord(tris, t));
   }
   const std::size_t guest_total = guest_cells.size();

@@ -97,6 +97,45 @@ std::optional<Cap> exact_region(const float normal[9], const float tolerance[3])
   return cap_through(corner, 3);
 }
 
+// The same set (x0 + K) on the sphere, bounded without assuming |x0| < 1.
+// With a = the unit sum of the cone's edge directions u_e and m = min a.u_e
+// > 0, every v = sum mu_e u_e in K has a.v >= m sum mu_e >= m |v|: K lies
+// in the circular cone of half-angle theta = acos(m) around a. Write
+// x0 = -s a + q (q perpendicular to a) and x = x0 + t a + r w (w
+// perpendicular to a, 0 <= r <= t tan(theta)): on the unit sphere the
+// a-component t - s is in [-1, 1], so t <= s + 1 and the distance of x from
+// the axis line through the origin is at most P = |q| + (s + 1) tan(theta).
+// Every accepted h is within asin(P) of a or of -a.
+std::optional<CapPair> exact_region_pieces(const float normal[9], const float tolerance[3]) {
+  dvec3 n[3];
+  double delta[3];
+  for (int e = 0; e < 3; ++e) {
+    n[e] = dvec3(normal[3 * e], normal[3 * e + 1], normal[3 * e + 2]);
+    const double tau = tolerance[e];
+    if (!finite(tau) || !finite(n[e].x) || !finite(n[e].y) || !finite(n[e].z)) return std::nullopt;
+    delta[e] = tau * (1 + 1e-5) + 4e-7 * (std::fabs(n[e].x) + std::fabs(n[e].y) + std::fabs(n[e].z));
+  }
+  const dvec3 w[3] = {glm::cross(n[1], n[2]), glm::cross(n[2], n[0]), glm::cross(n[0], n[1])};
+  const double det = glm::dot(n[0], w[0]);
+  const double scale = glm::length(n[0]) * glm::length(n[1]) * glm::length(n[2]);
+  if (!(scale > 0) || !(std::fabs(det) >= 1e-9 * scale)) return std::nullopt;
+  const double sign = det > 0 ? 1.0 : -1.0;
+  dvec3 u[3], sum(0.0);
+  for (int e = 0; e < 3; ++e) sum += u[e] = w[e] * (sign / glm::length(w[e]));
+  if (!(glm::length(sum) > 0)) return std::nullopt;
+  const dvec3 a = glm::normalize(sum);
+  const double m = std::min({glm::dot(a, u[0]), glm::dot(a, u[1]), glm::dot(a, u[2])});
+  if (!(m > 0.5)) return std::nullopt;  // theta < 60°
+  const double tan_theta = std::sqrt(1 - m * m) / m;
+  const dvec3 x0 = -(delta[0] * w[0] + delta[1] * w[1] + delta[2] * w[2]) / det;
+  const double s = -glm::dot(x0, a);
+  const double q = glm::length(x0 + s * a);
+  const double p = q + (std::fabs(s) + 1) * tan_theta;
+  if (!(p < 0.9)) return std::nullopt;
+  const double radius = std::asin(p);
+  return CapPair{with_slack({{a.x, a.y, a.z}, radius}), with_slack({{-a.x, -a.y, -a.z}, radius})};
+}
+
 // The kernel accepts when h is on the triangle's side of the projection
 // plane and, for each line, f = fl(fl(primary - fl(k*secondary)) - b) is on
 // the kept side. The rounding of f is at most gamma_3 (|primary| + |k

@@ -18,6 +18,13 @@ namespace glint::detail {
 
 // exact: dot(normal[e], h) >= -tolerance[e] for e = ab, bc, ca.
 std::optional<Cap> exact_region(const float normal[9], const float tolerance[3]);
+// The same region when exact_region() cannot bound it by one cap (thin
+// slivers: the tolerances then admit a second piece around the antipode):
+// two antipodal caps whose union holds it.
+struct CapPair {
+  Cap front, back;
+};
+std::optional<CapPair> exact_region_pieces(const float normal[9], const float tolerance[3]);
 // paper, paper_xoy, safe: the hemisphere test and three half-planes
 // (primary - k*secondary) - b >= 0 (or <= 0) in the projection plane.
 std::optional<Cap> projected_region(const float k[3], const float b[3], std::uint16_t flags);

@@ -246,6 +246,59 @@ TEST_CASE("index: query equals the detect scan on random soups with wide, degene
   }
 }
 
+// Thin slivers of a finely tessellated mesh whose exact tolerances admit
+// h near the antipode of the triangle: their exact region has two pieces,
+// filed under two antipodal caps. Probes: the antipodes and their
+// neighbourhoods, where only that second piece can make a triangle count.
+TEST_CASE("index: slivers whose exact region reaches the antipode") {
+  const auto m = glint::tools::bumpy_sphere(7);
+  Soup all = from_mesh(m.normals, m.indices);
+  std::vector<std::uint8_t> out(all.size());
+  Soup slivers;
+  std::vector<glm::vec3> antipodes;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const glm::vec3 anti = -glm::normalize(all.corner(i, 0) + all.corner(i, 1) + all.corner(i, 2));
+    std::uint8_t one = 0;
+    Soup single;
+    single.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
+    glint::detect(Method::exact, single.view(), anti, std::span(&one, 1));
+    if (one) {
+      slivers.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
+      antipodes.push_back(anti);
+    }
+  }
+  MESSAGE(slivers.size() << " of " << all.size() << " triangles accept their antipode under exact");
+  REQUIRE(slivers.size() >= 20);
+  // Some ordinary triangles too, so cells are shared.
+  for (std::size_t i = 0; i < all.size(); i += 97) slivers.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
+  std::mt19937_64 rng(23);
+  std::vector<glm::vec3> probes;
+  for (glm::vec3 a : antipodes) {
+    probes.push_back(a);
+    for (int k = 0; k < 3; ++k) probes.push_back(glint::test::random_in_cap(rng, a, 0.02));
+  }
+  IsaGuard guard;
+  for (Method method : {Method::exact, Method::safe}) {
+    glint::reset_isa();
+    const NormalIndex index = NormalIndex::build(method, slivers.view());
+    CHECK(index.overflow_count() * 4 < slivers.size());
+    for (glint::Isa isa : glint::supported_isas()) {
+      glint::force_isa(isa);
+      std::vector<std::uint32_t> hits;
+      std::size_t found = 0;
+      for (glm::vec3 h : probes) {
+        index.query(h, hits);
+        const auto expected = detect_scan(method, slivers.view(), h);
+        REQUIRE(hits == expected);
+        found += hits.size();
+        index.query_spot(h, glint::Spot{512.0f}, hits);
+        REQUIRE(hits == place_scan(slivers.view(), h, glint::Spot{512.0f}));
+      }
+      if (method == Method::exact) CHECK(found >= antipodes.size());  // the antipodes are hits
+    }
+  }
+}
+
 TEST_CASE("index: exact at explicit resolutions, the coarsest and finer than the default") {
   const Soup sphere = tiled_sphere();
   const Soup soup = random_soup(3);
