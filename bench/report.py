@@ -101,6 +101,14 @@ def index_section(md, rows, isas, out_png):
                 md.append(f"| `{m}` build ≤ 10× one prepared scan at {n:,} | {build_ratio:.0f}× "
                           f"({real_us(b) / 1e3:.0f} ms) | {'achieved' if build_ratio <= 10 else 'missed'} |")
     md.append("")
+    md.append("Why the build target is missed: a build does per triangle what a scan does not, and most of it "
+              "in double precision: it runs all three prepare kernels, proves a cap for the accepted region "
+              "(`src/region_caps.cpp`: a 3×3 cone inversion or a half-plane triangle and its lift, `acos`, "
+              "`sqrt`), finds the cells the cap meets (`atan2`, `asin`, `hypot` per face), and writes 40+ "
+              "bytes per triangle to fresh memory twice sorted by cell. First touch of fresh memory alone is "
+              "slow on this VM: 400 MB take ~0.55 s with transparent huge pages (1.2 s with 4 KiB pages, "
+              "measured outside the suite), which is already ~50 prepared scans at 8M. A build is paid once "
+              "per static mesh; the index pays it back after a few hundred queries.\n")
     md.append("### Query and scan time per ISA (µs per h)\n")
     md.append("| method | ISA | " + " | ".join(f"query {n:,} | scan {n:,} | ratio" for n in INDEX_SIZES) + " |")
     md.append("|---|---|" + "---|---|---|" * len(INDEX_SIZES))
