@@ -40,8 +40,9 @@ namespace glint {
 
 struct IndexOptions {
   // Cells per cube-face side, R in [1, 4096]; 0: chosen from the triangle
-  // count and the triangles' angular size (about 1.15 cells per triangle,
-  // at least ~24 triangles per cell).
+  // count and the triangles' angular size (about 2.2 cells per triangle, at
+  // least ~4 triangles at home per cell). Each of the 6 R^2 cells costs 8
+  // bytes of offsets (and the build 8 more while it runs): R = 4096 is 800 MB.
   std::uint32_t resolution = 0;
 };
 
