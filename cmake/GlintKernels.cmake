@@ -18,7 +18,6 @@ add_library(glint STATIC
   src/placement.cpp
   src/prepared.cpp
   src/halfway.cpp
-  dispatch/cpu_features.cpp
   dispatch/select.cpp
   dispatch/scalar.cpp
   dispatch/byte_of_bit.cpp
@@ -44,15 +43,34 @@ target_compile_options(glint PRIVATE ${GLINT_NUMERIC_FLAGS} -Wall -Wextra)
 # out-of-line copies of the same inline functions (xsimd's, the standard
 # library's) and the linker would keep one, possibly an AVX-512 copy called
 # from the SSE path. tests/check_isa_symbols.cmake verifies none is shared.
-set(GLINT_ISA_SOURCES
-  sse4_1 dispatch/sse4_1.cpp "-msse4.1"
-  avx2 dispatch/avx2.cpp "-mavx2"
-  avx512 dispatch/avx512.cpp "-mavx512f|-mavx512dq|-mavx512bw|-mavx512vl"
-)
+#
+# Which ISAs: those of the target processor. x86-64 has three, each needing
+# its -m flags and the CPU check of cpu_features_x86.cpp; on AArch64, NEON is
+# baseline (no flags, no check). The other family's ISAs are absent from the
+# build (GLINT_ABSENT_ISAS): the tests check that they are refused.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(GLINT_ISA_SOURCES
+    sse4_1 dispatch/sse4_1.cpp "-msse4.1"
+    avx2 dispatch/avx2.cpp "-mavx2"
+    avx512 dispatch/avx512.cpp "-mavx512f|-mavx512dq|-mavx512bw|-mavx512vl"
+  )
+  set(GLINT_ABSENT_ISAS neon)
+  target_sources(glint PRIVATE dispatch/cpu_features_x86.cpp)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+  set(GLINT_ISA_SOURCES
+    neon dispatch/neon.cpp ""
+  )
+  set(GLINT_ABSENT_ISAS sse4_1 avx2 avx512)
+  target_sources(glint PRIVATE dispatch/cpu_features_aarch64.cpp)
+else()
+  message(FATAL_ERROR "glint builds for x86-64 or AArch64, not ${CMAKE_SYSTEM_PROCESSOR}")
+endif()
+set(GLINT_ISAS "")  # the SIMD ISAs of this build, for the tests
 set(GLINT_ISA_OBJECTS "")
 while(GLINT_ISA_SOURCES)
   list(POP_FRONT GLINT_ISA_SOURCES isa source)
   list(POP_FRONT GLINT_ISA_SOURCES flags)
+  list(APPEND GLINT_ISAS ${isa})
   string(REPLACE "|" ";" flags "${flags}")
   add_library(glint_isa_${isa} OBJECT ${source})
   target_include_directories(glint_isa_${isa} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include

@@ -38,23 +38,38 @@ struct Kernels {
                         std::uint8_t* out);
 };
 
+// Each build has the tables of its target's ISAs only (cmake/GlintKernels.cmake
+// compiles their translation units by target processor): asking for another
+// ISA's table is a compile or link error, not a run-time surprise.
 const Kernels& scalar_kernels();
+#if defined(__x86_64__)
 const Kernels& sse4_1_kernels();
 const Kernels& avx2_kernels();
 const Kernels& avx512_kernels();
+#elif defined(__aarch64__)
+const Kernels& neon_kernels();
+#else
+#error "glint builds for x86-64 or AArch64"
+#endif
+// The table of an ISA in supported_isas(); scalar's for any other.
 const Kernels& kernels_for(Isa);
 
 // What the CPU and the OS offer. The OS flags say whether XCR0 enables the
 // register state (an OS may disable AVX-512 state while the CPU has it).
+// Filled by dispatch/cpu_features_x86.cpp or _aarch64.cpp, whichever the
+// build has; the other family's flags stay false.
 struct CpuFeatures {
   bool sse4_1 = false;
   bool avx = false, avx2 = false;
   bool avx512f = false, avx512dq = false, avx512bw = false, avx512vl = false;
   bool os_avx_state = false;     // XCR0: XMM and YMM state
   bool os_avx512_state = false;  // XCR0: opmask, ZMM_Hi256, Hi16_ZMM state too
+  bool neon = false;             // AArch64 Advanced SIMD (baseline there)
 };
 CpuFeatures read_cpu_features();
-// Pure: the ISAs a CPU with these features can run, best first, ending with scalar.
+// Pure: the ISAs of this build that a CPU with these features can run, best
+// first, ending with scalar. Flags of the other architecture family choose
+// nothing (an x86-64 build has no neon path, an AArch64 build no x86 path).
 std::vector<Isa> isas_supported_by(const CpuFeatures&);
 
 // The kernels detect() uses now; resolves the automatic choice once.

@@ -17,6 +17,40 @@ struct Automatic {
   std::string error;
 };
 
+// The ISAs whose kernels this build compiled: an ISA outside it is refused
+// as absent from the build, not as missing from the CPU.
+constexpr bool in_build(Isa isa) {
+  switch (isa) {
+    case Isa::scalar: return true;
+    case Isa::sse4_1:
+    case Isa::avx2:
+    case Isa::avx512:
+#if defined(__x86_64__)
+      return true;
+#else
+      return false;
+#endif
+    case Isa::neon:
+#if defined(__aarch64__)
+      return true;
+#else
+      return false;
+#endif
+  }
+  return false;
+}
+
+#if defined(__x86_64__)
+constexpr const char* kBuild = "this x86-64 build";
+#else
+constexpr const char* kBuild = "this AArch64 build";
+#endif
+
+// Why `isa` (a valid name) cannot be used here.
+std::string unavailable(Isa isa) {
+  return in_build(isa) ? " is not supported by this CPU" : std::string(" is not part of ") + kBuild;
+}
+
 const std::vector<Isa>& supported() {
   static const std::vector<Isa> isas = isas_supported_by(read_cpu_features());
   return isas;
@@ -38,7 +72,7 @@ const Automatic& automatic() {
     }
     const auto isa = parse_isa(env);
     if (!isa || std::find(supported().begin(), supported().end(), *isa) == supported().end()) {
-      a.error = "GLINT_ISA=" + std::string(env) + (isa ? " is not supported by this CPU" : " is not an ISA") +
+      a.error = "GLINT_ISA=" + std::string(env) + (isa ? unavailable(*isa) : " is not an ISA") +
                 "; valid choices here: " + valid_choices();
       return a;
     }
@@ -54,9 +88,17 @@ std::atomic<const Kernels*> forced{nullptr};
 
 const Kernels& kernels_for(Isa isa) {
   switch (isa) {
+#if defined(__x86_64__)
     case Isa::sse4_1: return sse4_1_kernels();
     case Isa::avx2: return avx2_kernels();
     case Isa::avx512: return avx512_kernels();
+    case Isa::neon: break;  // not in this build: never in supported()
+#else
+    case Isa::neon: return neon_kernels();
+    case Isa::sse4_1:
+    case Isa::avx2:
+    case Isa::avx512: break;  // not in this build: never in supported()
+#endif
     case Isa::scalar: break;
   }
   return scalar_kernels();
@@ -81,7 +123,7 @@ void force_isa(Isa isa) {
   const auto& s = dispatch::supported();
   if (std::find(s.begin(), s.end(), isa) == s.end())
     throw std::invalid_argument("glint::force_isa: " + std::string(to_string(isa)) +
-                                " is not supported by this CPU; valid choices here: " +
+                                dispatch::unavailable(isa) + "; valid choices here: " +
                                 dispatch::valid_choices());
   dispatch::forced.store(&dispatch::kernels_for(isa), std::memory_order_release);
 }

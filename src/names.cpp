@@ -6,7 +6,7 @@ namespace glint {
 namespace {
 
 constexpr std::string_view kMethodNames[] = {"paper_xoy", "paper", "safe", "exact", "cone"};
-constexpr std::string_view kIsaNames[] = {"scalar", "sse4_1", "avx2", "avx512"};
+constexpr std::string_view kIsaNames[] = {"scalar", "sse4_1", "avx2", "avx512", "neon"};
 constexpr std::string_view kPlacementNames[] = {"outside", "outside_crossing", "inside", "inside_crossing",
                                                 "covering"};
 

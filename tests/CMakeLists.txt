@@ -11,7 +11,9 @@ foreach(t IN LISTS GLINT_TEST_FILES)
 endforeach()
 target_link_libraries(glint_tests PRIVATE glint::glint glint_scene doctest::doctest)
 target_include_directories(glint_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(glint_tests PRIVATE -ffp-contract=off)
+# Expected values computed here must round as the library does: the same
+# flags (on AArch64, GCC would otherwise contract a*b+c into FMA).
+target_compile_options(glint_tests PRIVATE ${GLINT_NUMERIC_FLAGS})
 target_compile_definitions(glint_tests PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(t IN LISTS GLINT_TEST_FILES)
   add_test(NAME ${t} COMMAND glint_tests --source-file=*${t}.cpp --no-intro=true)
@@ -22,32 +24,47 @@ endforeach()
 add_executable(glint_conformance conformance.cpp)
 target_link_libraries(glint_conformance PRIVATE glint::glint doctest::doctest)
 target_include_directories(glint_conformance PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+# The corpora are computed: the same on every target only with the same flags.
+target_compile_options(glint_conformance PRIVATE ${GLINT_NUMERIC_FLAGS})
 set(GLINT_CONFORMANCE_ARGS "" CACHE STRING "extra arguments of the conformance tests (e.g. --small)")
-foreach(isa sse4_1 avx2 avx512)
+foreach(isa IN LISTS GLINT_ISAS)
   add_test(NAME conformance.${isa} COMMAND glint_conformance ${isa} ${GLINT_CONFORMANCE_ARGS})
   set_tests_properties(conformance.${isa} PROPERTIES LABELS "conformance;${isa}" SKIP_RETURN_CODE 77)
 endforeach()
 
-# GLINT_ISA is honoured, and a bad value is an error naming the choices.
+# GLINT_ISA is honoured, and a bad value is an error naming the choices: an
+# unknown name, or an ISA of the other architecture family (absent from this
+# build).
 add_executable(glint_isa_env isa_env.cpp)
 target_link_libraries(glint_isa_env PRIVATE glint::glint)
-foreach(isa scalar sse4_1 avx2 avx512)
+foreach(isa scalar ${GLINT_ISAS})
   add_test(NAME isa_env.${isa} COMMAND glint_isa_env ${isa})
   set_tests_properties(isa_env.${isa} PROPERTIES ENVIRONMENT GLINT_ISA=${isa} SKIP_RETURN_CODE 77 LABELS ${isa})
 endforeach()
 add_test(NAME isa_env.unknown COMMAND glint_isa_env error)
 set_tests_properties(isa_env.unknown PROPERTIES ENVIRONMENT GLINT_ISA=avx1024)
+foreach(isa IN LISTS GLINT_ABSENT_ISAS)
+  add_test(NAME isa_env.absent.${isa} COMMAND glint_isa_env error)
+  set_tests_properties(isa_env.absent.${isa} PROPERTIES ENVIRONMENT GLINT_ISA=${isa})
+endforeach()
 
 # No symbol compiled with one ISA's flags is shared with another ISA object.
-add_test(NAME isa_symbols
-  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=${GLINT_ISA_OBJECTS}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.cmake)
-# ... and the check itself can fail: the same object twice must be reported.
-list(GET GLINT_ISA_OBJECTS 0 first_isa_object)
-add_test(NAME isa_symbols.selftest
-  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=${first_isa_object};${first_isa_object}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.cmake)
-set_tests_properties(isa_symbols.selftest PROPERTIES WILL_FAIL TRUE)
+list(LENGTH GLINT_ISA_OBJECTS isa_object_count)
+if(isa_object_count GREATER 1)
+  add_test(NAME isa_symbols
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=${GLINT_ISA_OBJECTS}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.cmake)
+  # ... and the check itself can fail: the same object twice must be reported.
+  list(GET GLINT_ISA_OBJECTS 0 first_isa_object)
+  add_test(NAME isa_symbols.selftest
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=${first_isa_object};${first_isa_object}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.cmake)
+  set_tests_properties(isa_symbols.selftest PROPERTIES WILL_FAIL TRUE)
+else()
+  message(STATUS "glint: no isa_symbols test: this build has one SIMD object (${GLINT_ISAS}), compiled "
+                 "with the target's baseline flags like the rest of the library, so no copy of a shared "
+                 "symbol can carry instructions another path lacks")
+endif()
 
 # The command-line tool, run as a user would.
 if(GLINT_BUILD_TOOLS)

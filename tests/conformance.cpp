@@ -3,6 +3,8 @@
 // set of 10^6 triangles, an adversarial corpus of special values, and every
 // awkward count and alignment. Exit code 77 (CTest: skipped) when this CPU
 // lacks ISA: an ISA that cannot run is reported, never silently passed.
+// (tests/CMakeLists.txt registers only the ISAs of the build: x86-64's three,
+// or neon on AArch64.)
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
@@ -211,7 +213,7 @@ TEST_CASE("every count from 0 to 40 and 2^k +- 1, every offset from alignment") 
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s ISA [--small] [doctest options]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s ISA [--small] [doctest options]\n(ISA: sse4_1, avx2, avx512 on x86-64; neon on AArch64)\n", argv[0]);
     return 2;
   }
   const auto isa = glint::parse_isa(argv[1]);
@@ -221,7 +223,7 @@ int main(int argc, char** argv) {
   }
   const auto supported = glint::supported_isas();
   if (std::find(supported.begin(), supported.end(), *isa) == supported.end()) {
-    std::printf("SKIPPED: this CPU does not support %s\n", argv[1]);
+    std::printf("SKIPPED: this build or CPU does not support %s\n", argv[1]);
     return 77;
   }
   g_isa = *isa;

@@ -116,7 +116,10 @@ TEST_CASE("method and ISA names round-trip") {
   CHECK(glint::parse_method("Safe") == std::nullopt);
   CHECK(glint::parse_method("") == std::nullopt);
   CHECK(glint::to_string(Method::paper_xoy) == "paper_xoy");
-  for (glint::Isa i : {glint::Isa::scalar, glint::Isa::sse4_1, glint::Isa::avx2, glint::Isa::avx512})
+  // Every name parses in every build, its ISA compiled in or not.
+  for (glint::Isa i : {glint::Isa::scalar, glint::Isa::sse4_1, glint::Isa::avx2, glint::Isa::avx512, glint::Isa::neon})
     CHECK(glint::parse_isa(glint::to_string(i)) == i);
+  CHECK(glint::to_string(glint::Isa::neon) == "neon");
   CHECK(glint::parse_isa("avx512f") == std::nullopt);
+  CHECK(glint::parse_isa("neon64") == std::nullopt);
 }

@@ -11,6 +11,9 @@ using glint::Isa;
 using glint::dispatch::CpuFeatures;
 using glint::dispatch::isas_supported_by;
 
+// Made-up x86 CPUs: what an x86-64 build may choose. An AArch64 build has none
+// of these paths, so the same features choose scalar there.
+#if defined(__x86_64__)
 TEST_CASE("choice from made-up feature sets") {
   CpuFeatures none;
   CHECK(isas_supported_by(none) == std::vector<Isa>{Isa::scalar});
@@ -48,7 +51,38 @@ TEST_CASE("choice from made-up feature sets") {
   CpuFeatures odd = avx2;
   odd.avx = false;
   CHECK(isas_supported_by(odd) == std::vector<Isa>{Isa::sse4_1, Isa::scalar});
+
+  // A neon flag means nothing to an x86-64 build: it has no neon path.
+  CpuFeatures with_neon = avx2;
+  with_neon.neon = true;
+  CHECK(isas_supported_by(with_neon) == std::vector<Isa>{Isa::avx2, Isa::sse4_1, Isa::scalar});
 }
+#elif defined(__aarch64__)
+TEST_CASE("choice from made-up feature sets") {
+  CpuFeatures none;
+  CHECK(isas_supported_by(none) == std::vector<Isa>{Isa::scalar});
+
+  CpuFeatures neon;
+  neon.neon = true;
+  CHECK(isas_supported_by(neon) == std::vector<Isa>{Isa::neon, Isa::scalar});
+
+  // x86 flags mean nothing to an AArch64 build: it has no x86 path.
+  CpuFeatures x86 = neon;
+  x86.sse4_1 = x86.avx = x86.avx2 = x86.os_avx_state = true;
+  x86.avx512f = x86.avx512dq = x86.avx512bw = x86.avx512vl = x86.os_avx512_state = true;
+  CHECK(isas_supported_by(x86) == std::vector<Isa>{Isa::neon, Isa::scalar});
+  x86.neon = false;
+  CHECK(isas_supported_by(x86) == std::vector<Isa>{Isa::scalar});
+}
+
+TEST_CASE("this CPU's features as an AArch64 build reads them") {
+  // NEON is baseline on AArch64; nothing x86 is ever reported.
+  const CpuFeatures f = glint::dispatch::read_cpu_features();
+  CHECK(f.neon);
+  CHECK_FALSE((f.sse4_1 || f.avx || f.avx2 || f.avx512f || f.os_avx_state));
+  CHECK(glint::supported_isas() == std::vector<Isa>{Isa::neon, Isa::scalar});
+}
+#endif
 
 TEST_CASE("supported_isas ends with scalar; force and reset") {
   const auto isas = glint::supported_isas();
@@ -60,9 +94,19 @@ TEST_CASE("supported_isas ends with scalar; force and reset") {
   }
   glint::reset_isa();
   CHECK(glint::active_isa() == isas.front());
-  for (Isa isa : {Isa::sse4_1, Isa::avx2, Isa::avx512})
+  for (Isa isa : {Isa::sse4_1, Isa::avx2, Isa::avx512, Isa::neon})
     if (std::find(isas.begin(), isas.end(), isa) == isas.end())
       CHECK_THROWS_AS(glint::force_isa(isa), std::invalid_argument);
+  // The other architecture family's ISAs are absent from the build, whatever the CPU.
+#if defined(__x86_64__)
+  for (Isa absent : {Isa::neon})
+#else
+  for (Isa absent : {Isa::sse4_1, Isa::avx2, Isa::avx512})
+#endif
+  {
+    CHECK(std::find(isas.begin(), isas.end(), absent) == isas.end());
+    CHECK_THROWS_WITH_AS(glint::force_isa(absent), doctest::Contains("not part of this"), std::invalid_argument);
+  }
   CHECK_THROWS_AS(glint::force_isa(static_cast<Isa>(9)), std::invalid_argument);
   MESSAGE("this CPU: " << glint::to_string(glint::active_isa()));
 }

@@ -4,13 +4,16 @@ target_include_directories(glint_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glint_scene PUBLIC glm::glm)
 target_compile_features(glint_scene PUBLIC cxx_std_20)
 
-# Mesh import through assimp (Debian's libassimp-dev).
+# Mesh import through assimp (Debian's libassimp-dev); GLINT_MESH_IO=OFF where
+# the target has no assimp (CMakeLists.txt).
+if(GLINT_MESH_IO)
 find_package(assimp REQUIRED CONFIG)
 # A static library's private dependency is linked by whoever links it (the
 # tests, the fuzzers), in other folders: make the imported target global.
 set_target_properties(assimp::assimp PROPERTIES IMPORTED_GLOBAL TRUE)
 add_library(glint_mesh_io STATIC mesh_io.cpp)
 target_link_libraries(glint_mesh_io PUBLIC glint_scene PRIVATE assimp::assimp)
+endif()
 
 if(GLINT_BUILD_TOOLS)
   find_package(CLI11 REQUIRED CONFIG)

@@ -44,7 +44,7 @@ void add_common_options(CLI::App& app, CommonArgs& a) {
   app.add_option("--h", a.h, "halfway vector X,Y,Z");
   app.add_option("--light", a.light, "direction to the (distant) light X,Y,Z");
   app.add_option("--view", a.view, "direction to the (distant) viewer X,Y,Z");
-  app.add_option("--isa", a.isa, "scalar, sse4_1, avx2 or avx512 (default: the best this CPU has)");
+  app.add_option("--isa", a.isa, "scalar, sse4_1, avx2, avx512 (x86-64), neon (AArch64); default: the best this CPU has");
   app.add_option("--out", a.out, "write one byte per triangle here");
   app.add_flag("--json", a.json, "print the summary as one JSON object");
 }
@@ -78,7 +78,7 @@ Prepared prepare_inputs(const CommonArgs& a) {
   }
   if (!a.isa.empty()) {
     const auto isa = parse_isa(a.isa);
-    if (!isa) throw UsageError("--isa: unknown ISA '" + a.isa + "' (scalar, sse4_1, avx2, avx512)");
+    if (!isa) throw UsageError("--isa: unknown ISA '" + a.isa + "' (scalar, sse4_1, avx2, avx512, neon)");
     try {
       force_isa(*isa);
     } catch (const std::invalid_argument&) {

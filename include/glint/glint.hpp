@@ -248,7 +248,10 @@ void halfway_at_centroids(std::span<const glm::vec3> positions, std::span<const 
 // Instruction sets and run-time dispatch
 // ---------------------------------------------------------------------------
 
-enum class Isa : std::uint8_t { scalar, sse4_1, avx2, avx512 };
+// sse4_1, avx2 and avx512 exist in x86-64 builds only, neon (AArch64 Advanced
+// SIMD, 4 lanes) in AArch64 builds only: an ISA absent from the build is never
+// in supported_isas(), and force_isa() and GLINT_ISA refuse it.
+enum class Isa : std::uint8_t { scalar, sse4_1, avx2, avx512, neon };
 
 // The path detect() uses now (resolving the automatic choice on first use).
 // Throws std::runtime_error if GLINT_ISA names an unknown or unsupported ISA.
@@ -257,12 +260,13 @@ Isa active_isa();
 // first; always ends with Isa::scalar.
 std::vector<Isa> supported_isas();
 // Force a path for every later call in the process. Throws
-// std::invalid_argument if this CPU lacks it. Thread-safe.
+// std::invalid_argument if this build or CPU lacks it. Thread-safe.
 void force_isa(Isa);
 // Back to the automatic choice (GLINT_ISA is not re-read).
 void reset_isa();
 std::string_view to_string(Isa);
-// "scalar", "sse4_1", "avx2", "avx512"; anything else: nullopt.
+// "scalar", "sse4_1", "avx2", "avx512", "neon" (in any build); anything else:
+// nullopt.
 std::optional<Isa> parse_isa(std::string_view);
 
 }  // namespace glint

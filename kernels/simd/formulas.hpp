@@ -26,7 +26,7 @@ template <class F> Line<F> chord_slope(const V2<F>& p, const V2<F>& q) {
   const auto steep = xsimd::abs(dx) < xsimd::abs(dy);
   const F num = xsimd::select(steep, dx, dy);
   const F den = xsimd::select(steep, dy, dx);
-  return {xsimd::select(den != F(0.0f), num / den, F(0.0f)), F(0.0f), steep};
+  return {xsimd::select(den != F(0.0f), divide(num, den), F(0.0f)), F(0.0f), steep};
 }
 
 // Formula (3).

@@ -8,6 +8,8 @@
 
 #include <xsimd/xsimd.hpp>
 
+#include "ieee_ops.hpp"
+
 #ifndef GLINT_ISA_NAMESPACE
 #error "kernels/simd is compiled per ISA: define GLINT_ISA_NAMESPACE before including it"
 #endif
@@ -26,7 +28,9 @@ struct V2 {
 template <class F> V3<F> operator+(const V3<F>& a, const V3<F>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class F> V3<F> operator-(const V3<F>& a, const V3<F>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 template <class F> V3<F> operator-(const V3<F>& a) { return {-a.x, -a.y, -a.z}; }
-template <class F> V3<F> operator/(const V3<F>& a, const F& s) { return {a.x / s, a.y / s, a.z / s}; }
+template <class F> V3<F> operator/(const V3<F>& a, const F& s) {
+  return {divide(a.x, s), divide(a.y, s), divide(a.z, s)};
+}
 template <class F> V2<F> operator+(const V2<F>& a, const V2<F>& b) { return {a.x + b.x, a.y + b.y}; }
 template <class F> V2<F> operator-(const V2<F>& a, const V2<F>& b) { return {a.x - b.x, a.y - b.y}; }
 template <class F> V2<F> operator*(const V2<F>& a, const F& s) { return {a.x * s, a.y * s}; }
@@ -56,7 +60,7 @@ struct Unit {
 template <class F> Unit<F> normalize(const V3<F>& v) {
   const F m = larger(larger(xsimd::abs(v.x), xsimd::abs(v.y)), xsimd::abs(v.z));
   const V3<F> s = v / m;
-  const F length = xsimd::sqrt(dot(s, s));
+  const F length = square_root(dot(s, s));
   return {s / length, finite(v) & (m > F(0.0f))};
 }
 

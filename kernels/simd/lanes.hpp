@@ -23,25 +23,43 @@ extern const std::array<std::uint64_t, 256> kByteOfBit;
 namespace glint::GLINT_ISA_NAMESPACE {
 
 // The ISA-specific pieces, for the one ISA this translation unit targets
-// (each dispatch/<isa>.cpp is compiled with its own -m flags).
+// (each dispatch/<isa>.cpp is compiled with its own -m flags; AArch64 builds
+// have one, NEON, which needs none). widen: 4/8/16 flag words to int32 lanes;
+// as_float_mask: an int32 comparison's mask as a float mask, no conversion;
+// mask_bits: bit i = lane i of a float mask.
 #if defined(__AVX512F__)
 inline constexpr std::size_t kIntrinsicWidth = 16;
 inline __m512i widen(const std::uint16_t* p) {
   return _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
 }
 inline __mmask16 as_float_mask(__mmask16 m) { return m; }
+inline unsigned mask_bits(__mmask16 m) { return m; }  // the mask register already is the bits
 #elif defined(__AVX2__)
 inline constexpr std::size_t kIntrinsicWidth = 8;
 inline __m256i widen(const std::uint16_t* p) {
   return _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
 }
 inline __m256 as_float_mask(__m256i m) { return _mm256_castsi256_ps(m); }
+inline unsigned mask_bits(__m256 m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
+#elif defined(__aarch64__)
+inline constexpr std::size_t kIntrinsicWidth = 4;
+inline int32x4_t widen(const std::uint16_t* p) { return vreinterpretq_s32_u32(vmovl_u16(vld1_u16(p))); }
+// xsimd's batch_bool<float, neon64> and batch_bool<int32_t, neon64> both hold
+// a uint32x4_t of all-ones/all-zeros lanes: the same register serves both.
+inline uint32x4_t as_float_mask(uint32x4_t m) { return m; }
+// NEON has no movemask: keep lane i's bit i (lanes are all-ones or zero) and
+// add the four lanes across the register.
+inline unsigned mask_bits(uint32x4_t m) {
+  static constexpr std::uint32_t lane_bit[4] = {1, 2, 4, 8};
+  return vaddvq_u32(vandq_u32(m, vld1q_u32(lane_bit)));
+}
 #else
 inline constexpr std::size_t kIntrinsicWidth = 4;
 inline __m128i widen(const std::uint16_t* p) {
   return _mm_cvtepu16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
 }
 inline __m128 as_float_mask(__m128i m) { return _mm_castsi128_ps(m); }
+inline unsigned mask_bits(__m128 m) { return static_cast<unsigned>(_mm_movemask_ps(m)); }
 #endif
 
 template <class Arch>
@@ -90,15 +108,7 @@ struct Lanes {
     for (std::size_t i = 0; i < n; ++i) p[i] = static_cast<std::uint16_t>(buffer[i]);
   }
 
-  static unsigned bits(const M& m) {
-    if constexpr (width == 16) {  // AVX-512: the mask register itself (__mmask16)
-      return static_cast<unsigned>(static_cast<typename M::register_type>(m));
-    } else if constexpr (width == 8) {
-      return static_cast<unsigned>(_mm256_movemask_ps(m));
-    } else {
-      return static_cast<unsigned>(_mm_movemask_ps(m));
-    }
-  }
+  static unsigned bits(const M& m) { return mask_bits(static_cast<typename M::register_type>(m)); }
 
   // One byte per lane, 1 where m is set.
   static void store_bytes(std::uint8_t* out, const M& m, std::size_t n) {

@@ -35,9 +35,9 @@ SphericalTriangle<F> analyse(const V3<F>& na, const V3<F>& nb, const V3<F>& nc) 
   t.normal_ab = cross(t.a, t.ab);
   t.normal_bc = cross(t.b, t.bc);
   t.normal_ca = cross(t.c, t.ca);
-  t.length_ab = xsimd::sqrt(dot(t.ab, t.ab));
-  t.length_bc = xsimd::sqrt(dot(t.bc, t.bc));
-  t.length_ca = xsimd::sqrt(dot(t.ca, t.ca));
+  t.length_ab = square_root(dot(t.ab, t.ab));
+  t.length_bc = square_root(dot(t.bc, t.bc));
+  t.length_ca = square_root(dot(t.ca, t.ca));
   t.det = -dot(t.normal_ab, t.ca);
   const F perimeter = (t.length_ab + t.length_bc) + t.length_ca;
   const F det_error = perimeter * F(margins::exact_corner) +
@@ -56,7 +56,7 @@ template <class F> ConeCap<F> cone_cap(const SphericalTriangle<F>& t) {
   const Unit<F> axis = normalize((t.a + t.b) + t.c);
   const V3<F> to_a = t.a - axis.n, to_b = t.b - axis.n, to_c = t.c - axis.n;
   const F farthest2 = larger(larger(dot(to_a, to_a), dot(to_b, to_b)), dot(to_c, to_c));
-  const F farthest = xsimd::sqrt(farthest2);
+  const F farthest = square_root(farthest2);
   const F limit = (farthest + farthest * F(margins::cone_relative)) + F(margins::cone_absolute);
   const F limit2 = limit * limit;
   const auto bounds_nothing = (!t.valid) | (!axis.ok) | (limit2 >= F(margins::cone_hemisphere));
@@ -208,7 +208,7 @@ BoundingLines<F> safe_lines(const SphericalTriangle<F>& t, const Projection<F>& 
     hull[4 + 2 * i] = m + half_chord;
   }
   const F margin =
-      F(margins::safe_absolute) + F(margins::safe_per_bisector) / xsimd::sqrt(shortest_sum2);
+      F(margins::safe_absolute) + divide(F(margins::safe_per_bisector), square_root(shortest_sum2));
 
   BoundingLines<F> lines;
   for (int i = 0; i < 3; ++i) {

@@ -18,7 +18,7 @@ struct PlacementKernel {
 
   static M reaches_arc_interior(const V3<F>& p, const V3<F>& q, const V3<F>& normal, const F& length,
                                 const F& d_p, const F& d_q, const V3<F>& h, const placement::SpotLimits& s) {
-    const F normal_length = xsimd::sqrt(dot(normal, normal));
+    const F normal_length = square_root(dot(normal, normal));
     const M between = (dot(cross(p, h), normal) >= -(F(margins::spot_between) * (normal_length + d_p))) &
                       (dot(cross(h, q), normal) >= -(F(margins::spot_between) * (normal_length + d_q)));
     const M near = smaller(d_p, d_q) <= (F(s.reach_chord) + length) + F(margins::spot_absolute);
@@ -37,7 +37,7 @@ struct PlacementKernel {
     const M covering = (a2 <= cover) & (b2 <= cover) & (c2 <= cover) & (!hostile);
     M inside = exact_accepts(t, h);
     if (xsimd::any(t.degenerate)) inside = (cone_accepts(t, h) & t.degenerate) | (inside & (!t.degenerate));
-    const F da = xsimd::sqrt(a2), db = xsimd::sqrt(b2), dc = xsimd::sqrt(c2);
+    const F da = square_root(a2), db = square_root(b2), dc = square_root(c2);
     const M crossing = (a2 <= reach2) | (b2 <= reach2) | (c2 <= reach2) |
                        reaches_arc_interior(t.a, t.b, t.normal_ab, t.length_ab, da, db, h, s) |
                        reaches_arc_interior(t.b, t.c, t.normal_bc, t.length_bc, db, dc, h, s) |

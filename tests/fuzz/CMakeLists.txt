@@ -14,7 +14,10 @@
 set(GLINT_FUZZ_SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(glint_fuzz_setup target)
-  target_link_libraries(${target} PRIVATE glint::glint glint_mesh_io)
+  target_link_libraries(${target} PRIVATE glint::glint)
+  if(TARGET glint_mesh_io)
+    target_link_libraries(${target} PRIVATE glint_mesh_io)
+  endif()
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   # The oracle (tests/support/oracle.hpp) needs IEEE arithmetic, uncontracted.
   target_compile_options(${target} PRIVATE -ffp-contract=off)
@@ -41,10 +44,18 @@ if(GLINT_FUZZ)
 endif()
 
 if(GLINT_BUILD_TESTS)
-  add_executable(glint_fuzz_replay replay_main.cpp fuzz_kernels.cpp fuzz_mesh.cpp)
+  # Without mesh import (GLINT_MESH_IO=OFF) the replay has the kernels target only.
+  set(replay_targets kernels)
+  if(TARGET glint_mesh_io)
+    list(APPEND replay_targets mesh)
+  endif()
+  list(TRANSFORM replay_targets PREPEND fuzz_ OUTPUT_VARIABLE replay_sources)
+  list(TRANSFORM replay_sources APPEND .cpp)
+  add_executable(glint_fuzz_replay replay_main.cpp ${replay_sources})
   glint_fuzz_setup(glint_fuzz_replay)
-  target_compile_definitions(glint_fuzz_replay PRIVATE GLINT_FUZZ_REPLAY)
-  foreach(t kernels mesh)
+  target_compile_definitions(glint_fuzz_replay PRIVATE GLINT_FUZZ_REPLAY
+                             $<$<TARGET_EXISTS:glint_mesh_io>:GLINT_FUZZ_REPLAY_MESH>)
+  foreach(t IN LISTS replay_targets)
     set(inputs ${GLINT_FUZZ_SOURCES_DIR}/corpus/${t} ${GLINT_FUZZ_SOURCES_DIR}/regressions/${t})
     # Every seed and regression input must pass (open-* ones are skipped) ...
     add_test(NAME fuzz_replay.${t} COMMAND glint_fuzz_replay ${t} ${inputs})

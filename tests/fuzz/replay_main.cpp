@@ -3,7 +3,8 @@
 //
 //   glint_fuzz_replay [--open] TARGET PATH...
 //
-// TARGET is `kernels` or `mesh`. Each PATH is a file or a directory whose
+// TARGET is `kernels` or `mesh` (when built with mesh import,
+// GLINT_FUZZ_REPLAY_MESH). Each PATH is a file or a directory whose
 // files (not recursively; README* and hidden files skipped) are taken in name
 // order.
 //
@@ -38,7 +39,9 @@
 #endif
 
 extern "C" int glint_fuzz_kernels_one_input(const std::uint8_t* data, std::size_t size);
+#ifdef GLINT_FUZZ_REPLAY_MESH
 extern "C" int glint_fuzz_mesh_one_input(const std::uint8_t* data, std::size_t size);
+#endif
 
 namespace fs = std::filesystem;
 
@@ -96,7 +99,9 @@ int main(int argc, char** argv) {
   const std::string target = argv[arg++];
   Entry entry = nullptr;
   if (target == "kernels") entry = glint_fuzz_kernels_one_input;
+#ifdef GLINT_FUZZ_REPLAY_MESH
   else if (target == "mesh") entry = glint_fuzz_mesh_one_input;
+#endif
   else {
     std::fprintf(stderr, "glint_fuzz_replay: unknown target '%s' (kernels, mesh)\n", target.c_str());
     return 1;

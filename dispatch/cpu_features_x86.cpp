@@ -1,7 +1,8 @@
-// glint's own CPU detection (xsimd 8.1's has known bugs: the AVX bit from the
-// wrong cpuid leaf, no XCR0 check, a linear ranking of a feature tree; see
-// ../shared/notes/xsimd-8.1.md). cpuid says what the CPU has, xgetbv what the
-// OS saves on a context switch; a path needs both.
+// glint's own CPU detection for x86-64 builds (xsimd 8.1's has known bugs: the
+// AVX bit from the wrong cpuid leaf, no XCR0 check, a linear ranking of a
+// feature tree; see ../shared/notes/xsimd-8.1.md). cpuid says what the CPU
+// has, xgetbv what the OS saves on a context switch; a path needs both.
+// (dispatch/cpu_features_aarch64.cpp is the AArch64 build's counterpart.)
 #include <cpuid.h>
 
 #include "dispatch/kernels.hpp"
@@ -39,6 +40,7 @@ CpuFeatures read_cpu_features() {
   return f;
 }
 
+// f.neon is ignored: an x86-64 build has no neon path.
 std::vector<Isa> isas_supported_by(const CpuFeatures& f) {
   std::vector<Isa> isas;
   const bool avx2 = f.avx && f.avx2 && f.os_avx_state;
