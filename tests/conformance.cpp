@@ -213,7 +213,8 @@ TEST_CASE("every count from 0 to 40 and 2^k +- 1, every offset from alignment") 
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s ISA [--small] [doctest options]\n(ISA: sse4_1, avx2, avx512 on x86-64; neon on AArch64)\n", argv[0]);
+    std::fprintf(stderr, "usage: %s ISA [--small] [doctest options]\n"
+                         "  ISA: sse4_1, avx2, avx512 (x86-64 builds) or neon (AArch64 builds)\n", argv[0]);
     return 2;
   }
   const auto isa = glint::parse_isa(argv[1]);
