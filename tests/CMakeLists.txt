@@ -18,6 +18,9 @@ target_compile_definitions(glint_tests PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_
 foreach(t IN LISTS GLINT_TEST_FILES)
   add_test(NAME ${t} COMMAND glint_tests --source-file=*${t}.cpp --no-intro=true)
 endforeach()
+# The longest tests first under ctest -j, before ctest has timings of its own
+# (a fresh build, as in CI): they bound the wall time, most of all emulated.
+set_tests_properties(test_guarantees PROPERTIES COST 100)
 
 # Per-ISA conformance: one test per ISA, labelled with it (ctest -L avx2);
 # exit code 77 = this CPU lacks the ISA = reported as skipped.
@@ -29,7 +32,7 @@ target_compile_options(glint_conformance PRIVATE ${GLINT_NUMERIC_FLAGS})
 set(GLINT_CONFORMANCE_ARGS "" CACHE STRING "extra arguments of the conformance tests (e.g. --small)")
 foreach(isa IN LISTS GLINT_ISAS)
   add_test(NAME conformance.${isa} COMMAND glint_conformance ${isa} ${GLINT_CONFORMANCE_ARGS})
-  set_tests_properties(conformance.${isa} PROPERTIES LABELS "conformance;${isa}" SKIP_RETURN_CODE 77)
+  set_tests_properties(conformance.${isa} PROPERTIES LABELS "conformance;${isa}" SKIP_RETURN_CODE 77 COST 200)
 endforeach()
 
 # GLINT_ISA is honoured, and a bad value is an error naming the choices: an
@@ -65,6 +68,22 @@ else()
                  "with the target's baseline flags like the rest of the library, so no copy of a shared "
                  "symbol can carry instructions another path lacks")
 endif()
+
+# No fused multiply-add anywhere in the library: the flag that keeps the ISAs
+# and the reference rounding alike is in force for every object of it ...
+add_test(NAME no_fma
+  COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DFILE=$<TARGET_FILE:glint>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_fma.cmake)
+# ... and the check itself can fail: an object built to contract is reported.
+add_library(glint_fma_probe OBJECT fma_probe.cpp)
+target_compile_options(glint_fma_probe PRIVATE -O2 -ffp-contract=fast)
+if("neon" IN_LIST GLINT_ABSENT_ISAS)  # x86-64, where FMA is not baseline
+  target_compile_options(glint_fma_probe PRIVATE -mfma)
+endif()
+add_test(NAME no_fma.selftest
+  COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP} -DFILE=$<TARGET_OBJECTS:glint_fma_probe>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_fma.cmake)
+set_tests_properties(no_fma.selftest PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0-9]* fused multiply-add instructions")
 
 # The command-line tool, run as a user would.
 if(GLINT_BUILD_TOOLS)
