@@ -11,8 +11,8 @@ using glint::Isa;
 using glint::dispatch::CpuFeatures;
 using glint::dispatch::isas_supported_by;
 
-// Made-up x86 CPUs: what an x86-64 build may choose. An AArch64 build has none
-// of these paths, so the same features choose scalar there.
+// Made-up CPUs: what each build may choose from their features. A build has
+// only its own architecture's paths: the other family's flags choose nothing.
 #if defined(__x86_64__)
 TEST_CASE("choice from made-up feature sets") {
   CpuFeatures none;
