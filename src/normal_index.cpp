@@ -58,7 +58,7 @@ TriangleNormalsView view_of(const AlignedFloats& f, std::size_t n) {
 struct Filing {
   std::optional<Cap> cap;
   bool holds_inside = true;       // the caps hold place()'s "inside" region too
-  std::optional<Cap> antipodal;   // a second cap (exact's second piece), filed like the first
+  std::optional<Cap> antipodal = std::nullopt;  // a second cap (exact's second piece), filed like the first
 };
 
 // A cap kept as floats during the build: the centre rounded (moving it by at

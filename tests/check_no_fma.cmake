@@ -17,8 +17,10 @@ list(LENGTH hits count)
 if(count GREATER 0)
   list(REMOVE_DUPLICATES hits)
   string(REGEX REPLACE "[ \t]" "" hits "${hits}")
-  message(FATAL_ERROR "${FILE}: ${count} fused multiply-add instructions (${hits}): was it built without "
-                      "-ffp-contract=off?")
+  # The count on a line of its own: FATAL_ERROR text is re-wrapped by CMake,
+  # and no_fma.selftest matches this line.
+  message(STATUS "found: ${count} fused multiply-add instructions (${hits})")
+  message(FATAL_ERROR "${FILE}: fused multiply-add instructions: was it built without -ffp-contract=off?")
 endif()
 string(LENGTH "${out}" size)
 message(STATUS "${FILE}: no fused multiply-add in ${size} bytes of disassembly")
