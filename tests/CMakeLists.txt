@@ -21,6 +21,12 @@ endforeach()
 # The longest tests first under ctest -j, before ctest has timings of its own
 # (a fresh build, as in CI): they bound the wall time, most of all emulated.
 set_tests_properties(test_guarantees PROPERTIES COST 100)
+set_tests_properties(test_index PROPERTIES COST 90)
+# Under emulation (~30x slower) the index test runs a sixteenth of its probes
+# of every kind (tests/test_index.cpp); natively and sanitized, all of them.
+if(CMAKE_CROSSCOMPILING)
+  set_tests_properties(test_index PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
+endif()
 
 # Per-ISA conformance: one test per ISA, labelled with it (ctest -L avx2);
 # exit code 77 = this CPU lacks the ISA = reported as skipped.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -24,6 +25,17 @@ using glint::NormalIndex;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// GLINT_TEST_SMALL=1 (set by CTest for the emulated AArch64 run): a sixteenth
+// of the probes of every kind (the cube corners, poles and hostile h all).
+bool small() {
+  static const bool is_small = [] {
+    const char* e = std::getenv("GLINT_TEST_SMALL");
+    return e && *e && *e != '0';
+  }();
+  return is_small;
+}
+int scaled(int count) { return small() ? std::max(count / 16, 8) : count; }
 
 // Owns nine SoA arrays.
 struct Soup {
@@ -100,6 +112,7 @@ std::vector<glm::vec3> probe_directions(const Soup& s, std::uint32_t resolution,
   std::mt19937_64 rng(seed);
   std::vector<glm::vec3> h;
   const auto unit = [&] { return glint::test::detail::to_f(glint::test::random_unit_d(rng)); };
+  random_count = scaled(random_count);
   for (int i = 0; i < random_count; ++i) h.push_back(unit());
   for (int sx : {-1, 1})
     for (int sy : {-1, 1})
@@ -253,20 +266,20 @@ TEST_CASE("index: query equals the detect scan on random soups with wide, degene
 TEST_CASE("index: slivers whose exact region reaches the antipode") {
   const auto m = glint::tools::bumpy_sphere(7);
   Soup all = from_mesh(m.normals, m.indices);
-  std::vector<std::uint8_t> out(all.size());
-  Soup slivers;
-  std::vector<glm::vec3> antipodes;
+  std::vector<float> ax(all.size()), ay(all.size()), az(all.size());
   for (std::size_t i = 0; i < all.size(); ++i) {
     const glm::vec3 anti = -glm::normalize(all.corner(i, 0) + all.corner(i, 1) + all.corner(i, 2));
-    std::uint8_t one = 0;
-    Soup single;
-    single.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
-    glint::detect(Method::exact, single.view(), anti, std::span(&one, 1));
-    if (one) {
-      slivers.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
-      antipodes.push_back(anti);
-    }
+    ax[i] = anti.x, ay[i] = anti.y, az[i] = anti.z;
   }
+  std::vector<std::uint8_t> out(all.size());
+  glint::detect(Method::exact, all.view(), glint::VectorsView{ax.data(), ay.data(), az.data(), all.size()}, out);
+  Soup slivers;
+  std::vector<glm::vec3> antipodes;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (out[i]) {
+      slivers.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
+      antipodes.push_back({ax[i], ay[i], az[i]});
+    }
   MESSAGE(slivers.size() << " of " << all.size() << " triangles accept their antipode under exact");
   REQUIRE(slivers.size() >= 20);
   // Some ordinary triangles too, so cells are shared.
@@ -303,6 +316,7 @@ TEST_CASE("index: exact at explicit resolutions, the coarsest and finer than the
   const Soup sphere = tiled_sphere();
   const Soup soup = random_soup(3);
   for (std::uint32_t r : {1u, 2u, 5u, 64u, 301u}) {
+    if (small() && (r == 2 || r == 301)) continue;
     CAPTURE(r);
     check_queries(sphere, Method::safe, {r}, 300, 64);
     check_queries(soup, Method::exact, {r}, 300, 64);
