@@ -76,7 +76,8 @@ void require_prepared_identical(const Soa& s, const char* corpus, const std::vec
         const auto got = run_prepared(prepare_on, g_isa, m, s, h);
         const long at = first_difference(expect, got);
         if (at >= 0)
-          MESSAGE("prepared on " << glint::to_string(prepare_on) << (h ? " uniform h" : " per-triangle h")
+          MESSAGE("prepared on " << std::string(glint::to_string(prepare_on))
+                                 << std::string(h ? " uniform h" : " per-triangle h")
                                  << " differs at " << at << ": " << s.describe(std::size_t(at)));
         CHECK(at == -1);
       }

@@ -85,7 +85,7 @@ Prepared prepare_inputs(const CommonArgs& a) {
     } catch (const std::invalid_argument&) {
       std::string have;
       for (Isa i : supported_isas()) have += (have.empty() ? "" : ", ") + std::string(to_string(i));
-      throw UsageError("--isa: this CPU does not support " + a.isa + " (it has: " + have + ")");
+      throw UsageError("--isa: " + a.isa + " is not supported by this CPU or build (it has: " + have + ")");
     }
   }
   try {
