@@ -283,8 +283,13 @@ int run_info() {
   std::printf("supported  %s\n", isas.c_str());
   std::printf("active     %s\n", std::string(to_string(active_isa())).c_str());
   std::printf("compiler   g++ %s\n", __VERSION__);
-  std::printf("build      %s; kernels -ffp-contract=off, per-ISA objects at -O2 (-msse4.1 | -mavx2 | "
-              "-mavx512f -mavx512dq -mavx512bw -mavx512vl)\n", GLINT_TOOL_BUILD_TYPE);
+#if defined(__aarch64__)
+  constexpr const char* isa_flags = "neon: AArch64 baseline, no -m flag";
+#else
+  constexpr const char* isa_flags = "-msse4.1 | -mavx2 | -mavx512f -mavx512dq -mavx512bw -mavx512vl";
+#endif
+  std::printf("build      %s; kernels -ffp-contract=off, per-ISA objects at -O2 (%s)\n", GLINT_TOOL_BUILD_TYPE,
+              isa_flags);
   return 0;
 }
 
