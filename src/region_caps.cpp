@@ -50,6 +50,38 @@ std::optional<Cap> cap_through(const dvec3* p, int n) {
   return with_slack({{c.x, c.y, c.z}, std::acos(std::min(1.0, lowest))});
 }
 
+// The accepted set of the exact test as a translated cone (below): the
+// three edge planes pushed out by their rounding bounds delta_e, the cone's
+// edge vectors w_e, its determinant and its apex x0. nullopt for non-finite
+// planes or an ill-conditioned corner, which would make the double
+// arithmetic too coarse for the 1e-6 slack (such triangles overflow).
+struct PushedCone {
+  dvec3 w[3];
+  double delta[3];
+  double det, sign;
+  dvec3 x0;
+};
+
+std::optional<PushedCone> pushed_cone(const float normal[9], const float tolerance[3]) {
+  PushedCone c;
+  dvec3 n[3];
+  for (int e = 0; e < 3; ++e) {
+    n[e] = dvec3(normal[3 * e], normal[3 * e + 1], normal[3 * e + 2]);
+    const double tau = tolerance[e];
+    if (!finite(tau) || !finite(n[e].x) || !finite(n[e].y) || !finite(n[e].z)) return std::nullopt;
+    c.delta[e] = tau * (1 + 1e-5) + 4e-7 * (std::fabs(n[e].x) + std::fabs(n[e].y) + std::fabs(n[e].z));
+  }
+  c.w[0] = glm::cross(n[1], n[2]);
+  c.w[1] = glm::cross(n[2], n[0]);
+  c.w[2] = glm::cross(n[0], n[1]);
+  c.det = glm::dot(n[0], c.w[0]);
+  const double scale = glm::length(n[0]) * glm::length(n[1]) * glm::length(n[2]);
+  if (!(scale > 0) || !(std::fabs(c.det) >= 1e-9 * scale)) return std::nullopt;
+  c.sign = c.det > 0 ? 1.0 : -1.0;
+  c.x0 = -(c.delta[0] * c.w[0] + c.delta[1] * c.w[1] + c.delta[2] * c.w[2]) / c.det;
+  return c;
+}
+
 }  // namespace
 
 // The kernel accepts when fl(n.h) >= -tau. The dot product's rounding is at
@@ -65,22 +97,9 @@ std::optional<Cap> cap_through(const dvec3* p, int n) {
 // (1 - W) x0 with W = sum mu_e/t_e >= 1 (else |x| < 1): a non-negative mix
 // of the p_e. So the cap through the three corners holds every accepted h.
 std::optional<Cap> exact_region(const float normal[9], const float tolerance[3]) {
-  dvec3 n[3];
-  double delta[3];
-  for (int e = 0; e < 3; ++e) {
-    n[e] = dvec3(normal[3 * e], normal[3 * e + 1], normal[3 * e + 2]);
-    const double tau = tolerance[e];
-    if (!finite(tau) || !finite(n[e].x) || !finite(n[e].y) || !finite(n[e].z)) return std::nullopt;
-    delta[e] = tau * (1 + 1e-5) + 4e-7 * (std::fabs(n[e].x) + std::fabs(n[e].y) + std::fabs(n[e].z));
-  }
-  const dvec3 w[3] = {glm::cross(n[1], n[2]), glm::cross(n[2], n[0]), glm::cross(n[0], n[1])};
-  const double det = glm::dot(n[0], w[0]);
-  const double scale = glm::length(n[0]) * glm::length(n[1]) * glm::length(n[2]);
-  // An ill-conditioned corner would make the double arithmetic too coarse
-  // for the 1e-6 slack: leave such triangles to the overflow list.
-  if (!(scale > 0) || !(std::fabs(det) >= 1e-9 * scale)) return std::nullopt;
-  const double sign = det > 0 ? 1.0 : -1.0;
-  const dvec3 x0 = -(delta[0] * w[0] + delta[1] * w[1] + delta[2] * w[2]) / det;
+  const auto cone = pushed_cone(normal, tolerance);
+  if (!cone) return std::nullopt;
+  const auto& [w, delta, det, sign, x0] = *cone;
   const double x0_2 = glm::dot(x0, x0);
   if (!(x0_2 < 0.81)) return std::nullopt;  // the argument needs |x0| < 1
   dvec3 corner[3];
@@ -107,19 +126,9 @@ std::optional<Cap> exact_region(const float normal[9], const float tolerance[3])
 // the axis line through the origin is at most P = |q| + (s + 1) tan(theta).
 // Every accepted h is within asin(P) of a or of -a.
 std::optional<CapPair> exact_region_pieces(const float normal[9], const float tolerance[3]) {
-  dvec3 n[3];
-  double delta[3];
-  for (int e = 0; e < 3; ++e) {
-    n[e] = dvec3(normal[3 * e], normal[3 * e + 1], normal[3 * e + 2]);
-    const double tau = tolerance[e];
-    if (!finite(tau) || !finite(n[e].x) || !finite(n[e].y) || !finite(n[e].z)) return std::nullopt;
-    delta[e] = tau * (1 + 1e-5) + 4e-7 * (std::fabs(n[e].x) + std::fabs(n[e].y) + std::fabs(n[e].z));
-  }
-  const dvec3 w[3] = {glm::cross(n[1], n[2]), glm::cross(n[2], n[0]), glm::cross(n[0], n[1])};
-  const double det = glm::dot(n[0], w[0]);
-  const double scale = glm::length(n[0]) * glm::length(n[1]) * glm::length(n[2]);
-  if (!(scale > 0) || !(std::fabs(det) >= 1e-9 * scale)) return std::nullopt;
-  const double sign = det > 0 ? 1.0 : -1.0;
+  const auto cone = pushed_cone(normal, tolerance);
+  if (!cone) return std::nullopt;
+  const auto& [w, delta, det, sign, x0] = *cone;
   dvec3 u[3], sum(0.0);
   for (int e = 0; e < 3; ++e) sum += u[e] = w[e] * (sign / glm::length(w[e]));
   if (!(glm::length(sum) > 0)) return std::nullopt;
@@ -127,7 +136,6 @@ std::optional<CapPair> exact_region_pieces(const float normal[9], const float to
   const double m = std::min({glm::dot(a, u[0]), glm::dot(a, u[1]), glm::dot(a, u[2])});
   if (!(m > 0.5)) return std::nullopt;  // theta < 60°
   const double tan_theta = std::sqrt(1 - m * m) / m;
-  const dvec3 x0 = -(delta[0] * w[0] + delta[1] * w[1] + delta[2] * w[2]) / det;
   const double s = -glm::dot(x0, a);
   const double q = glm::length(x0 + s * a);
   const double p = q + (std::fabs(s) + 1) * tan_theta;

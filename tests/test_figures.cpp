@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/glint.hpp"
+#include "tests/support/run_command.hpp"
 #include "tools/png.hpp"
 #include "tools/svg.hpp"
 
@@ -31,33 +32,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out, err;
-};
+using glint::test::Run;
+using glint::test::slurp;
 
 const fs::path& scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("glint_figure_tests_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = glint::test::make_scratch("glint_figure_tests");
   return dir;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-Run run_command(const std::string& command) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const int status = std::system((command + " >" + out.string() + " 2>" + err.string()).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
+Run run_command(const std::string& command) { return glint::test::run_command(scratch(), command); }
 Run run(const std::string& args) { return run_command(std::string(GLINT_TOOL) + " " + args); }
 
 // Well-formed XML as far as an SVG file needs: one root element, every tag
