@@ -67,6 +67,10 @@ include(CMakeFindDependencyMacro)
 # GLM is part of glint's public API (glm::vec3 in glint.hpp). xsimd is not
 # needed: it is used only inside libglint.a.
 find_dependency(glm CONFIG)
+# libglint.a's own dependencies (glint::Mesh), which its consumers link:
+# meshoptimizer (clustering) and oneTBB (Threads::all).
+find_dependency(meshoptimizer CONFIG)
+find_dependency(TBB CONFIG)
 
 include("${CMAKE_CURRENT_LIST_DIR}/glintTargets.cmake")
 check_required_components(glint)
@@ -134,8 +138,9 @@ mark_as_advanced(GLINT_PKGCONFIG_REQUIRES)
 
 # glint.hpp needs C++20; pkg-config has no portable way to say so (no -std in
 # Cflags: it would override the consumer's choice). Compile with -std=c++20 or
-# later. Nothing in Libs.private: libglint.a needs only the C++ standard
-# library, which the C++ compiler driver links.
+# later. libglint.a is static, so its own dependencies (meshoptimizer and
+# oneTBB, for glint::Mesh) go in Libs, not Libs.private: a plain
+# `pkg-config --libs glint` must link.
 file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/glint.pc @ONLY CONTENT [=[
 prefix=@GLINT_PC_PREFIX@
 libdir=@GLINT_PC_LIBDIR@
@@ -146,6 +151,6 @@ Description: SIMD batch kernels: can the specular highlight centre fall on each 
 Version: @glint_VERSION@
 Requires: @GLINT_PKGCONFIG_REQUIRES@
 Cflags: -I${includedir}
-Libs: -L${libdir} -lglint
+Libs: -L${libdir} -lglint -lmeshoptimizer -ltbb
 ]=])
 install(FILES ${PROJECT_BINARY_DIR}/glint.pc DESTINATION ${GLINT_PC_DIR})

@@ -21,6 +21,9 @@ add_library(glint STATIC
   src/cube_map.cpp
   src/region_caps.cpp
   src/normal_index.cpp
+  kernels/reference/mesh.cpp
+  src/mesh_build.cpp
+  src/mesh_query.cpp
   dispatch/select.cpp
   dispatch/scalar.cpp
   dispatch/byte_of_bit.cpp
@@ -39,6 +42,12 @@ target_sources(glint PRIVATE src/version.cpp)
 # of the exported link interface, where a static library's PRIVATE deps would
 # otherwise appear as $<LINK_ONLY:xsimd>.
 target_link_libraries(glint PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:xsimd>)
+# glint::Mesh: meshoptimizer clusters the triangles, oneTBB runs Threads::all.
+# Private to the library's sources, but a static library's consumers link
+# them: cmake/GlintInstall.cmake finds them again for find_package(glint).
+find_package(meshoptimizer REQUIRED CONFIG)
+find_package(TBB REQUIRED CONFIG)
+target_link_libraries(glint PRIVATE meshoptimizer::meshoptimizer TBB::tbb)
 target_compile_options(glint PRIVATE ${GLINT_NUMERIC_FLAGS} -Wall -Wextra)
 
 # One translation unit per ISA, each with its own flags and namespace. They are

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "glint/glint.hpp"
+#include "kernels/mesh_layout.hpp"
 #include "kernels/placement_limits.hpp"
 #include "kernels/prepared_layout.hpp"
 
@@ -36,6 +37,15 @@ struct Kernels {
                         std::uint8_t* out);
   void (*place_varying)(const TriangleNormalsView&, const VectorsView&, const placement::SpotLimits&,
                         std::uint8_t* out);
+
+  // glint::Mesh (kernels/mesh_layout.hpp): `first` and `count` are whole
+  // padded blocks; out receives `count` entries.
+  void (*mesh_cluster_masks)(const mesh::Clusters&, std::size_t first, std::size_t count, const mesh::Frame&,
+                             std::uint64_t* out);
+  void (*mesh_place)(const mesh::Triangles&, std::size_t first, std::size_t count, const mesh::Frame&,
+                     std::uint8_t* out);
+  void (*mesh_masks)(const mesh::Triangles&, std::size_t first, std::size_t count, const mesh::Frame&,
+                     std::uint64_t lights, std::uint64_t* out);
 };
 
 // Each build has the tables of its target's ISAs only (cmake/GlintKernels.cmake

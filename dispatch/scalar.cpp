@@ -1,5 +1,6 @@
 // The scalar path: the reference itself.
 #include "dispatch/kernels.hpp"
+#include "kernels/reference/mesh.hpp"
 #include "kernels/reference/reference.hpp"
 
 namespace glint::dispatch {
@@ -29,7 +30,8 @@ const Kernels& scalar_kernels() {
                                  &r::prepare_projected, &r::prepare_exact,     &r::prepare_cone,
                                  &r::projected_uniform, &r::projected_varying, &r::exact_uniform,
                                  &r::exact_varying,     &r::cone_uniform,      &r::cone_varying,
-                                 &place_uniform,        &place_varying};
+                                 &place_uniform,        &place_varying,
+                                 &r::mesh_cluster_masks, &r::mesh_place,       &r::mesh_masks};
   return table;
 }
 

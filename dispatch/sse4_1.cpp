@@ -1,6 +1,7 @@
 // The sse4_1 path: glint's SIMD kernels instantiated for xsimd::sse4_1, compiled
 // with this ISA's flags (cmake/GlintKernels.cmake) inside its own namespace.
 #define GLINT_ISA_NAMESPACE isa_sse4_1
+#include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
 #include "kernels/simd/prepared.hpp"
 #include "dispatch/kernels.hpp"
@@ -11,11 +12,13 @@ const Kernels& sse4_1_kernels() {
   using K = isa_sse4_1::Kernel<xsimd::sse4_1>;
   using P = isa_sse4_1::PreparedKernel<xsimd::sse4_1>;
   using S = isa_sse4_1::PlacementKernel<xsimd::sse4_1>;
+  using G = isa_sse4_1::MeshKernel<xsimd::sse4_1>;
   static constexpr Kernels table{Isa::sse4_1,           &K::detect_uniform,    &K::detect_varying,
                                  &P::prepare_projected, &P::prepare_exact,     &P::prepare_cone,
                                  &P::projected_uniform, &P::projected_varying, &P::exact_uniform,
                                  &P::exact_varying,     &P::cone_uniform,      &P::cone_varying,
-                                 &S::place_uniform,     &S::place_varying};
+                                 &S::place_uniform,     &S::place_varying,
+                                 &G::cluster_masks,     &G::place,             &G::masks};
   return table;
 }
 

@@ -71,3 +71,30 @@ inline constexpr float spot_normal_per_length = 10.0f * u;
 inline constexpr float spot_between = 24.0f * u;
 
 }  // namespace glint::margins
+
+namespace glint::margins {
+
+// glint::Mesh (docs/mesh.md §4). The halfway vector at a ball's centre c is
+// w_f = fl(l_f + v_f), l_f and v_f the normalized float directions to the
+// light and the eye; over the ball, h(p) stays within asin(sigma) of w_f's
+// direction, sigma = fl((chord_L + chord_V + turn_absolute) / |w_f|) *
+// (1 + turn_relative), where chord_X = x (1 + x^2 / 2), x = r / |X - c|.
+// turn_absolute bounds |w_f - w(c)| (21.6u: each direction's normalization
+// and rounding, 9.8u, and the sum's, 2u); turn_relative the relative error
+// of the chords, their sum, |w_f| and the quotient (31u).
+inline constexpr float turn_absolute = 33.0f * u;
+inline constexpr float turn_relative = 48.0f * u;
+// The spot limits widened by that turn are computed per lane in float:
+// (chord(rho) + chord(sigma)) * (1 + spot_relative + limit_relative) +
+// spot_absolute, likewise the sine. limit_relative covers the 6u of those
+// few float operations.
+inline constexpr float limit_relative = 10.0f * u;
+// Cluster level: (cluster, light) is decided "not reached" when
+// axis . h_f < cos(theta + rho + asin(sigma)) - cluster_cosine, the cosine
+// formed from the cone's and the spot's cos/sin in float (17u) and the dot
+// product's error with h_f's normalization (12u); only while sigma <=
+// cluster_max_turn, which keeps sqrt(1 - sigma^2) well-conditioned.
+inline constexpr float cluster_cosine = 44.0f * u;
+inline constexpr float cluster_max_turn = 0.5f;
+
+}  // namespace glint::margins

@@ -274,3 +274,6 @@ std::optional<Isa> parse_isa(std::string_view);
 // The normal-space index for static meshes: queries in time proportional to
 // their answer.
 #include "glint/index.hpp"
+// Static meshes under point and directional lights: which triangles each
+// light's highlight can reach, clustered and many lights at once.
+#include "glint/mesh.hpp"

@@ -15,6 +15,10 @@
 
 namespace glint {
 
+namespace detail {
+struct MeshAccess;  // the tests' view of the internals
+}
+
 // ---------------------------------------------------------------------------
 // Lights and the eye (docs/mesh.md §1)
 // ---------------------------------------------------------------------------
@@ -155,6 +159,7 @@ class Mesh {
   struct Data;  // internal
 
  private:
+  friend struct detail::MeshAccess;
   std::unique_ptr<Data> data_;
 };
 
