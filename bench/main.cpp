@@ -7,6 +7,7 @@ int main(int argc, char** argv) {
   glint::bench::register_baselines(sizes);
   glint::bench::register_glint(sizes);
   glint::bench::register_index();
+  glint::bench::register_mesh();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -14,5 +14,6 @@ const Corpus& corpus(std::size_t n, bool mesh_like);
 void register_glint(const std::vector<std::size_t>& sizes);      // bench_detect.cpp
 void register_baselines(const std::vector<std::size_t>& sizes);  // bench_baselines.cpp
 void register_index();                                           // bench_index.cpp
+void register_mesh();                                            // bench_mesh.cpp
 
 }  // namespace glint::bench

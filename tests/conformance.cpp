@@ -4,7 +4,7 @@
 // awkward count and alignment. Exit code 77 (CTest: skipped) when this CPU
 // lacks ISA: an ISA that cannot run is reported, never silently passed.
 // (tests/CMakeLists.txt registers only the ISAs of the build: x86-64's three,
-// or neon on AArch64.)
+// or neon on AArch64.) glint::Mesh's part is tests/conformance_mesh.cpp.
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
@@ -17,17 +17,22 @@
 #include <vector>
 
 #include "glint/glint.hpp"
+#include "support/conformance.hpp"
 #include "support/generators.hpp"
 #include "support/soa.hpp"
 
+namespace glint::test {
+Isa g_isa = Isa::scalar;
+std::size_t g_random_count = 1000000;
+}  // namespace glint::test
+
 using glint::Isa;
 using glint::Method;
+using glint::test::g_isa;
+using glint::test::g_random_count;
 using glint::test::Soa;
 
 namespace {
-
-Isa g_isa = Isa::scalar;
-std::size_t g_random_count = 1000000;
 
 std::vector<std::uint8_t> run_on(Isa isa, Method m, const Soa& s, const glm::vec3* uniform_h) {
   glint::force_isa(isa);
