@@ -20,7 +20,8 @@ if(NOT GLINT_MESH_IO AND (GLINT_BUILD_TOOLS OR GLINT_FUZZ))
 endif()
 
 # Debian's xsimdTargets.cmake names `xtl` as a link dependency without finding
-# it; without a target of that name CMake would pass -lxtl to the linker.
+# it; without a target of that name CMake would pass -lxtl to the linker
+# (docs/xsimd.md §1, with the other xsimd 8.1 facts the build relies on).
 if(NOT TARGET xtl)
   add_library(xtl INTERFACE IMPORTED)
 endif()

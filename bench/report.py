@@ -2,7 +2,7 @@
 """Turns glint_bench's JSON into docs/performance.md and a plot.
 
 Every figure comes from the JSON of one run; nothing is typed in.
-Usage: report.py RESULTS.json OUT.md OUT.png
+Usage: report.py RESULTS_JSON OUT_MARKDOWN OUT_PNG
 """
 import json
 import re

@@ -1,7 +1,8 @@
 # The glint static library: public API, scalar reference, and one object per
 # SIMD instruction set.
 
-# Every kernel and the reference must round identically: no FMA contraction.
+# Every kernel and the reference must round identically: no FMA contraction
+# (docs/xsimd.md §5).
 set(GLINT_NUMERIC_FLAGS -ffp-contract=off -fno-fast-math)
 
 add_library(glint STATIC
@@ -45,7 +46,8 @@ target_compile_options(glint PRIVATE ${GLINT_NUMERIC_FLAGS} -Wall -Wextra)
 # built at -O2 in every build type: at -O0 the ISA objects would each emit
 # out-of-line copies of the same inline functions (xsimd's, the standard
 # library's) and the linker would keep one, possibly an AVX-512 copy called
-# from the SSE path. tests/check_isa_symbols.cmake verifies none is shared.
+# from the SSE path. tests/check_isa_symbols.cmake verifies none is shared
+# (docs/xsimd.md §3, §4).
 #
 # Which ISAs: those of the target processor. x86-64 has three, each needing
 # its -m flags and the CPU check of cpu_features_x86.cpp; on AArch64, NEON is

@@ -1,6 +1,6 @@
 // glint's own CPU detection for x86-64 builds (xsimd 8.1's has known bugs: the
 // AVX bit from the wrong cpuid leaf, no XCR0 check, a linear ranking of a
-// feature tree; see ../shared/notes/xsimd-8.1.md). cpuid says what the CPU
+// feature tree; docs/xsimd.md §2). cpuid says what the CPU
 // has, xgetbv what the OS saves on a context switch; a path needs both.
 // (dispatch/cpu_features_aarch64.cpp is the AArch64 build's counterpart.)
 #include <cpuid.h>

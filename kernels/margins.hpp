@@ -16,12 +16,14 @@ namespace glint::margins {
 inline constexpr float u = 0x1p-24f;
 
 // Normalizing a vector (pre-scale by the largest |component|, then divide by
-// the length) moves it by at most 4.5u; we use delta = 5u below.
+// the length) moves it by at most 4.5u; we use delta = 5u below
+// (docs/margins.md §1).
 
 // exact: |computed s*det(A,B,H) - true s*det(A,B,H)| <=
 //   exact_corner * (bound|H-A| + bound|H-B| + |B-A|) + exact_edge * |B-A|
 // for every H inside the triangle. exact_corner covers the normalization of
-// A, B and H (delta each, first order), exact_edge the cross and dot products.
+// A, B and H (delta each, first order), exact_edge the cross and dot products
+// (docs/margins.md §2).
 inline constexpr float exact_corner = 7.5f * u;
 inline constexpr float exact_edge = 12.0f * u;
 // det(A,B,C) itself, for the orientation sign and the degeneracy test:
@@ -33,19 +35,20 @@ inline constexpr float convex_cap_chord = 1.4f;
 
 // cone: accept iff |H - X|^2 <= lim^2, lim = dmax * (1 + cone_relative) + cone_absolute,
 // X = normalize(Na+Nb+Nc), dmax = max |Ni - X|. lim^2 >= cone_hemisphere means
-// the cap is no longer convex (half-angle ~90°): accept everything.
+// the cap is no longer convex (half-angle ~90°): accept everything
+// (docs/margins.md §3).
 inline constexpr float cone_relative = 16.0f * u;
 inline constexpr float cone_absolute = 16.0f * u;
 inline constexpr float cone_hemisphere = 1.99f;
 
 // safe: a triangle is decided in projection only if all three normals have
 // a component of at least safe_min_axis on the projection axis's side
-// (within ~75.5° of the axis); the others get the exact test.
+// (within ~75.5° of the axis); the others get the exact test (docs/safe.md §6).
 inline constexpr float safe_min_axis = 0.25f;
 // safe: each line's intercept is pushed out by
 //   mu = safe_absolute + safe_per_bisector / min(|A+B|, |B+C|, |C+A|)
 // in projected coordinates (the bisector normalize(A+B) loses accuracy as
-// |A+B| shrinks; everything else is at the unit-vector floor).
+// |A+B| shrinks; everything else is at the unit-vector floor; docs/margins.md §4).
 inline constexpr float safe_absolute = 54.0f * u;
 inline constexpr float safe_per_bisector = 43.0f * u;
 
@@ -63,7 +66,8 @@ namespace glint::margins {
 // rounding turns a short chord's direction by up to 2 delta / |edge|);
 // the "foot between the corners" test, (p x h).n >= 0, errs towards
 // "between" by spot_between * (|n| + |h - p|): the plain cross product's
-// rounding times |n|, plus the error of n times |p x h| <= |h - p|.
+// rounding times |n|, plus the error of n times |p x h| <= |h - p|
+// (docs/margins.md §5).
 inline constexpr float spot_relative = 16.0f * u;
 inline constexpr float spot_absolute = 16.0f * u;
 inline constexpr float spot_normal = 16.0f * u;

@@ -1,4 +1,4 @@
-// The prepared (two-phase) form of each method (METHOD.md §5), shared by the
+// The prepared (two-phase) form of each method (docs/method.md §8), shared by the
 // reference, the SIMD kernels and src/prepared.cpp. Everything is SoA: one
 // array per field, `count` entries each.
 //

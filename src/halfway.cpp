@@ -1,4 +1,4 @@
-// Halfway vectors from a scene's light and eye (METHOD.md §1: H = normalize(L + V)).
+// Halfway vectors from a scene's light and eye (docs/method.md §1: H = normalize(L + V)).
 #include <stdexcept>
 #include <string>
 

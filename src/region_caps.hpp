@@ -1,5 +1,5 @@
 // Caps that provably hold every direction a float kernel can accept: the
-// filing regions of the normal index (docs/index.md, "Why the index is exact").
+// filing regions of the normal index (docs/index.md §2).
 //
 // Each function takes one triangle's prepared form (kernels/prepared_layout.hpp),
 // exactly the floats the kernels compare against, and returns a cap (centre,

@@ -1,4 +1,4 @@
-// A real mesh (METHOD.md §3: real meshes are harder than random triangles):
+// A real mesh (docs/method.md §7: real meshes are harder than random triangles):
 // the Stanford bunny with its smooth vertex normals, 100 random h.
 #include <doctest/doctest.h>
 

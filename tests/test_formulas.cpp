@@ -83,7 +83,7 @@ TEST_CASE("formula (3): the bisector N_1/2 = (Na + Nb) / (2 cos(phi/2))") {
 TEST_CASE("the paper's triangle abc for a triangle one can draw") {
   // Normals 20° around the z axis at azimuths 0°, 120°, 240°: an equilateral
   // projected triangle in XOY centred on the origin. The triangle lies on the
-  // origin's side of every chord, so the arcs bulge outward (METHOD.md §3):
+  // origin's side of every chord, so the arcs bulge outward (docs/method.md §4):
   // each line through M lies outside its chord, and abc contains a'b'c'.
   const float r = std::sin(0.349066f), z = std::cos(0.349066f);
   const vec3 na(r, 0.0f, z), nb(r * -0.5f, r * 0.8660254f, z), nc(r * -0.5f, r * -0.8660254f, z);

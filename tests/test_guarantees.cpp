@@ -1,11 +1,11 @@
-// The guarantees of METHOD.md §4, checked against the independent oracle of
+// The guarantees of docs/method.md §5, checked against the independent oracle of
 // tests/support/oracle.hpp (exact sign of double-precision triple products
 // on the float inputs):
 // - safe, exact and cone never reject an h that is truly inside, over more
 //   than 10^6 random triangles of radius 0.1° to 60° with h in a cap around
 //   them and on, just inside and just outside their edges and corners;
 // - exact and safe are tight: per radius bucket, accepted / truly inside.
-// paper and paper_xoy miss (METHOD.md §3): their rates are printed.
+// paper and paper_xoy miss (docs/method.md §4): their rates are printed.
 #include <doctest/doctest.h>
 
 #include <cstdio>
@@ -77,7 +77,7 @@ TEST_CASE("safe, exact and cone never miss: 1.2M random and adversarial cases") 
   CHECK(t.missed[int(Method::safe)] == 0);
   CHECK(t.missed[int(Method::exact)] == 0);
   CHECK(t.missed[int(Method::cone)] == 0);
-  // The reproductions do miss, as METHOD.md §3 says they do.
+  // The reproductions do miss, as docs/method.md §4 says they do.
   CHECK(t.missed[int(Method::paper)] > 0);
   CHECK(t.missed[int(Method::paper_xoy)] > t.missed[int(Method::paper)]);
 }

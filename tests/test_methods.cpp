@@ -86,7 +86,7 @@ TEST_CASE("the paper's line through the bisector can cut into the triangle") {
   // Edge AB at polar 25°, C at 45°: the triangle lies on the far side of
   // chord a'b' from the projection origin, the projected arc dents inward,
   // and the paper's tangent at M_ab passes inside the region near A and B
-  // (METHOD.md §3). h on the arc near A, nudged inside, is truly inside.
+  // (docs/method.md §4). h on the arc near A, nudged inside, is truly inside.
   const vec3 a = polar(25, -20), b = polar(25, 20), c = polar(45, 0);
   int paper_misses = 0, xoy_misses = 0;
   for (double t : {0.02, 0.05, 0.1, 0.15}) {

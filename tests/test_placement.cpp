@@ -1,4 +1,4 @@
-// Spot placement (METHOD.md §6) against an independent double-precision
+// Spot placement (docs/method.md §6) against an independent double-precision
 // model of the spot and the triangle.
 #include <doctest/doctest.h>
 

@@ -5,7 +5,7 @@
 // around the centre of its normals (normalize(Na+Nb+Nc)) whose angular
 // radius is 1.5x the triangle's (the angle to its farthest corner): the h a
 // triangle's decision actually depends on, inside it and all around its
-// edges (METHOD.md §3 measures the same way). The method runs through the
+// edges (docs/method.md §7 measures the same way). The method runs through the
 // public per-triangle-h detect(); the exact oracle (tests/support/oracle.hpp:
 // exact signs of triple products on the float inputs) says which h are truly
 // inside. Triangles the oracle cannot decide (non-finite or zero normals,

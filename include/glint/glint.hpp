@@ -3,7 +3,7 @@
 //
 // The highlight centre lies on a triangle exactly when the halfway vector H lies
 // in the spherical triangle spanned by the triangle's three vertex normals
-// (docs: METHOD.md §1). glint answers that question for structure-of-arrays
+// (docs/method.md §1). glint answers that question for structure-of-arrays
 // batches, 4/8/16 triangles per SIMD step, on the widest instruction set the CPU
 // has, with every path producing exactly the bytes of the scalar reference.
 //
@@ -93,12 +93,12 @@ class TriangleNormals {
 };
 
 // ---------------------------------------------------------------------------
-// Methods (METHOD.md §4)
+// Methods (docs/method.md §5; safe's construction and proof: docs/safe.md)
 // ---------------------------------------------------------------------------
 
 enum class Method : std::uint8_t {
   // The paper's construction literally, projected on the XOY plane, plus the
-  // hemisphere check. A reproduction: it MISSES highlights (METHOD.md §3).
+  // hemisphere check. A reproduction: it MISSES highlights (docs/method.md §4).
   paper_xoy,
   // The paper's construction on the plane of the dominant axis of Na+Nb+Nc,
   // plus the hemisphere check. A reproduction: fewer misses, still misses.
@@ -132,7 +132,7 @@ void detect(Method, const TriangleNormalsView& tris, const VectorsView& h,
             std::span<std::uint8_t> out);
 
 // ---------------------------------------------------------------------------
-// Prepared (two-phase) detection for static meshes (METHOD.md §5)
+// Prepared (two-phase) detection for static meshes (docs/method.md §8)
 // ---------------------------------------------------------------------------
 
 // Everything a method computes before it looks at h, stored per triangle in
@@ -188,7 +188,7 @@ void detect(const Prepared& p, const glm::vec3& h, std::span<std::uint8_t> out);
 void detect(const Prepared& p, const VectorsView& h, std::span<std::uint8_t> out);
 
 // ---------------------------------------------------------------------------
-// Spot placement (METHOD.md §6)
+// Spot placement (docs/method.md §6)
 // ---------------------------------------------------------------------------
 
 // Where the light spot sits relative to a triangle. The spot is the cap of

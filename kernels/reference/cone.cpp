@@ -1,4 +1,4 @@
-// METHOD.md §4 `cone`: the normal cone a cluster-culling renderer would use.
+// docs/method.md §5.3 `cone`: the normal cone a cluster-culling renderer would use.
 // Its cap is tested in chord form, |h - axis| <= max |corner - axis|, which
 // equals the cosine form in exact arithmetic and keeps its precision for tiny
 // triangles, where 1 - cos(half-angle) is below float's resolution near 1.

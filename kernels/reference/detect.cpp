@@ -1,4 +1,4 @@
-// detect_one(): the decision ladder shared by all methods (METHOD.md §4):
+// detect_one(): the decision ladder shared by all methods (docs/method.md §5.1):
 // hostile input -> 1; a degenerate spherical triangle -> the cone rule; then
 // the method itself.
 #include "reference.hpp"

@@ -1,8 +1,8 @@
-// METHOD.md §4 `exact`: h is in the spherical triangle iff it is on the inner
+// docs/method.md §5.2 `exact`: h is in the spherical triangle iff it is on the inner
 // side of all three edge great circles, s*det(a,b,h) >= 0 and its two cyclic
 // shifts, with s the orientation sign det(a,b,c). Each product is allowed to
 // fall short of 0 by tau, its rounding bound for any h inside the triangle
-// (docs/margins.md), so no inside h is rejected and nothing farther than tau
+// (docs/margins.md §2), so no inside h is rejected and nothing farther than tau
 // is accepted.
 #include "../margins.hpp"
 #include "reference.hpp"

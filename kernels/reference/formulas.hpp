@@ -1,8 +1,8 @@
-// The paper's formulas (1)-(3), one small function each (METHOD.md §2).
+// The paper's formulas (1)-(3), one small function each (docs/method.md §3).
 //
 // A line in the projection plane is y = k*x + b. A chord steeper than 45°
 // cannot be written that way without a huge k, so it is stored as
-// x = k*y + b instead and flagged `steep` (METHOD.md §4): every line keeps
+// x = k*y + b instead and flagged `steep` (docs/method.md §3): every line keeps
 // |k| <= 1. In the line's own frame a point has a `primary` coordinate (y, or
 // x when steep) and a `secondary` one (x, or y when steep), and the line is
 // primary = k * secondary + b.
@@ -58,7 +58,7 @@ inline float side_value(const vec2& p, const Line& line) {
   return intercept_through(p, line.k, line.steep) - line.b;
 }
 
-// The half-plane test of METHOD.md §2 step 5: p is on the kept side (inclusive).
+// The per-edge half-plane test of docs/method.md §3: p is on the kept side (inclusive).
 inline bool on_kept_side(float side_value_of_p, bool keep_positive) {
   return keep_positive ? side_value_of_p >= 0.0f : side_value_of_p <= 0.0f;
 }

@@ -1,4 +1,4 @@
-// Spot placement (METHOD.md §6), one triangle at a time. The spot is the cap
+// Spot placement (docs/method.md §6), one triangle at a time. The spot is the cap
 // of directions within rho of h. Distances are compared as chords and sines
 // (no acos/asin: the limits come precomputed), and every comparison that
 // could turn a lit triangle into `outside` is widened by its rounding bound.

@@ -1,4 +1,4 @@
-// The prepared (two-phase) form, one triangle at a time (METHOD.md §5;
+// The prepared (two-phase) form, one triangle at a time (docs/method.md §8;
 // layout in kernels/prepared_layout.hpp). prepare stores what the fused
 // reference computes before it looks at h; a frame reads it back and does
 // only the h-dependent half: per line one multiply, two subtractions and a

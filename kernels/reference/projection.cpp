@@ -1,6 +1,7 @@
-// The projection methods (METHOD.md §2, §4): `paper` and `paper_xoy` build the
+// The projection methods (docs/method.md §3, §5.4): `paper` and `paper_xoy` build the
 // paper's straight triangle abc; `safe` keeps its slopes and moves each line
-// out until it provably contains the projected spherical triangle.
+// out until it provably contains the projected spherical triangle (the proof:
+// docs/safe.md, whose steps the code below follows).
 #include "../margins.hpp"
 #include "reference.hpp"
 
@@ -76,7 +77,7 @@ namespace {
 // Nine points whose convex hull holds the projected spherical triangle: the
 // three corners and, for each arc p'q' with projected bisector M, the far
 // corners M -/+ (q'-p')/2 of the parallelogram p', q', q'+v, p'+v that holds
-// the projected arc (v = M - (p'+q')/2; METHOD.md §3). Also the smallest
+// the projected arc (v = M - (p'+q')/2; docs/safe.md §2, §3). Also the smallest
 // |from + to|^2 over the edges, which sizes the rounding margin.
 float safe_hull(const SphericalTriangle& t, const Projection& p, vec2 hull[9], vec2 bisectors[3]) {
   Edge e[3];
@@ -97,7 +98,7 @@ float safe_hull(const SphericalTriangle& t, const Projection& p, vec2 hull[9], v
   return shortest_sum2;
 }
 
-// The rounding margin of safe's lines (docs/margins.md, safe).
+// The rounding margin of safe's lines (docs/margins.md §4, docs/safe.md §8).
 float margin_for(float shortest_sum2) {
   return margins::safe_absolute + margins::safe_per_bisector / std::sqrt(shortest_sum2);
 }

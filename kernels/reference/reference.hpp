@@ -27,7 +27,7 @@ struct SphericalTriangle {
 
 SphericalTriangle analyse(const vec3& na, const vec3& nb, const vec3& nc);
 
-// METHOD.md §4 `cone`: the cap around normalize(a+b+c) through the farthest
+// docs/method.md §5.3 `cone`: the cap around normalize(a+b+c) through the farthest
 // corner, as |h - axis|^2 <= limit2 (the prepared form: 4 floats).
 struct ConeCap {
   vec3 axis;
@@ -37,7 +37,7 @@ ConeCap cone_cap(const SphericalTriangle&);
 bool cone_test(const ConeCap&, const vec3& h);
 bool cone_accepts(const SphericalTriangle&, const vec3& h);
 
-// METHOD.md §4 `exact` (t must not be degenerate): s*det(.,.,h) >= -tau on
+// docs/method.md §5.2 `exact` (t must not be degenerate): s*det(.,.,h) >= -tau on
 // all three edges, as dot(normal[i], h) >= -tolerance[i] with the normals
 // oriented inward (the prepared form: 12 floats).
 struct EdgePlanes {

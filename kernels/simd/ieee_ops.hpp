@@ -3,7 +3,7 @@
 // std::sqrt do. The kernels call these, never xsimd's operator/ or
 // xsimd::sqrt on floats.
 //
-// Why not xsimd's own: on x86 they are divps/sqrtps (and their AVX, AVX-512
+// Why not xsimd's own (docs/xsimd.md §6): on x86 they are divps/sqrtps (and their AVX, AVX-512
 // forms), correctly rounded. On AArch64, xsimd 8.1 is not: neon64 overrides
 // division and sqrt only for double (vdivq_f64, vsqrtq_f64) and inherits the
 // float versions of its 32-bit ARM base, xsimd/arch/xsimd_neon.hpp, written for

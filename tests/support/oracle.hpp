@@ -5,7 +5,7 @@
 // too, as the ground truth of `glint detect --truth-samples` and the figures
 // (tools/truth.cpp), so the shipped numbers and the tests share one oracle.
 //
-// Definition used (METHOD.md §1, §4 `exact` without τ). The closed spherical
+// Definition used (docs/method.md §1, §5.2 `exact` without τ). The closed spherical
 // triangle is the positive hull {αNa + βNb + γNc : α, β, γ >= 0} of the three
 // normals. With D = det(Na, Nb, Nc) != 0, write H = αNa + βNb + γNc; then
 //   det(Na, Nb, H) = γ·D,  det(Nb, Nc, H) = α·D,  det(Nc, Na, H) = β·D,

@@ -54,7 +54,7 @@ Configuration find_miss(std::uint64_t seed) {
   int best_misses = 0;
   double best_depth = 0;
   for (int candidate = 0; candidate < kCandidates; ++candidate) {
-    // Large triangles well away from the projection axis, where METHOD.md §3
+    // Large triangles well away from the projection axis, where docs/method.md §4
     // says the arcs dent into the region.
     const glm::dvec3 centre = direction(between_degrees(rng, 30, 50), rng.between(0, 2 * std::numbers::pi));
     const double radius = between_degrees(rng, 15, 30), turn = rng.between(0, 2 * std::numbers::pi);
