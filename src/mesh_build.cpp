@@ -17,6 +17,7 @@
 namespace glint {
 namespace {
 
+using detail::round_down;
 using detail::round_up;
 using glm::dvec3;
 
@@ -24,9 +25,11 @@ constexpr const char* kWho = "glint::Mesh::build";
 // A coordinate beyond this marks its triangle hostile: every distance the
 // kernels form from such points stays far from float overflow (docs/mesh.md §4).
 constexpr float kMaxCoordinate = 0x1p60f;
-// meshopt_buildMeshlets' vertex limit per cluster (its maximum is 255); with
-// 64 triangles a regular grid patch needs about 45 vertices.
-constexpr std::size_t kMaxClusterVertices = 64;
+// meshopt_buildMeshlets' vertex limit per cluster (its maximum is 255): three
+// per triangle, so that meshes whose triangles share no vertex (STL files,
+// flat-shaded exports) still fill clusters of 64 triangles; a connected grid
+// patch of 64 triangles needs about 45.
+constexpr std::size_t kMaxClusterVertices = 3 * mesh::max_cluster_triangles;
 // meshopt's weight of its triangles' face-normal cone against compactness.
 constexpr float kConeWeight = 0.5f;
 
@@ -225,8 +228,9 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
     // A cone of 90° or more does not hold the blends of its normals (it is
     // not convex): such a cluster is decided per triangle only.
     const bool convex = theta < M_PI / 2 - 1e-6;
-    clu[Data::kCos][k] = convex ? float(std::cos(theta)) : -1.0f;
-    clu[Data::kSin][k] = convex ? float(std::sin(theta)) : 0.0f;
+    // Rounded outwards: the stored cone itself holds every normal.
+    clu[Data::kCos][k] = convex ? round_down(std::cos(theta)) : -1.0f;
+    clu[Data::kSin][k] = convex ? round_up(std::sin(theta)) : 0.0f;
   }
   for (std::size_t k = clusters.size(); k < d.padded_clusters(); ++k) {
     clu[Data::kBallRadius][k] = INFINITY;

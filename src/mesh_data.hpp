@@ -21,6 +21,12 @@ inline float round_up(double x) {
   if (static_cast<double>(f) < x) f = std::nextafter(f, INFINITY);
   return f;
 }
+// The largest float <= x.
+inline float round_down(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -INFINITY);
+  return f;
+}
 }  // namespace detail
 
 struct Mesh::Data {

@@ -4,7 +4,7 @@ find_package(doctest REQUIRED CONFIG)
 # so a failure names its file.
 set(GLINT_TEST_FILES
   test_formulas test_methods test_contract test_dispatch test_oracle test_guarantees test_bunny
-  test_prepared test_placement test_index test_mesh)
+  test_prepared test_placement test_index test_mesh test_mesh_contract test_mesh_bounds)
 add_executable(glint_tests main.cpp)
 foreach(t IN LISTS GLINT_TEST_FILES)
   target_sources(glint_tests PRIVATE ${t}.cpp)
