@@ -78,7 +78,7 @@ inline constexpr float spot_between = 24.0f * u;
 
 namespace glint::margins {
 
-// glint::Mesh (docs/mesh.md §4). The halfway vector at a ball's centre c is
+// glint::Mesh (docs/margins.md §6, docs/mesh.md §3). The halfway vector at a ball's centre c is
 // w_f = fl(l_f + v_f), l_f and v_f the normalized float directions to the
 // light and the eye; over the ball, h(p) stays within asin(sigma) of w_f's
 // direction, sigma = fl((chord_L + chord_V + turn_absolute) / |w_f|) *

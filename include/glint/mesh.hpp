@@ -71,7 +71,7 @@ inline constexpr std::size_t max_lights = 64;
 // first decides every (cluster, light) pair from the cone and a bound of how
 // far h turns over the sphere; only clusters that survive run the
 // per-triangle test, for the lights that survive. Both levels are float SIMD
-// on the active ISA with proven rounding margins (docs/margins.md §7), and
+// on the active ISA with proven rounding margins (docs/margins.md §6), and
 // every ISA writes exactly the scalar reference's bytes.
 //
 // Guarantee, for every entry point below: a light's bit is 0 (or the class

@@ -1,6 +1,7 @@
-// glint::Mesh's tests in the scalar reference, read as docs/mesh.md derives
-// them: how far the halfway vector turns over a ball (§3, with its rounding,
-// §4), the spot widened by that turn, and the cluster cone test (§5).
+// glint::Mesh's tests in the scalar reference, read as they are derived: how
+// far the halfway vector turns over a ball and the spot widened by that turn
+// (docs/mesh.md §3; its rounding: docs/margins.md §6), and the cluster cone
+// test (docs/mesh.md §5).
 #include "mesh.hpp"
 
 #include "../margins.hpp"

@@ -25,8 +25,8 @@ Sighting sight(const mesh::Source&, const vec3& centre, float radius);
 float chord_of_turn(float sine);
 
 // h at a ball's centre, normalize(l + v), and `turn`: the sine of the largest
-// angle between h(p) and h for p in the ball, rounding included (docs/mesh.md
-// §3, §4). The bound exists only when ok and turn < 1.
+// angle between h(p) and h for p in the ball, rounding included (docs/mesh.md §3,
+// docs/margins.md §6). The bound exists only when ok and turn < 1.
 struct HalfwayOverBall {
   Unit h;
   float turn;
