@@ -83,10 +83,10 @@ namespace glint::margins {
 // light and the eye; over the ball, h(p) stays within asin(sigma) of w_f's
 // direction, sigma = fl((chord_L + chord_V + turn_absolute) / |w_f|) *
 // (1 + turn_relative), where chord_X = x (1 + x^2 / 2), x = r / |X - c|.
-// turn_absolute bounds |w_f - w(c)| (21.6u: each direction's normalization
-// and rounding, 9.8u, and the sum's, 2u); turn_relative the relative error
-// of the chords, their sum, |w_f| and the quotient (31u).
-inline constexpr float turn_absolute = 33.0f * u;
+// turn_absolute bounds |w_f - w(c)| (17u: each direction's normalization,
+// 5.5u, and the rounding of source - c, 2u; the sum's, 2u); turn_relative the
+// relative error of the chords, their sum, 1/|w_f| and the product (31u).
+inline constexpr float turn_absolute = 26.0f * u;
 inline constexpr float turn_relative = 48.0f * u;
 // The spot limits widened by that turn are computed per lane in float:
 // (chord(rho) + chord(sigma)) * (1 + spot_relative + limit_relative) +
@@ -96,9 +96,17 @@ inline constexpr float limit_relative = 10.0f * u;
 // Cluster level: (cluster, light) is decided "not reached" when
 // axis . h_f < cos(theta + rho + asin(sigma)) - cluster_cosine, the cosine
 // formed from the cone's and the spot's cos/sin in float (17u) and the dot
-// product's error with h_f's normalization (12u); only while sigma <=
+// product's error with h_f's normalization (9u); only while sigma <=
 // cluster_max_turn, which keeps sqrt(1 - sigma^2) well-conditioned.
 inline constexpr float cluster_cosine = 44.0f * u;
 inline constexpr float cluster_max_turn = 0.5f;
+// Triangle level, before the placement test: the triangle's cone cap (the
+// cone rule's, radius `limit` about X) holds its spherical triangle, so no
+// normal is within the widened reach of h when |h - X| > (limit + reach) *
+// (1 + beyond_relative) + beyond_absolute: the rounding of |h - X| (2u
+// relative, 3.5u absolute), of sqrt(limit^2) (1.5u) and of the sum (3u), and
+// h's normalization (4.5u absolute).
+inline constexpr float beyond_relative = 12.0f * u;
+inline constexpr float beyond_absolute = 24.0f * u;
 
 }  // namespace glint::margins

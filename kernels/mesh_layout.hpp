@@ -40,12 +40,17 @@ struct Frame {
 };
 
 // Per triangle, in cluster order with each cluster padded to whole blocks:
-// the vertex normals (as stored by the caller), the centroid `p` and `radius`,
-// an upper bound of the distance from p to each corner (so the ball holds the
-// triangle). Padding lanes have zero normals (hostile: thrown away).
+// the vertex normals as normalize() (kernels/reference/geometry.hpp) makes
+// them, NaN where it fails (so analyse_units() gives what analyse() gives on
+// the caller's normals), the centroid `p` and `radius`, an upper bound of the
+// distance from p to each corner (so the ball holds the triangle), and the
+// triangle's cone cap as cone_cap() computes it from those corners (axis
+// qx qy qz, and `cap` = sqrt of its limit2: +inf when it bounds nothing).
+// Padding lanes have zero normals (hostile: thrown away).
 struct Triangles {
   const float *ax, *ay, *az, *bx, *by, *bz, *cx, *cy, *cz;
   const float *px, *py, *pz, *radius;
+  const float *qx, *qy, *qz, *cap;
 };
 
 // Per cluster, padded to whole blocks: a ball (centre, radius) holding every

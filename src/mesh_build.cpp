@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "kernels/reference/reference.hpp"
 #include "mesh_data.hpp"
 
 namespace glint {
@@ -176,12 +177,18 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
     for (std::size_t i = 0; i < clusters[k].size(); ++i) {
       const std::uint32_t t = clusters[k][i];
       const std::size_t s = d.slot[k] + i;
+      // Normalized once here, as every kernel's analyse() would each frame
+      // (the same function, so the same floats); NaN where it fails.
+      reference::Unit corner_unit[3];
       for (int corner = 0; corner < 3; ++corner) {
-        const glm::vec3& nv = normals[indices[3 * t + corner]];
-        tri[Data::kNormals + 3 * corner][s] = nv.x;
-        tri[Data::kNormals + 3 * corner + 1][s] = nv.y;
-        tri[Data::kNormals + 3 * corner + 2][s] = nv.z;
+        corner_unit[corner] = reference::normalize(normals[indices[3 * t + corner]]);
+        if (!corner_unit[corner].ok) corner_unit[corner].n = glm::vec3(NAN);
+        for (int k = 0; k < 3; ++k) tri[Data::kNormals + 3 * corner + k][s] = corner_unit[corner].n[k];
       }
+      // The cone rule's cap, as cone_cap() computes it every frame otherwise.
+      const reference::ConeCap cap = reference::cone_cap(reference::analyse_units(corner_unit[0], corner_unit[1], corner_unit[2]));
+      for (int k = 0; k < 3; ++k) tri[Data::kCapAxis + k][s] = cap.axis[k];
+      tri[Data::kCap][s] = std::sqrt(cap.limit2);
       if (!bounded) {
         tri[Data::kRadius][s] = INFINITY;  // centroid stays 0: the ball bounds nothing
         continue;

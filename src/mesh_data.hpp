@@ -30,9 +30,9 @@ inline float round_down(double x) {
 }  // namespace detail
 
 struct Mesh::Data {
-  // Triangle arrays, in this order: normals ax ay az bx by bz cx cy cz, then
-  // the centroid px py pz and the radius.
-  enum { kNormals = 0, kCentroid = 9, kRadius = 12, kTriangleArrays = 13 };
+  // Triangle arrays, in this order: normals ax ay az bx by bz cx cy cz, the
+  // centroid px py pz, the radius, the cone cap's axis and radius.
+  enum { kNormals = 0, kCentroid = 9, kRadius = 12, kCapAxis = 13, kCap = 16, kTriangleArrays = 17 };
   // Cluster arrays: centre px py pz, radius, axis ax ay az, cos and sin of theta.
   enum { kCentre = 0, kBallRadius = 3, kAxis = 4, kCos = 7, kSin = 8, kClusterArrays = 9 };
 
@@ -50,7 +50,7 @@ struct Mesh::Data {
 
   mesh::Triangles triangle_view() const {
     const auto& t = triangle;
-    return {t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8], t[9], t[10], t[11], t[12]};
+    return {t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8], t[9], t[10], t[11], t[12], t[13], t[14], t[15], t[16]};
   }
   mesh::Clusters cluster_view() const {
     const auto& k = cluster;

@@ -4,7 +4,7 @@ find_package(doctest REQUIRED CONFIG)
 # so a failure names its file.
 set(GLINT_TEST_FILES
   test_formulas test_methods test_contract test_dispatch test_oracle test_guarantees test_bunny
-  test_prepared test_placement test_index test_mesh test_mesh_contract test_mesh_bounds)
+  test_prepared test_placement test_index test_mesh test_mesh_contract test_mesh_bounds test_mesh_threads)
 add_executable(glint_tests main.cpp)
 foreach(t IN LISTS GLINT_TEST_FILES)
   target_sources(glint_tests PRIVATE ${t}.cpp)
@@ -18,14 +18,18 @@ target_compile_definitions(glint_tests PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_
 foreach(t IN LISTS GLINT_TEST_FILES)
   add_test(NAME ${t} COMMAND glint_tests --source-file=*${t}.cpp --no-intro=true)
 endforeach()
+# Run under ThreadSanitizer in CI (the tests whose label is `threads`).
+set_tests_properties(test_mesh_threads PROPERTIES LABELS threads)
 # The longest tests first under ctest -j, before ctest has timings of its own
 # (a fresh build, as in CI): they bound the wall time, most of all emulated.
 set_tests_properties(test_guarantees PROPERTIES COST 100)
 set_tests_properties(test_index PROPERTIES COST 90)
 # Under emulation (~30x slower) the index test runs a sixteenth of its probes
 # of every kind (tests/test_index.cpp); natively and sanitized, all of them.
+# The Mesh tests' double-precision oracle (libm's atan2, asin) is slower
+# still under emulation: they take smaller meshes there too.
 if(CMAKE_CROSSCOMPILING)
-  set_tests_properties(test_index PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
+  set_tests_properties(test_index test_mesh test_mesh_threads PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
 endif()
 
 # Per-ISA conformance: one test per ISA, labelled with it (ctest -L avx2);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dispatch/kernels.hpp"
+#include "kernels/reference/reference.hpp"
 #include "glint/mesh.hpp"
 #include "support/conformance.hpp"
 #include "support/mesh_scenes.hpp"
@@ -68,16 +69,30 @@ void require_kernels_identical(std::size_t count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const glint::test::Soa normals = glint::test::random_corpus(rng, count);
   const glint::test::Soa hostile = glint::test::adversarial_corpus();
-  Arrays t(13, count);
+  Arrays t(17, count);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f), radius(0.0f, 0.5f);
   for (std::size_t i = 0; i < count; ++i) {
     const glint::test::Soa& from = i % 5 == 0 ? hostile : normals;
-    for (int k = 0; k < 9; ++k) t.p[k][i] = from.component(k)[(i * 7919) % from.size()];
+    // The layout holds normalize()'s corners, NaN where it fails.
+    for (int c = 0; c < 3; ++c) {
+      const std::size_t at = (i * 7919) % from.size();
+      const glint::reference::Unit n = glint::reference::normalize(
+          {from.component(3 * c)[at], from.component(3 * c + 1)[at], from.component(3 * c + 2)[at]});
+      for (int k = 0; k < 3; ++k) t.p[3 * c + k][i] = n.ok ? n.n[k] : kNaN;
+    }
     for (int k = 9; k < 12; ++k) t.p[k][i] = pick_special(rng, u(rng));
     t.p[12][i] = pick_special(rng, i % 3 == 0 ? radius(rng) * 1e-3f : radius(rng));
+    // The cone cap as the build stores it, or now and then anything at all.
+    const auto unit = [&](int c) {
+      const glm::vec3 n(t.p[3 * c][i], t.p[3 * c + 1][i], t.p[3 * c + 2][i]);
+      return glint::reference::Unit{n, glint::reference::finite(n)};
+    };
+    const auto cap = glint::reference::cone_cap(glint::reference::analyse_units(unit(0), unit(1), unit(2)));
+    for (int k = 0; k < 3; ++k) t.p[13 + k][i] = cap.axis[k];
+    t.p[16][i] = i % 11 == 0 ? pick_special(rng, radius(rng)) : std::sqrt(cap.limit2);
   }
-  const mesh::Triangles tris{t.p[0], t.p[1], t.p[2], t.p[3], t.p[4], t.p[5], t.p[6],
-                             t.p[7], t.p[8], t.p[9], t.p[10], t.p[11], t.p[12]};
+  const mesh::Triangles tris{t.p[0],  t.p[1],  t.p[2],  t.p[3],  t.p[4],  t.p[5],  t.p[6],  t.p[7], t.p[8],
+                             t.p[9],  t.p[10], t.p[11], t.p[12], t.p[13], t.p[14], t.p[15], t.p[16]};
   Arrays k(9, count);
   for (std::size_t i = 0; i < count; ++i) {
     const glm::dvec3 axis = glint::test::random_unit_d(rng);
@@ -135,16 +150,19 @@ Outputs run_all(const Mesh& m, const std::vector<Light>& lights, const Eye& eye,
 
 TEST_CASE("mesh kernels on raw layouts: random, hostile and special values") {
   require_kernels_identical(glint::test::g_random_count / 10 / 16 * 16, 1612);
-  require_kernels_identical(4096, 99);
+  require_kernels_identical(glint::test::g_random_count < 1000000 ? 1024 : 4096, 99);
 }
 
 TEST_CASE("Mesh on built meshes: every entry point, one and many lights, threads") {
   std::mt19937_64 rng(2026);
-  std::vector<glint::test::SceneMesh> meshes = {glint::test::scene_default(4), glint::test::scene_flat_cube(),
-                                                glint::test::scene_soup(rng, 3000)};
+  // --small (emulated and sanitized runs): smaller meshes, every set-up still.
+  const bool small = glint::test::g_random_count < 1000000;
+  std::vector<glint::test::SceneMesh> meshes = {glint::test::scene_default(small ? 2 : 4),
+                                                glint::test::scene_flat_cube(),
+                                                glint::test::scene_soup(rng, small ? 300 : 3000)};
   // A mesh with hostile vertices: NaN, infinite and huge positions, zero and
   // NaN normals, a zero-area triangle.
-  glint::test::SceneMesh hostile = glint::test::scene_soup(rng, 200);
+  glint::test::SceneMesh hostile = glint::test::scene_soup(rng, small ? 60 : 200);
   hostile.positions[3] = glm::vec3(kNaN, 0, 0), hostile.positions[7] = glm::vec3(kInf, 1, 1);
   hostile.positions[11] = glm::vec3(1e30f, 0, 0), hostile.normals[20] = glm::vec3(0.0f);
   hostile.normals[31] = glm::vec3(kNaN), hostile.positions[40] = hostile.positions[41] = hostile.positions[42];

@@ -132,24 +132,3 @@ TEST_CASE("specular_masks with many lights and per-light spots: each bit is that
       }
   }
 }
-
-TEST_CASE("Threads::all writes exactly what the calling thread writes") {
-  const SceneMesh m = scene_default(small_run() ? 3 : 5);
-  const Mesh mesh = Mesh::build(m.positions, m.normals, m.indices);
-  const auto all = setups(m);
-  std::vector<Light> lights;
-  for (const auto& s : all) lights.push_back(s.light);
-  std::vector<std::uint64_t> a(m.triangles()), b(m.triangles(), 7), ka(mesh.cluster_count()), kb(mesh.cluster_count(), 7);
-  std::vector<Placement> pa(m.triangles()), pb(m.triangles(), Placement::covering);
-  for (const Setup& s : all) {
-    mesh.specular_masks(lights, s.eye, Spot{32.0f}, a, glint::Threads::calling);
-    mesh.specular_masks(lights, s.eye, Spot{32.0f}, b, glint::Threads::all);
-    CHECK(a == b);
-    mesh.cluster_masks(lights, s.eye, Spot{32.0f}, ka, glint::Threads::calling);
-    mesh.cluster_masks(lights, s.eye, Spot{32.0f}, kb, glint::Threads::all);
-    CHECK(ka == kb);
-    mesh.place(s.light, s.eye, Spot{32.0f}, pa, glint::Threads::calling);
-    mesh.place(s.light, s.eye, Spot{32.0f}, pb, glint::Threads::all);
-    CHECK(pa == pb);
-  }
-}

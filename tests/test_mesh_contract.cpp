@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "glint/mesh.hpp"
+#include "kernels/reference/geometry.hpp"
 #include "src/mesh_data.hpp"
 #include "support/mesh_scenes.hpp"
 
@@ -146,8 +147,11 @@ TEST_CASE("the stored balls hold their triangles and the cones their normals, ex
           REQUIRE(glm::length(q - centre) <= double(k[D::kBallRadius][c]));
           const double cos_n = glm::dot(axis, glm::normalize(glm::dvec3(s.normals[s.indices[3 * tri + corner]])));
           REQUIRE(cos_n >= cos_theta);
-          // The stored normals are the caller's, untouched.
-          REQUIRE(t[D::kNormals + 3 * corner][slot] == s.normals[s.indices[3 * tri + corner]].x);
+          // The stored normals are normalize()'s of the caller's.
+          const auto unit = glint::reference::normalize(s.normals[s.indices[3 * tri + corner]]);
+          REQUIRE(unit.ok);
+          REQUIRE(t[D::kNormals + 3 * corner][slot] == unit.n.x);
+          REQUIRE(t[D::kNormals + 3 * corner + 2][slot] == unit.n.z);
         }
         REQUIRE(farthest <= double(t[D::kRadius][slot]));
         tight += double(t[D::kRadius][slot]) <= farthest * (1 + 1e-6);

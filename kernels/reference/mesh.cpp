@@ -12,12 +12,17 @@ Sighting sight(const mesh::Source& s, const vec3& c, float r) {
   // A point source: s - c. A direction: s itself (c * 0 = 0 exactly for a
   // finite c; a hostile c makes everything NaN, which bounds nothing).
   const vec3 to = vec3(s.x, s.y, s.z) - c * s.w;
-  // normalize(), keeping the length it divides by: |to| = m * |to / m|.
+  // Pre-scaled by the largest |component| (as normalize(), so any finite
+  // distance works), with two reciprocals in place of seven divisions; the
+  // common rounding of 1/m cancels between the direction and the sine
+  // (docs/margins.md §6).
   const float m = larger(larger(std::fabs(to.x), std::fabs(to.y)), std::fabs(to.z));
-  const vec3 scaled = to / m;
-  const float length = std::sqrt(dot(scaled, scaled));
-  const float distance = m * length;
-  return {{scaled / length, finite(to) && m > 0.0f}, (r * s.w) / distance};
+  const float inv_m = 1.0f / m;
+  const vec3 scaled = to * inv_m;
+  const float inv_length = 1.0f / std::sqrt(dot(scaled, scaled));
+  const vec3 direction = scaled * inv_length;
+  const bool ok = finite(to) && m > 0.0f && finite(inv_m);
+  return {{direction, ok}, ((r * s.w) * inv_length) * inv_m};
 }
 
 float chord_of_turn(float sine) {
@@ -30,13 +35,14 @@ HalfwayOverBall halfway_over_ball(const Sighting& light, const Sighting& eye) {
   // Over the ball, l(p) stays within chord_of_turn(light.sine) of l(c), v(p)
   // likewise, so w(p) = l(p) + v(p) stays within their sum of w(c), and w(c)
   // within turn_absolute of the float w. A ball of radius D about w, |w| > D,
-  // subtends asin(D / |w|) from the origin.
+  // subtends asin(D / |w|) from the origin. |w| <= 2 needs no pre-scale: where
+  // it is too small for its square, the turn is unbounded anyway.
   const vec3 w = light.direction.n + eye.direction.n;
-  const Unit h = normalize(w);
-  const float w_length = std::sqrt(dot(w, w));
+  const float inv_length = 1.0f / std::sqrt(dot(w, w));
+  const vec3 h = w * inv_length;
   const float reach = (chord_of_turn(light.sine) + chord_of_turn(eye.sine)) + margins::turn_absolute;
-  const float turn = (reach / w_length) * (1.0f + margins::turn_relative);
-  return {h, turn, light.direction.ok && eye.direction.ok && h.ok};
+  const float turn = (reach * inv_length) * (1.0f + margins::turn_relative);
+  return {{h, finite(h)}, turn, light.direction.ok && eye.direction.ok && finite(h)};
 }
 
 placement::SpotLimits widened_spot(const mesh::SpotShape& spot, float turn) {
@@ -55,9 +61,21 @@ placement::SpotLimits widened_spot(const mesh::SpotShape& spot, float turn) {
   return s;
 }
 
-Placement place_over_ball(const SphericalTriangle& t, const HalfwayOverBall& hb, const mesh::SpotShape& spot) {
+bool beyond_reach(const CapBound& cap, const vec3& h, const placement::SpotLimits& s) {
+  // |n - h| >= |h - X| - |n - X| > reach for every n of the cap (docs/margins.md §6).
+  const vec3 to_h = h - cap.axis;
+  const float limit = (cap.radius + s.reach_chord) * (1.0f + margins::beyond_relative) + margins::beyond_absolute;
+  return dot(to_h, to_h) > limit * limit;
+}
+
+Placement place_over_ball(const SphericalTriangle& t, const CapBound& cap, const HalfwayOverBall& hb,
+                          const mesh::SpotShape& spot) {
   if (!(hb.ok && hb.turn < 1.0f)) return Placement::outside_crossing;
-  return place_one(t, hb.h, widened_spot(spot, hb.turn));
+  const placement::SpotLimits s = widened_spot(spot, hb.turn);
+  // The cheap test first: most triangles of a cluster the spot reaches are
+  // far from the spot's edge.
+  if (beyond_reach(cap, hb.h.n, s)) return Placement::outside;
+  return place_one(t, hb.h, s);
 }
 
 bool cluster_may_reach(const vec3& axis, float cos_theta, float sin_theta, const HalfwayOverBall& hb,
@@ -93,9 +111,18 @@ void mesh_cluster_masks(const mesh::Clusters& k, std::size_t first, std::size_t 
 
 namespace {
 
-SphericalTriangle triangle_at(const mesh::Triangles& t, std::size_t i) {
-  return analyse({t.ax[i], t.ay[i], t.az[i]}, {t.bx[i], t.by[i], t.bz[i]}, {t.cx[i], t.cy[i], t.cz[i]});
+// The stored corners are normalize()'s results, NaN where it failed.
+Unit stored_unit(const float* x, const float* y, const float* z, std::size_t i) {
+  const vec3 n(x[i], y[i], z[i]);
+  return {n, finite(n)};
 }
+
+SphericalTriangle triangle_at(const mesh::Triangles& t, std::size_t i) {
+  return analyse_units(stored_unit(t.ax, t.ay, t.az, i), stored_unit(t.bx, t.by, t.bz, i),
+                       stored_unit(t.cx, t.cy, t.cz, i));
+}
+
+CapBound cap_at(const mesh::Triangles& t, std::size_t i) { return {{t.qx[i], t.qy[i], t.qz[i]}, t.cap[i]}; }
 
 }  // namespace
 
@@ -105,7 +132,7 @@ void mesh_place(const mesh::Triangles& t, std::size_t first, std::size_t count, 
     const vec3 centre(t.px[i], t.py[i], t.pz[i]);
     const HalfwayOverBall hb =
         halfway_over_ball(sight(f.light[0], centre, t.radius[i]), sight(f.eye, centre, t.radius[i]));
-    out[i - first] = static_cast<std::uint8_t>(place_over_ball(triangle_at(t, i), hb, f.spot[0]));
+    out[i - first] = static_cast<std::uint8_t>(place_over_ball(triangle_at(t, i), cap_at(t, i), hb, f.spot[0]));
   }
 }
 
@@ -113,12 +140,13 @@ void mesh_masks(const mesh::Triangles& t, std::size_t first, std::size_t count, 
                 std::uint64_t lights, std::uint64_t* out) {
   for (std::size_t i = first; i < first + count; ++i) {
     const SphericalTriangle tri = triangle_at(t, i);
+    const CapBound cap = cap_at(t, i);
     const vec3 centre(t.px[i], t.py[i], t.pz[i]);
     const Sighting eye = sight(f.eye, centre, t.radius[i]);
     std::uint64_t bits = 0;
     for (std::size_t j = 0; j < f.lights; ++j)
       if ((lights >> j & 1u) &&
-          place_over_ball(tri, halfway_over_ball(sight(f.light[j], centre, t.radius[i]), eye), f.spot[j]) !=
+          place_over_ball(tri, cap, halfway_over_ball(sight(f.light[j], centre, t.radius[i]), eye), f.spot[j]) !=
               Placement::outside)
         bits |= std::uint64_t(1) << j;
     out[i - first] = bits;

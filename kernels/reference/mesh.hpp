@@ -38,10 +38,20 @@ HalfwayOverBall halfway_over_ball(const Sighting& light, const Sighting& eye);
 // within the spot of some h(p) is within the widened spot of h.
 placement::SpotLimits widened_spot(const mesh::SpotShape&, float turn);
 
-// The class of a triangle whose points all lie in the ball: place_one()
-// about h with the widened spot; `outside_crossing` (keep the specular term)
-// when the turn is unbounded.
-Placement place_over_ball(const SphericalTriangle&, const HalfwayOverBall&, const mesh::SpotShape&);
+// A triangle's cone cap (cone_cap()): every normal of its spherical triangle
+// is within `radius` (sqrt of the cap's limit2; +inf: bounds nothing) of axis.
+struct CapBound {
+  vec3 axis;
+  float radius;
+};
+// No normal of the cap within the widened spot's chord reach of h.
+bool beyond_reach(const CapBound&, const vec3& h, const placement::SpotLimits&);
+
+// The class of a triangle whose points all lie in the ball: `outside`
+// when its cone cap is beyond the widened spot's reach, else place_one()
+// about h with the widened spot; `outside_crossing` (keep the specular
+// term) when the turn is unbounded.
+Placement place_over_ball(const SphericalTriangle&, const CapBound&, const HalfwayOverBall&, const mesh::SpotShape&);
 
 // false only when no normal within the cone (axis, theta) is within the
 // spot of h(p) for any p of the ball (docs/mesh.md §5).

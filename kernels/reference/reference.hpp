@@ -26,6 +26,9 @@ struct SphericalTriangle {
 };
 
 SphericalTriangle analyse(const vec3& na, const vec3& nb, const vec3& nc);
+// The same from corners already normalized (normalize()'s results, as
+// glint::Mesh stores them): analyse(a, b, c) == analyse_units(normalize(a), ...).
+SphericalTriangle analyse_units(const Unit& a, const Unit& b, const Unit& c);
 
 // docs/method.md §5.3 `cone`: the cap around normalize(a+b+c) through the farthest
 // corner, as |h - axis|^2 <= limit2 (the prepared form: 4 floats).

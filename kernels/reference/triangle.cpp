@@ -8,7 +8,10 @@
 namespace glint::reference {
 
 SphericalTriangle analyse(const vec3& na, const vec3& nb, const vec3& nc) {
-  const Unit ua = normalize(na), ub = normalize(nb), uc = normalize(nc);
+  return analyse_units(normalize(na), normalize(nb), normalize(nc));
+}
+
+SphericalTriangle analyse_units(const Unit& ua, const Unit& ub, const Unit& uc) {
   SphericalTriangle t;
   t.a = ua.n;
   t.b = ub.n;

@@ -31,6 +31,7 @@ template <class F> V3<F> operator-(const V3<F>& a) { return {-a.x, -a.y, -a.z}; 
 template <class F> V3<F> operator/(const V3<F>& a, const F& s) {
   return {divide(a.x, s), divide(a.y, s), divide(a.z, s)};
 }
+template <class F> V3<F> operator*(const V3<F>& a, const F& s) { return {a.x * s, a.y * s, a.z * s}; }
 template <class F> V2<F> operator+(const V2<F>& a, const V2<F>& b) { return {a.x + b.x, a.y + b.y}; }
 template <class F> V2<F> operator-(const V2<F>& a, const V2<F>& b) { return {a.x - b.x, a.y - b.y}; }
 template <class F> V2<F> operator*(const V2<F>& a, const F& s) { return {a.x * s, a.y * s}; }

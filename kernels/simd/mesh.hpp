@@ -35,10 +35,12 @@ struct MeshKernel {
     const F w(s.w);
     const V3<F> to{F(s.x) - c.x * w, F(s.y) - c.y * w, F(s.z) - c.z * w};
     const F m = larger(larger(xsimd::abs(to.x), xsimd::abs(to.y)), xsimd::abs(to.z));
-    const V3<F> scaled = to / m;
-    const F length = square_root(dot(scaled, scaled));
-    const F distance = m * length;
-    return {{scaled / length, finite(to) & (m > F(0.0f))}, divide(r * w, distance)};
+    const F inv_m = divide(F(1.0f), m);
+    const V3<F> scaled = to * inv_m;
+    const F inv_length = divide(F(1.0f), square_root(dot(scaled, scaled)));
+    const V3<F> direction = scaled * inv_length;
+    const M ok = finite(to) & (m > F(0.0f)) & finite(inv_m);
+    return {{direction, ok}, ((r * w) * inv_length) * inv_m};
   }
 
   static F chord_of_turn(const F& sine) {
@@ -53,11 +55,12 @@ struct MeshKernel {
 
   static HalfwayOverBall halfway_over_ball(const Sighting& light, const Sighting& eye) {
     const V3<F> w = light.direction.n + eye.direction.n;
-    const Unit<F> h = normalize(w);
-    const F w_length = square_root(dot(w, w));
+    const F inv_length = divide(F(1.0f), square_root(dot(w, w)));
+    const V3<F> h = w * inv_length;
     const F reach = (chord_of_turn(light.sine) + chord_of_turn(eye.sine)) + F(margins::turn_absolute);
-    const F turn = divide(reach, w_length) * F(1.0f + margins::turn_relative);
-    return {h, turn, light.direction.ok & eye.direction.ok & h.ok};
+    const F turn = (reach * inv_length) * F(1.0f + margins::turn_relative);
+    const M h_ok = finite(h);
+    return {{h, h_ok}, turn, light.direction.ok & eye.direction.ok & h_ok};
   }
 
   static Limits widened_spot(const mesh::SpotShape& spot, const F& turn) {
@@ -72,11 +75,36 @@ struct MeshKernel {
     return s;
   }
 
-  // place_over_ball(): lanes whose turn is unbounded are hostile for place
-  // (`outside_crossing`); their limits are whatever the NaNs make them.
-  static typename Place::Facts place_over_ball(const SphericalTriangle<F>& t, const HalfwayOverBall& hb,
-                                               const mesh::SpotShape& spot) {
-    return Place::facts(t, hb.h.n, hb.ok & (hb.turn < F(1.0f)), widened_spot(spot, hb.turn));
+  // The triangle's cone cap, stored (kernels/mesh_layout.hpp).
+  struct CapBound {
+    V3<F> axis;
+    F radius;
+  };
+  static M beyond_reach(const CapBound& cap, const V3<F>& h, const Limits& s) {
+    const V3<F> to_h = h - cap.axis;
+    const F limit = (cap.radius + s.reach_chord) * F(1.0f + margins::beyond_relative) + F(margins::beyond_absolute);
+    return dot(to_h, to_h) > limit * limit;
+  }
+
+  // One light's spot over a block, before the placement test: lanes beyond
+  // reach are `outside`; lanes with a corner within the reach are lit (the
+  // placement test finds that corner the same way). The placement test runs
+  // only when some lane is neither.
+  struct Spotted {
+    M bounded, beyond, corner_lit;
+    Limits limits;
+    M decided() const { return beyond | corner_lit; }
+  };
+  static Spotted spot_over_block(const V3<F> (&corner)[3], const CapBound& cap, const HalfwayOverBall& hb,
+                                 const mesh::SpotShape& spot) {
+    Spotted r;
+    r.bounded = hb.ok & (hb.turn < F(1.0f));
+    r.limits = widened_spot(spot, hb.turn);
+    r.beyond = r.bounded & beyond_reach(cap, hb.h.n, r.limits);
+    const V3<F> to_a = hb.h.n - corner[0], to_b = hb.h.n - corner[1], to_c = hb.h.n - corner[2];
+    const F& reach2 = r.limits.reach_chord2;
+    r.corner_lit = (dot(to_a, to_a) <= reach2) | (dot(to_b, to_b) <= reach2) | (dot(to_c, to_c) <= reach2);
+    return r;
   }
 
   static M cluster_may_reach(const V3<F>& axis, const F& cos_theta, const F& sin_theta, const HalfwayOverBall& hb,
@@ -129,32 +157,60 @@ struct MeshKernel {
     }
   }
 
-  static SphericalTriangle<F> triangle_at(const mesh::Triangles& t, std::size_t i) {
-    return analyse(load3(t.ax, t.ay, t.az, i), load3(t.bx, t.by, t.bz, i), load3(t.cx, t.cy, t.cz, i));
-  }
+  // A block of triangles as stored: corners (normalize()'s, NaN where it
+  // failed), ball and cone cap; the full analysis only when a light needs it.
+  struct Block {
+    V3<F> corner[3];
+    V3<F> centre;
+    F radius;
+    CapBound cap;
+    Block(const mesh::Triangles& t, std::size_t i)
+        : corner{load3(t.ax, t.ay, t.az, i), load3(t.bx, t.by, t.bz, i), load3(t.cx, t.cy, t.cz, i)},
+          centre(load3(t.px, t.py, t.pz, i)),
+          radius(load(t.radius, i)),
+          cap{load3(t.qx, t.qy, t.qz, i), load(t.cap, i)} {}
+    SphericalTriangle<F> analysed() const {
+      return analyse_units(Unit<F>{corner[0], finite(corner[0])}, Unit<F>{corner[1], finite(corner[1])},
+                           Unit<F>{corner[2], finite(corner[2])});
+    }
+  };
 
   static void place(const mesh::Triangles& t, std::size_t first, std::size_t count, const mesh::Frame& f,
                     std::uint8_t* out) {
     for (std::size_t i = first; i < first + count; i += width) {
-      const V3<F> centre = load3(t.px, t.py, t.pz, i);
-      const F radius = load(t.radius, i);
-      const HalfwayOverBall hb = halfway_over_ball(sight(f.light[0], centre, radius), sight(f.eye, centre, radius));
-      const typename Place::Facts facts = place_over_ball(triangle_at(t, i), hb, f.spot[0]);
-      L::store_placements(out + (i - first), facts.covering, facts.inside, facts.crossing, width);
+      const Block b(t, i);
+      const HalfwayOverBall hb = halfway_over_ball(sight(f.light[0], b.centre, b.radius), sight(f.eye, b.centre, b.radius));
+      const Spotted s = spot_over_block(b.corner, b.cap, hb, f.spot[0]);
+      const M keep = !s.beyond;
+      if (xsimd::none(keep)) {
+        L::store_placements(out + (i - first), s.beyond & keep, s.beyond & keep, s.beyond & keep, width);
+        continue;
+      }
+      const typename Place::Facts facts = Place::facts(b.analysed(), hb.h.n, s.bounded, s.limits);
+      L::store_placements(out + (i - first), facts.covering & keep, facts.inside & keep, facts.crossing & keep, width);
     }
   }
 
   static void masks(const mesh::Triangles& t, std::size_t first, std::size_t count, const mesh::Frame& f,
                     std::uint64_t lights, std::uint64_t* out) {
     for (std::size_t i = first; i < first + count; i += width) {
-      const SphericalTriangle<F> tri = triangle_at(t, i);
-      const V3<F> centre = load3(t.px, t.py, t.pz, i);
-      const F radius = load(t.radius, i);
-      const Sighting eye = sight(f.eye, centre, radius);
+      const Block b(t, i);
+      const Sighting eye = sight(f.eye, b.centre, b.radius);
+      // Analysed on first need (not std::optional: GCC zero-fills its
+      // 1.5 KB payload on every block).
+      SphericalTriangle<F> tri;
+      bool analysed = false;
       LightBits bits;
       for (std::uint64_t rest = lights; rest != 0; rest &= rest - 1) {
         const std::size_t j = std::size_t(std::countr_zero(rest));
-        bits.set(j, place_over_ball(tri, halfway_over_ball(sight(f.light[j], centre, radius), eye), f.spot[j]).lit());
+        const HalfwayOverBall hb = halfway_over_ball(sight(f.light[j], b.centre, b.radius), eye);
+        const Spotted s = spot_over_block(b.corner, b.cap, hb, f.spot[j]);
+        M lit = s.corner_lit;
+        if (!xsimd::all(s.decided())) {
+          if (!analysed) tri = b.analysed(), analysed = true;
+          lit = Place::facts(tri, hb.h.n, s.bounded, s.limits).lit();
+        }
+        bits.set(j, lit & (!s.beyond));
       }
       bits.store(out + (i - first));
     }

@@ -22,8 +22,7 @@ struct SphericalTriangle {
 };
 
 template <class F>
-SphericalTriangle<F> analyse(const V3<F>& na, const V3<F>& nb, const V3<F>& nc) {
-  const Unit<F> ua = normalize(na), ub = normalize(nb), uc = normalize(nc);
+SphericalTriangle<F> analyse_units(const Unit<F>& ua, const Unit<F>& ub, const Unit<F>& uc) {
   SphericalTriangle<F> t;
   t.a = ua.n;
   t.b = ub.n;
@@ -44,6 +43,11 @@ SphericalTriangle<F> analyse(const V3<F>& na, const V3<F>& nb, const V3<F>& nc) 
                       (t.length_ab * t.length_ca) * F(margins::degenerate_area);
   t.degenerate = !(xsimd::abs(t.det) > det_error);
   return t;
+}
+
+template <class F>
+SphericalTriangle<F> analyse(const V3<F>& na, const V3<F>& nb, const V3<F>& nc) {
+  return analyse_units(normalize(na), normalize(nb), normalize(nc));
 }
 
 template <class F>
