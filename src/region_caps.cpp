@@ -30,7 +30,7 @@ bool finite(double x) { return std::isfinite(x); }
 // most 1e9 by the conditioning limits) and of storing nothing else: 1e-6 rad
 // is four orders above it and below a cell (~1.4° at R = 64) by four more.
 Cap with_slack(Cap c) {
-  c.radius = c.radius * (1 + 1e-6) + 1e-6;
+  c.radius = c.radius * (1 + filing::slack) + filing::slack;
   return c;
 }
 
@@ -69,7 +69,8 @@ std::optional<PushedCone> pushed_cone(const float normal[9], const float toleran
     n[e] = dvec3(normal[3 * e], normal[3 * e + 1], normal[3 * e + 2]);
     const double tau = tolerance[e];
     if (!finite(tau) || !finite(n[e].x) || !finite(n[e].y) || !finite(n[e].z)) return std::nullopt;
-    c.delta[e] = tau * (1 + 1e-5) + 4e-7 * (std::fabs(n[e].x) + std::fabs(n[e].y) + std::fabs(n[e].z));
+    c.delta[e] = tau * (1 + filing::tau_relative) +
+                 filing::dot_rounding * (std::fabs(n[e].x) + std::fabs(n[e].y) + std::fabs(n[e].z));
   }
   c.w[0] = glm::cross(n[1], n[2]);
   c.w[1] = glm::cross(n[2], n[0]);
@@ -167,7 +168,7 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
   for (int l = 0; l < 3; ++l) {
     const double kl = k[l], bl = b[l];
     if (!finite(kl) || !finite(bl)) return std::nullopt;
-    const double delta = 1e-6 * (1 + std::fabs(kl) + std::fabs(bl));
+    const double delta = filing::line_rounding * (1 + std::fabs(kl) + std::fabs(bl));
     const bool steep = flags & (prepared::steep0 << l);
     const bool keep = flags & (prepared::keep0 << l);
     // f = primary - k*secondary - b, primary = y (x when steep).
@@ -204,7 +205,7 @@ std::optional<Cap> cone_region(const float axis[3], float limit2) {
   if (!finite(limit2) || !finite(a.x) || !finite(a.y) || !finite(a.z)) return std::nullopt;
   const double length = glm::length(a);
   if (!(length > 0.5)) return std::nullopt;
-  const double chord = std::sqrt(double(limit2)) * (1 + 1e-6) + 1.5e-6;
+  const double chord = std::sqrt(double(limit2)) * (1 + filing::cone_relative) + filing::cone_absolute;
   if (!(chord < 1.28)) return std::nullopt;  // ~80°
   const dvec3 c = a / length;
   return with_slack({{c.x, c.y, c.z}, 2 * std::asin(chord / 2)});

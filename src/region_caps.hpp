@@ -16,6 +16,23 @@
 
 namespace glint::detail {
 
+// The rounding allowances the caps below are built with (the proofs are in
+// docs/index.md, "Why the index is exact"); named so that the worst-case
+// corpus (tests/test_margins.cpp) measures the kernels' rounding against them.
+namespace filing {
+// exact: every accepted h has n_e . dir(h) >= -(tau_e (1 + tau_relative) + dot_rounding |n_e|_1).
+inline constexpr double tau_relative = 1e-5;
+inline constexpr double dot_rounding = 4e-7;
+// projected: every accepted dir(h)' lies within line_rounding (1 + |k| + |b|) of each kept side.
+inline constexpr double line_rounding = 1e-6;
+// cone: every accepted dir(h) lies within sqrt(limit2) (1 + cone_relative) + cone_absolute
+// (chord) of dir(axis).
+inline constexpr double cone_relative = 1e-6;
+inline constexpr double cone_absolute = 1.5e-6;
+// Every cap's radius is widened by slack (and slack relative) for the double arithmetic.
+inline constexpr double slack = 1e-6;
+}  // namespace filing
+
 // exact: dot(normal[e], h) >= -tolerance[e] for e = ab, bc, ca.
 std::optional<Cap> exact_region(const float normal[9], const float tolerance[3]);
 // The same region when exact_region() cannot bound it by one cap (thin

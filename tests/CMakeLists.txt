@@ -4,7 +4,7 @@ find_package(doctest REQUIRED CONFIG)
 # so a failure names its file.
 set(GLINT_TEST_FILES
   test_formulas test_methods test_contract test_dispatch test_oracle test_guarantees test_bunny
-  test_prepared test_placement test_index)
+  test_prepared test_placement test_index test_margins)
 add_executable(glint_tests main.cpp)
 foreach(t IN LISTS GLINT_TEST_FILES)
   target_sources(glint_tests PRIVATE ${t}.cpp)
@@ -23,10 +23,18 @@ endforeach()
 set_tests_properties(test_guarantees PROPERTIES COST 100)
 set_tests_properties(test_index PROPERTIES COST 90)
 # Under emulation (~30x slower) the index test runs a sixteenth of its probes
-# of every kind (tests/test_index.cpp); natively and sanitized, all of them.
+# of every kind (tests/test_index.cpp), the margins test a tenth of its fresh
+# search and near-boundary corpus; natively and sanitized, all of them.
 if(CMAKE_CROSSCOMPILING)
-  set_tests_properties(test_index PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
+  set_tests_properties(test_index test_margins PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
 endif()
+
+# The worst-case search that regenerates tests/data/margins/ (not a test:
+# test_margins reads its output and runs a short search of its own).
+add_executable(glint_margin_search margin_search.cpp)
+target_link_libraries(glint_margin_search PRIVATE glint::glint doctest::doctest)
+target_include_directories(glint_margin_search PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(glint_margin_search PRIVATE ${GLINT_NUMERIC_FLAGS})
 
 # Per-ISA conformance: one test per ISA, labelled with it (ctest -L avx2);
 # exit code 77 = this CPU lacks the ISA = reported as skipped.

@@ -1,0 +1,293 @@
+// How close a kernel came to a miss on one input: the measure the
+// worst-case search (tests/margin_search.cpp) maximises and the corpus test
+// (tests/test_margins.cpp) bounds, one check per rounding margin family of
+// kernels/margins.hpp (docs/margins.md) and per filing allowance of the index
+// (src/region_caps.hpp, docs/index.md).
+//
+// Every margin guards one comparison `computed <= computed_limit` that must
+// hold whenever its exact counterpart `exact <= exact_limit` holds (h truly in
+// the triangle, a corner truly within the spot, ...). For an input on which
+// the exact counterpart holds, the closeness is
+//
+//     (computed - exact_limit) / (computed_limit - exact_limit)
+//
+// the share of the margin (computed_limit - exact_limit) that the kernel's
+// rounding used up; it is at most error / margin (error = computed - exact,
+// since exact <= exact_limit), equals it for an input exactly on the
+// boundary, and exceeds 1 exactly when the kernel gets it wrong (a miss).
+// The computed side is what the scalar reference computes (every SIMD path
+// writes its bytes: ctest -L conformance); the exact side is the float
+// inputs' exact geometry (margin_truth.hpp). nullopt: the input is outside the
+// check's domain (its exact counterpart does not hold, or another branch of
+// the kernel decides it).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+#include "kernels/margins.hpp"
+#include "kernels/reference/reference.hpp"
+#include "margin_truth.hpp"
+#include "oracle.hpp"
+#include "src/region_caps.hpp"
+#include "src/spot_limits.hpp"
+
+namespace glint::test::margins {
+
+struct Case {
+  glm::vec3 a, b, c, h;
+  float shininess = 64.0f, cutoff = 1.0f / 255.0f;  // the spot checks only
+};
+
+enum class Check {
+  exact_edge,       // exact_corner, exact_edge: s det(a,b,h) >= -tau for h inside
+  exact_det,        // exact_corner, degenerate_area: |det(a,b,c) - exact| <= its bound
+  cone,             // cone_relative, cone_absolute: |h - axis|^2 <= limit2 for h inside
+  safe_line,        // safe_absolute, safe_per_bisector: h' on each line's kept side
+  spot_corner,      // spot_relative, spot_absolute: a corner within rho is reached
+  spot_arc,         // exact_*, spot_normal*, spot_relative/absolute: the great-circle distance
+  spot_between,     // spot_between: the foot of h between the arc's ends
+  cap_exact,        // filing::tau_relative, dot_rounding: an accepted h in the pushed planes
+  cap_projected,    // filing::line_rounding: an accepted h' within the pushed lines
+  cap_cone,         // filing::cone_relative, cone_absolute: an accepted h in the pushed cap
+};
+inline constexpr Check all_checks[] = {Check::exact_edge,   Check::exact_det,    Check::cone,
+                                       Check::safe_line,    Check::spot_corner,  Check::spot_arc,
+                                       Check::spot_between, Check::cap_exact,    Check::cap_projected,
+                                       Check::cap_cone};
+inline std::string_view name(Check c) {
+  constexpr std::string_view names[] = {"exact_edge",  "exact_det",    "cone",      "safe_line",
+                                        "spot_corner", "spot_arc",     "spot_between", "cap_exact",
+                                        "cap_projected", "cap_cone"};
+  return names[int(c)];
+}
+
+namespace detail {
+
+using truth::real;
+using truth::V;
+namespace ref = glint::reference;
+
+inline V of(const glm::vec3& v) { return truth::of(v); }
+inline bool truly_inside(const Case& k) { return inside_double(k.a, k.b, k.c, k.h).value_or(false); }
+inline std::optional<double> best(std::optional<double> x, real y) {
+  return x ? std::max(*x, double(y)) : double(y);
+}
+
+// exact: for h inside, the kernel's dot(normal_e, h) >= -tolerance_e on every
+// edge (the exact value s det(â, b̂, ĥ) >= 0).
+inline std::optional<double> exact_edge(const Case& k) {
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  const ref::Unit h = ref::normalize(k.h);
+  if (!t.valid || t.degenerate || !h.ok || !truly_inside(k)) return std::nullopt;
+  const ref::EdgePlanes e = ref::exact_planes(t);
+  std::optional<double> worst;
+  for (int l = 0; l < 3; ++l) worst = best(worst, -real(ref::dot(e.normal[l], h.n)) / e.tolerance[l]);
+  return worst;
+}
+
+// det(a, b, c) within its bound (the orientation and degeneracy decision):
+// an error ratio, both signs (its exact counterpart is the value itself).
+inline std::optional<double> exact_det(const Case& k) {
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  if (!t.valid) return std::nullopt;
+  const float perimeter = (t.length_ab + t.length_bc) + t.length_ca;
+  const float bound = perimeter * glint::margins::exact_corner +
+                      (t.length_ab * t.length_ca) * glint::margins::degenerate_area;
+  return double(std::fabs(real(t.det) - truth::unit_det(k.a, k.b, k.c)) / bound);
+}
+
+// cone: for h inside, |h - axis| <= sqrt(limit2); exactly, |ĥ - X̂| <= the
+// largest |N̂ - X̂| over the corners (X̂ the direction of the kernel's axis).
+inline std::optional<double> cone(const Case& k) {
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  const ref::Unit h = ref::normalize(k.h);
+  const ref::ConeCap cap = ref::cone_cap(t);
+  if (!h.ok || !std::isfinite(cap.limit2) || !truly_inside(k)) return std::nullopt;
+  const V axis = truth::unit(of(cap.axis));
+  const real farthest = std::max({truth::length(truth::direction(k.a) - axis),
+                                  truth::length(truth::direction(k.b) - axis),
+                                  truth::length(truth::direction(k.c) - axis)});
+  const glm::vec3 to_h = h.n - cap.axis;
+  const real computed = std::sqrt(real(ref::dot(to_h, to_h)));
+  return double((computed - farthest) / (std::sqrt(real(cap.limit2)) - farthest));
+}
+
+// safe: for h inside, h' on the kept side of each line: exactly, the signed
+// g(x) = primary - k secondary over the spherical triangle is at least its
+// minimum there, so the line's margin is that minimum minus its b.
+inline std::optional<double> safe_line(const Case& k) {
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  const ref::Unit h = ref::normalize(k.h);
+  if (!t.valid || t.degenerate || !h.ok || !truly_inside(k)) return std::nullopt;
+  const ref::Projection p = ref::dominant_projection(t);
+  if (!ref::safe_decidable(t, p)) return std::nullopt;
+  const ref::BoundingLines lines = ref::safe_lines(t, p);
+  const glm::vec2 hp = ref::project(h.n, p.axis);
+  const V A = truth::direction(k.a), B = truth::direction(k.b), C = truth::direction(k.c);
+  std::optional<double> worst;
+  for (int l = 0; l < 3; ++l) {
+    const ref::Line& line = lines.line[l];
+    const real s = lines.keep_positive[l] ? 1 : -1;
+    // g(x) = w . x in 3D: primary and secondary are coordinates (axis+2)%3
+    // and (axis+1)%3 (project(): x' = (v[axis+1], v[axis+2])), swapped when steep.
+    real w[3] = {0, 0, 0};
+    const int first = (p.axis + 1) % 3, second = (p.axis + 2) % 3;
+    w[line.steep ? first : second] = s;
+    w[line.steep ? second : first] = -s * real(line.k);
+    const real least = truth::triangle_minimum({w[0], w[1], w[2]}, A, B, C);
+    const real margin = least - s * real(line.b);
+    const real kept = s * real(ref::side_value(hp, line));
+    worst = best(worst, (margin - kept) / margin);
+  }
+  return worst;
+}
+
+struct Spot {
+  placement::SpotLimits limits;
+  double rho, chord;
+};
+inline std::optional<Spot> spot_of(const Case& k) {
+  if (!(k.shininess > 0.0f) || !std::isfinite(k.shininess) || !(k.cutoff > 0.0f && k.cutoff < 1.0f))
+    return std::nullopt;
+  const double rho = glint::spot_radius({k.shininess, k.cutoff});
+  return Spot{glint::detail::spot_limits({k.shininess, k.cutoff}), rho, 2.0 * std::sin(rho / 2.0)};
+}
+
+// place: a corner truly within rho of h (|ĥ - N̂| <= chord(rho)) must pass
+// |h - corner|^2 <= reach_chord2.
+inline std::optional<double> spot_corner(const Case& k) {
+  const auto spot = spot_of(k);
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  const ref::Unit h = ref::normalize(k.h);
+  if (!spot || !t.valid || !h.ok) return std::nullopt;
+  const V H = truth::direction(k.h);
+  const glm::vec3 corners[3] = {t.a, t.b, t.c}, inputs[3] = {k.a, k.b, k.c};
+  std::optional<double> worst;
+  for (int i = 0; i < 3; ++i) {
+    if (truth::length(H - truth::direction(inputs[i])) > spot->chord) continue;
+    const glm::vec3 d = h.n - corners[i];
+    const real computed = std::sqrt(real(ref::dot(d, d)));
+    worst = best(worst, (computed - spot->chord) / (std::sqrt(real(spot->limits.reach_chord2)) - spot->chord));
+  }
+  return worst;
+}
+
+// place's arc test, for an edge whose great circle is truly within rho of h
+// with the foot of h between its ends: the distance comparison (spot_arc) and
+// the two "between" comparisons (spot_between) must pass.
+inline std::optional<double> spot_arc(const Case& k, bool between_part) {
+  const auto spot = spot_of(k);
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  const ref::Unit h = ref::normalize(k.h);
+  if (!spot || !t.valid || !h.ok) return std::nullopt;
+  const V H = truth::direction(k.h);
+  const glm::vec3 corner[3] = {t.a, t.b, t.c}, input[3] = {k.a, k.b, k.c};
+  const glm::vec3 normal[3] = {t.normal_ab, t.normal_bc, t.normal_ca};
+  const float length[3] = {t.length_ab, t.length_bc, t.length_ca};
+  std::optional<double> worst;
+  for (int e = 0; e < 3; ++e) {
+    const glm::vec3 &p = corner[e], &q = corner[(e + 1) % 3], &n = normal[e];
+    const V P = truth::direction(input[e]), Q = truth::direction(input[(e + 1) % 3]);
+    const real sine = std::sin(real(spot->rho));
+    if (!truth::foot_between(P, Q, H) || truth::great_circle_sine(P, Q, H) > sine) continue;
+    const glm::vec3 to_p = h.n - p, to_q = h.n - q;
+    const float d_p = std::sqrt(ref::dot(to_p, to_p)), d_q = std::sqrt(ref::dot(to_q, to_q));
+    const float normal_length = std::sqrt(ref::dot(n, n));
+    if (between_part) {
+      // Exactly, (P x H).(P x Q) >= 0 and (H x Q).(P x Q) >= 0.
+      const real from_p = -real(ref::dot(ref::cross(p, h.n), n)) /
+                          real(glint::margins::spot_between * (normal_length + d_p));
+      const real to_q_end = -real(ref::dot(ref::cross(h.n, q), n)) /
+                            real(glint::margins::spot_between * (normal_length + d_q));
+      worst = best(worst, std::max(from_p, to_q_end));
+      continue;
+    }
+    const float tolerance = ((d_p + d_q) + length[e]) * glint::margins::exact_corner +
+                            length[e] * glint::margins::exact_edge +
+                            spot->limits.reach_sine *
+                                (glint::margins::spot_normal + length[e] * glint::margins::spot_normal_per_length);
+    const float limit = spot->limits.reach_sine * normal_length + tolerance;
+    // Exactly, |det(P, Q, H)| <= sin(rho) |P x Q|.
+    const real exact_limit = sine * truth::length(truth::cross(P, Q));
+    const real computed = std::fabs(real(ref::dot(n, h.n)));
+    worst = best(worst, (computed - exact_limit) / (real(limit) - exact_limit));
+  }
+  return worst;
+}
+
+// The index's caps: an h the kernel accepts lies within the pushed planes,
+// lines or cap that the cap's proof starts from (docs/index.md). Exact side:
+// dir(h) = h/|h| of the kernel's float unit h.
+inline std::optional<double> cap_exact(const Case& k) {
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  const ref::Unit h = ref::normalize(k.h);
+  if (!t.valid || t.degenerate || !h.ok) return std::nullopt;
+  const ref::EdgePlanes e = ref::exact_planes(t);
+  if (!ref::exact_test(e, h.n)) return std::nullopt;
+  const V dir = truth::unit(of(h.n));
+  std::optional<double> worst;
+  for (int l = 0; l < 3; ++l) {
+    const glm::vec3& n = e.normal[l];
+    const real tau = e.tolerance[l];
+    const real allowance = tau * glint::detail::filing::tau_relative +
+                           glint::detail::filing::dot_rounding *
+                               (real(std::fabs(n.x)) + std::fabs(n.y) + std::fabs(n.z));
+    worst = best(worst, (-truth::dot(of(n), dir) - tau) / allowance);
+  }
+  return worst;
+}
+
+inline std::optional<double> cap_projected(const Case& k) {
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  const ref::Unit h = ref::normalize(k.h);
+  if (!t.valid || t.degenerate || !h.ok) return std::nullopt;
+  const ref::Projection p = ref::dominant_projection(t);
+  if (!ref::safe_decidable(t, p)) return std::nullopt;
+  const ref::BoundingLines lines = ref::safe_lines(t, p);
+  if (!ref::same_hemisphere(p, h.n) || !ref::inside_lines(lines, ref::project(h.n, p.axis))) return std::nullopt;
+  const V dir = truth::unit(of(h.n));
+  const real x = truth::component(dir, (p.axis + 1) % 3), y = truth::component(dir, (p.axis + 2) % 3);
+  std::optional<double> worst;
+  for (int l = 0; l < 3; ++l) {
+    const ref::Line& line = lines.line[l];
+    const real s = lines.keep_positive[l] ? 1 : -1;
+    const real g = (line.steep ? x - line.k * y : y - line.k * x) - line.b;
+    const real allowance = glint::detail::filing::line_rounding * (1 + std::fabs(line.k) + std::fabs(line.b));
+    worst = best(worst, -s * g / allowance);
+  }
+  return worst;
+}
+
+inline std::optional<double> cap_cone(const Case& k) {
+  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
+  const ref::Unit h = ref::normalize(k.h);
+  const ref::ConeCap cap = ref::cone_cap(t);
+  if (!h.ok || !std::isfinite(cap.limit2) || !ref::cone_test(cap, h.n)) return std::nullopt;
+  const real limit = std::sqrt(real(cap.limit2));
+  const real allowance = limit * glint::detail::filing::cone_relative + glint::detail::filing::cone_absolute;
+  const real chord = truth::length(truth::unit(of(h.n)) - truth::unit(of(cap.axis)));
+  return double((chord - limit) / allowance);
+}
+
+}  // namespace detail
+
+inline std::optional<double> closeness(Check check, const Case& k) {
+  switch (check) {
+    case Check::exact_edge: return detail::exact_edge(k);
+    case Check::exact_det: return detail::exact_det(k);
+    case Check::cone: return detail::cone(k);
+    case Check::safe_line: return detail::safe_line(k);
+    case Check::spot_corner: return detail::spot_corner(k);
+    case Check::spot_arc: return detail::spot_arc(k, false);
+    case Check::spot_between: return detail::spot_arc(k, true);
+    case Check::cap_exact: return detail::cap_exact(k);
+    case Check::cap_projected: return detail::cap_projected(k);
+    case Check::cap_cone: return detail::cap_cone(k);
+  }
+  return std::nullopt;
+}
+
+}  // namespace glint::test::margins

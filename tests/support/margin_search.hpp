@@ -1,0 +1,167 @@
+// The worst-case search behind tests/data/margins/: for one check of
+// margin_checks.hpp, start from random and near-degenerate inputs placed
+// where the check's margin is needed (h on or next to an edge, a corner, the
+// farthest corner, the spot's rim) and climb over ulps of the float inputs,
+// keeping a step whenever the closeness does not drop and the input stays in
+// the check's domain. Deterministic: a seed and the step counts give the same
+// cases on every run (up to libm's last bits in the starting geometry).
+// Used by tests/margin_search.cpp (writes the corpus) and
+// tests/test_margins.cpp (a short search that must reach the corpus's level).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "generators.hpp"
+#include "margin_checks.hpp"
+
+namespace glint::test::margins {
+
+struct Found {
+  Case input;
+  double closeness;
+};
+
+namespace search {
+
+using glm::dvec3;
+using test::detail::to_f;
+
+inline float ulp_step(float x, int steps) {
+  // Walk `steps` representable floats away from x (either sign), staying finite.
+  const float towards = steps > 0 ? INFINITY : -INFINITY;
+  for (int i = 0, n = std::abs(steps); i < n; ++i) x = std::nextafter(x, towards);
+  return std::isfinite(x) ? x : std::nextafter(x, -towards);
+}
+
+inline float* field(Case& k, int i) {
+  float* v[14] = {&k.a.x, &k.a.y, &k.a.z, &k.b.x, &k.b.y, &k.b.z, &k.c.x,
+                  &k.c.y, &k.c.z, &k.h.x, &k.h.y, &k.h.z, &k.shininess, &k.cutoff};
+  return v[i];
+}
+
+inline bool uses_spot(Check c) {
+  return c == Check::spot_corner || c == Check::spot_arc || c == Check::spot_between;
+}
+
+// Corners scaled as the public API allows (the kernels normalize): unit,
+// or log-uniform in [1e-30, 1e30] so normalization rounds differently.
+inline glm::vec3 scaled(std::mt19937_64& rng, dvec3 unit_dir, bool nonunit) {
+  const double s = nonunit ? log_uniform(rng, 1e-30, 1e30) : 1.0;
+  return to_f(unit_dir * s);
+}
+
+// A triangle: random_triangle's shapes, or a sliver whose third corner sits
+// a log-uniform 1e-7..1e-2 of the long edge off it.
+inline Tri start_triangle(std::mt19937_64& rng) {
+  const double radius = log_uniform(rng, 1e-5, 1.2);
+  const bool nonunit = uniform01(rng) < 0.3;
+  if (uniform01(rng) < 0.25) {
+    const dvec3 c0 = random_unit_d(rng);
+    dvec3 e1, e2;
+    test::detail::frame(c0, e1, e2);
+    const double along = uniform(rng, -0.8, 0.8) * radius, off = log_uniform(rng, 1e-7, 1e-2) * radius;
+    const auto at = [&](double x, double y) { return glm::normalize(c0 + std::tan(x) * e1 + std::tan(y) * e2); };
+    return {scaled(rng, at(-radius, 0), nonunit), scaled(rng, at(radius, 0), nonunit),
+            scaled(rng, at(along, off), nonunit)};
+  }
+  Tri t = random_triangle(rng, radius, false);
+  if (nonunit) {
+    t.a = scaled(rng, test::detail::unit_d(t.a), true);
+    t.b = scaled(rng, test::detail::unit_d(t.b), true);
+    t.c = scaled(rng, test::detail::unit_d(t.c), true);
+  }
+  return t;
+}
+
+// h placed where `check`'s margin is needed, a hair inside (or, for the
+// caps, outside: they bound what the kernel accepts).
+inline Case start_case(std::mt19937_64& rng, Check check) {
+  Case k;
+  const Tri t = start_triangle(rng);
+  k.a = t.a;
+  k.b = t.b;
+  k.c = t.c;
+  const auto v = test::detail::corners_d(t);
+  const int e = uniform_int(rng, 3);
+  const dvec3 P = v[e], Q = v[(e + 1) % 3], R = v[(e + 2) % 3];
+  const dvec3 n_in = test::detail::inward_normal(P, Q, R);
+  const double inside = check == Check::cap_exact || check == Check::cap_projected || check == Check::cap_cone
+                            ? -log_uniform(rng, 1e-9, 1e-5)
+                            : log_uniform(rng, 1e-12, 1e-7);
+  const double s = uniform01(rng);
+  const double L = test::detail::angle_d(P, Q);
+  const dvec3 T = test::detail::tangent_towards(P, Q);
+  const double pick = uniform01(rng);
+  dvec3 h;
+  if (uses_spot(check)) {
+    k.shininess = float(log_uniform(rng, 1.0, 1e5));
+    k.cutoff = uniform01(rng) < 0.5 ? 1.0f / 255.0f : float(log_uniform(rng, 1e-4, 0.5));
+    const double rho = glint::spot_radius({k.shininess, k.cutoff}) * (1 - log_uniform(rng, 1e-9, 1e-5));
+    if (check == Check::spot_corner) {
+      dvec3 e1, e2;
+      test::detail::frame(P, e1, e2);
+      const double phi = uniform(rng, 0, 6.283185307179586);
+      h = std::cos(rho) * P + std::sin(rho) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    } else {
+      const dvec3 F = std::cos(s * L) * P + std::sin(s * L) * T;
+      h = std::cos(rho) * F - std::sin(rho) * n_in;
+    }
+  } else if (check == Check::cone || check == Check::cap_cone || pick < 0.3) {
+    // At (or next to) a corner: the cone's limit is a corner's distance.
+    h = P + inside * (n_in + test::detail::inward_normal(R, P, Q));
+  } else if (check == Check::safe_line && pick < 0.65) {
+    // The arc's bisector: where safe's line touches a convex edge.
+    h = glm::normalize(P + Q) + inside * n_in;
+  } else {
+    const dvec3 F = std::cos(s * L) * P + std::sin(s * L) * T;
+    h = F + inside * n_in;
+  }
+  k.h = scaled(rng, glm::normalize(h), uniform01(rng) < 0.3);
+  return k;
+}
+
+// One climb: `steps` ulp moves of one input each (1 to 2^10 ulps, either
+// way; h most often, since most margins are about where h sits).
+inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int steps) {
+  auto value = closeness(check, k);
+  if (!value) return std::nullopt;
+  const int fields = uses_spot(check) ? 14 : 12;
+  for (int i = 0; i < steps; ++i) {
+    Case next = k;
+    const int f = uniform01(rng) < 0.5 ? 9 + uniform_int(rng, 3) : uniform_int(rng, fields);
+    const int size = 1 << uniform_int(rng, 11);
+    *field(next, f) = ulp_step(*field(next, f), uniform01(rng) < 0.5 ? size : -size);
+    const auto v = closeness(check, next);
+    if (v && *v >= *value) {
+      k = next;
+      value = v;
+    }
+  }
+  return Found{k, *value};
+}
+
+// The best case of each of `starts` climbs, the worst first.
+inline std::vector<Found> run(Check check, std::uint64_t seed, int starts, int steps) {
+  std::mt19937_64 rng(seed ^ (std::uint64_t(check) * 0x9E3779B97F4A7C15ull));
+  std::vector<Found> found;
+  for (int s = 0; s < starts; ++s) {
+    std::optional<Found> f;
+    for (int attempt = 0; attempt < 50 && !f; ++attempt) f = climb(rng, check, start_case(rng, check), steps);
+    if (f) found.push_back(*f);
+  }
+  const auto worst_first = [](const Found& x, const Found& y) { return x.closeness > y.closeness; };
+  std::sort(found.begin(), found.end(), worst_first);
+  // Polish: the best tenth climbs ten times as long.
+  for (std::size_t i = 0; i < found.size() / 10; ++i)
+    if (const auto f = climb(rng, check, found[i].input, 10 * steps)) found[i] = *f;
+  std::sort(found.begin(), found.end(), worst_first);
+  return found;
+}
+
+}  // namespace search
+}  // namespace glint::test::margins
