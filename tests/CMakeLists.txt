@@ -29,6 +29,16 @@ if(CMAKE_CROSSCOMPILING)
   set_tests_properties(test_index test_margins PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
 endif()
 
+# Thread safety: concurrent calls and force_isa/reset_isa racing with them.
+# Every test labelled `threads` (this one, and any added later, in any
+# executable) is what the ThreadSanitizer stage of .ci/run builds and runs.
+find_package(Threads REQUIRED)
+add_executable(glint_thread_tests test_threads.cpp)
+target_link_libraries(glint_thread_tests PRIVATE glint::glint doctest::doctest Threads::Threads)
+target_include_directories(glint_thread_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME threads COMMAND glint_thread_tests --no-intro=true)
+set_tests_properties(threads PROPERTIES LABELS threads)
+
 # The worst-case search that regenerates tests/data/margins/ (not a test:
 # test_margins reads its output and runs a short search of its own).
 add_executable(glint_margin_search margin_search.cpp)
