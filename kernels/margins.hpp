@@ -18,15 +18,26 @@ inline constexpr float u = 0x1p-24f;
 // Normalizing a vector (pre-scale by the largest |component|, then divide by
 // the length) moves it by at most 4.5u; we use delta = 5u below.
 
-// exact: |computed s*det(A,B,H) - true s*det(A,B,H)| <=
-//   exact_corner * (bound|H-A| + bound|H-B| + |B-A|) + exact_edge * |B-A|
-// for every H inside the triangle. exact_corner covers the normalization of
-// A, B and H (delta each, first order), exact_edge the cross and dot products.
-inline constexpr float exact_corner = 7.5f * u;
-inline constexpr float exact_edge = 12.0f * u;
+// exact (docs/margins.md, "exact"): edge ab accepts h when
+//   s (a x (b - a)) . h >= -tau,  tau = min(near, far),
+//   near = (exact_corner (1 + g) + exact_edge) (|B-A| + exact_length_slack),
+//          g = 1 / (1 - R^2 / 2), R = the larger reach of A and B (< convex_cap_chord),
+//   far  = exact_corner ((reach A + reach B) + |B-A| + 3 exact_length_slack)
+//          + exact_edge (|B-A| + exact_length_slack).
+// exact_corner covers the direction error of one normalization (2u: only the
+// per-component roundings turn a vector; the length's rounding scales it,
+// which no sign depends on), exact_edge the cross and dot products (6.2u),
+// exact_length_slack what normalization does to a tiny chord (|Â - B̂| <=
+// computed |B - A| + 9u). Each is the bound times 1.25 or more.
+inline constexpr float exact_corner = 2.25f * u;
+inline constexpr float exact_edge = 5.5f * u;
+inline constexpr float exact_length_slack = 12.0f * u;
 // det(A,B,C) itself, for the orientation sign and the degeneracy test:
-//   exact_corner * (|AB| + |BC| + |CA|) + degenerate_area * |AB| * |CA|.
-inline constexpr float degenerate_area = 14.0f * u;
+//   2 exact_corner (|AB| + |BC| + |CA| + 3 exact_length_slack) + degenerate_area |AB| |CA|,
+// twice the normalization term, so that a non-degenerate triangle's |det| also
+// exceeds what the corners' rounding can move det(a, b, h) for h inside (the
+// proof of exact's near form needs it).
+inline constexpr float degenerate_area = 8.0f * u;
 // A chord shorter than this is < 90° (chord sqrt 2), with room for rounding:
 // below it, the farthest point of the triangle from a corner is a corner.
 inline constexpr float convex_cap_chord = 1.4f;
@@ -35,7 +46,7 @@ inline constexpr float convex_cap_chord = 1.4f;
 // X = normalize(Na+Nb+Nc), dmax = max |Ni - X|. lim^2 >= cone_hemisphere means
 // the cap is no longer convex (half-angle ~90°): accept everything.
 inline constexpr float cone_relative = 16.0f * u;
-inline constexpr float cone_absolute = 16.0f * u;
+inline constexpr float cone_absolute = 5.0f * u;
 inline constexpr float cone_hemisphere = 1.99f;
 
 // safe: a triangle is decided in projection only if all three normals have
@@ -52,6 +63,12 @@ inline constexpr float safe_per_bisector = 43.0f * u;
 }  // namespace glint::margins
 
 namespace glint::margins {
+
+// place()'s great-circle distance test keeps the tolerance exact had before
+// its proof was tightened (docs/margins.md, "place"): h is not inside there,
+// so the near form's compensation does not apply.
+inline constexpr float spot_corner = 7.5f * u;
+inline constexpr float spot_edge = 12.0f * u;
 
 // place(): the spot is the cap of angular radius rho around h. A corner or
 // edge counts as reached by the spot when it is within rho plus rounding, so

@@ -18,8 +18,20 @@ float reach_from_corner(float chord1, float chord2) {
   return farther < margins::convex_cap_chord ? farther : 2.0f;
 }
 
+// tau of the edge from corner `from` to `to` (docs/margins.md, "exact"): the
+// near form for an edge whose corners see the whole triangle within 90°
+// (the corners' rounding is then paid by h's own distance from the edge), the
+// far form (every distance bounded by the reaches) when that is smaller or
+// the near form does not hold.
 float edge_tolerance(float reach_from, float reach_to, float chord) {
-  return ((reach_from + reach_to) + chord) * margins::exact_corner + chord * margins::exact_edge;
+  const float widened = chord + margins::exact_length_slack;
+  const float far = (((reach_from + reach_to) + widened) + 2.0f * margins::exact_length_slack) * margins::exact_corner +
+                    widened * margins::exact_edge;
+  const float reach = larger(reach_from, reach_to);
+  if (!(reach < margins::convex_cap_chord)) return far;
+  const float g = 1.0f / (1.0f - 0.5f * (reach * reach));
+  const float near = ((1.0f + g) * margins::exact_corner + margins::exact_edge) * widened;
+  return smaller(near, far);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ bool reaches_arc_interior(const vec3& p, const vec3& q, const vec3& normal, floa
   const bool near = smaller(d_p, d_q) <= (s.reach_chord + length) + margins::spot_absolute;
   // distance to the great circle <= rho  <=>  |det(p,q,h)| <= sin(rho) |p x q|.
   // The error of |normal| (from the corners' rounding) scales the sine side.
-  const float tolerance = ((d_p + d_q) + length) * margins::exact_corner + length * margins::exact_edge +
+  const float tolerance = ((d_p + d_q) + length) * margins::spot_corner + length * margins::spot_edge +
                           s.reach_sine * (margins::spot_normal + length * margins::spot_normal_per_length);
   return between && near && std::fabs(dot(normal, h)) <= s.reach_sine * normal_length + tolerance;
 }

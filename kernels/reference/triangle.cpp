@@ -31,7 +31,7 @@ SphericalTriangle analyse(const vec3& na, const vec3& nb, const vec3& nc) {
   // det(a,b,c) = (a x (b-a)) . (c-a), and c - a = -(a - c) exactly.
   t.det = -dot(t.normal_ab, t.ca);
   const float perimeter = (t.length_ab + t.length_bc) + t.length_ca;
-  const float det_error = perimeter * margins::exact_corner +
+  const float det_error = (perimeter + 3.0f * margins::exact_length_slack) * (2.0f * margins::exact_corner) +
                           (t.length_ab * t.length_ca) * margins::degenerate_area;
   // Written so that a NaN det (invalid input) also counts as degenerate.
   t.degenerate = !(std::fabs(t.det) > det_error);

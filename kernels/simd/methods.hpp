@@ -40,7 +40,7 @@ SphericalTriangle<F> analyse(const V3<F>& na, const V3<F>& nb, const V3<F>& nc) 
   t.length_ca = square_root(dot(t.ca, t.ca));
   t.det = -dot(t.normal_ab, t.ca);
   const F perimeter = (t.length_ab + t.length_bc) + t.length_ca;
-  const F det_error = perimeter * F(margins::exact_corner) +
+  const F det_error = (perimeter + F(3.0f * margins::exact_length_slack)) * F(2.0f * margins::exact_corner) +
                       (t.length_ab * t.length_ca) * F(margins::degenerate_area);
   t.degenerate = !(xsimd::abs(t.det) > det_error);
   return t;
@@ -81,7 +81,13 @@ template <class F> F reach_from_corner(const F& chord1, const F& chord2) {
 }
 
 template <class F> F edge_tolerance(const F& reach_from, const F& reach_to, const F& chord) {
-  return ((reach_from + reach_to) + chord) * F(margins::exact_corner) + chord * F(margins::exact_edge);
+  const F widened = chord + F(margins::exact_length_slack);
+  const F far = (((reach_from + reach_to) + widened) + F(2.0f * margins::exact_length_slack)) * F(margins::exact_corner) +
+                widened * F(margins::exact_edge);
+  const F reach = larger(reach_from, reach_to);
+  const F g = divide(F(1.0f), F(1.0f) - F(0.5f) * (reach * reach));
+  const F near = ((F(1.0f) + g) * F(margins::exact_corner) + F(margins::exact_edge)) * widened;
+  return xsimd::select(reach < F(margins::convex_cap_chord), smaller(near, far), far);
 }
 
 template <class F>

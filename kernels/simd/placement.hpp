@@ -22,7 +22,7 @@ struct PlacementKernel {
     const M between = (dot(cross(p, h), normal) >= -(F(margins::spot_between) * (normal_length + d_p))) &
                       (dot(cross(h, q), normal) >= -(F(margins::spot_between) * (normal_length + d_q)));
     const M near = smaller(d_p, d_q) <= (F(s.reach_chord) + length) + F(margins::spot_absolute);
-    const F tolerance = ((d_p + d_q) + length) * F(margins::exact_corner) + length * F(margins::exact_edge) +
+    const F tolerance = ((d_p + d_q) + length) * F(margins::spot_corner) + length * F(margins::spot_edge) +
                         F(s.reach_sine) * (F(margins::spot_normal) + length * F(margins::spot_normal_per_length));
     return between & near & (xsimd::abs(dot(normal, h)) <= F(s.reach_sine) * normal_length + tolerance);
   }

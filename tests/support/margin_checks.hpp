@@ -47,7 +47,7 @@ enum class Check {
   cone,             // cone_relative, cone_absolute: |h - axis|^2 <= limit2 for h inside
   safe_line,        // safe_absolute, safe_per_bisector: h' on each line's kept side
   spot_corner,      // spot_relative, spot_absolute: a corner within rho is reached
-  spot_arc,         // exact_*, spot_normal*, spot_relative/absolute: the great-circle distance
+  spot_arc,         // spot_corner, spot_edge, spot_normal*, spot_relative/absolute: the great-circle distance
   spot_between,     // spot_between: the foot of h between the arc's ends
   cap_exact,        // filing::tau_relative, dot_rounding: an accepted h in the pushed planes
   cap_projected,    // filing::line_rounding: an accepted h' within the pushed lines
@@ -93,10 +93,16 @@ inline std::optional<double> exact_edge(const Case& k) {
 inline std::optional<double> exact_det(const Case& k) {
   const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
   if (!t.valid) return std::nullopt;
+  // The part of analyse()'s bound that covers det's rounding: one of its two
+  // normalization terms (the other is the reserve that lets exact's near
+  // form rely on |det| of a non-degenerate triangle; docs/margins.md).
   const float perimeter = (t.length_ab + t.length_bc) + t.length_ca;
-  const float bound = perimeter * glint::margins::exact_corner +
+  const float bound = (perimeter + 3.0f * glint::margins::exact_length_slack) * glint::margins::exact_corner +
                       (t.length_ab * t.length_ca) * glint::margins::degenerate_area;
-  return double(std::fabs(real(t.det) - truth::unit_det(k.a, k.b, k.c)) / bound);
+  // Against det(â, b̂, ĉ) scaled by the lengths of the kernel's unit vectors:
+  // their length's rounding scales det, which the sign does not see.
+  const real scale = truth::length(of(t.a)) * truth::length(of(t.b)) * truth::length(of(t.c));
+  return double(std::fabs(real(t.det) - scale * truth::unit_det(k.a, k.b, k.c)) / bound);
 }
 
 // cone: for h inside, |h - axis| <= sqrt(limit2); exactly, |ĥ - X̂| <= the
@@ -205,8 +211,8 @@ inline std::optional<double> spot_arc(const Case& k, bool between_part) {
       worst = best(worst, std::max(from_p, to_q_end));
       continue;
     }
-    const float tolerance = ((d_p + d_q) + length[e]) * glint::margins::exact_corner +
-                            length[e] * glint::margins::exact_edge +
+    const float tolerance = ((d_p + d_q) + length[e]) * glint::margins::spot_corner +
+                            length[e] * glint::margins::spot_edge +
                             spot->limits.reach_sine *
                                 (glint::margins::spot_normal + length[e] * glint::margins::spot_normal_per_length);
     const float limit = spot->limits.reach_sine * normal_length + tolerance;

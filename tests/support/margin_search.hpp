@@ -125,6 +125,24 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
   return k;
 }
 
+// The best h among the floats within `radius` ulps of k.h in each
+// coordinate (for the checks where h decides: the grid of representable
+// directions next to an edge or corner is where the worst rounding hides).
+inline void best_h_nearby(Check check, Case& k, std::optional<double>& value, int radius) {
+  const Case centre = k;
+  for (int dx = -radius; dx <= radius; ++dx)
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dz = -radius; dz <= radius; ++dz) {
+        Case next = centre;
+        next.h = {ulp_step(centre.h.x, dx), ulp_step(centre.h.y, dy), ulp_step(centre.h.z, dz)};
+        const auto v = closeness(check, next);
+        if (v && (!value || *v > *value)) {
+          k = next;
+          value = v;
+        }
+      }
+}
+
 // One climb: `steps` ulp moves of one input each (1 to 2^10 ulps, either
 // way; h most often, since most margins are about where h sits).
 inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int steps) {
@@ -141,6 +159,7 @@ inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int
       k = next;
       value = v;
     }
+    if (i % 256 == 255) best_h_nearby(check, k, value, 2);
   }
   return Found{k, *value};
 }
