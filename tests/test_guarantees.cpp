@@ -101,7 +101,7 @@ TEST_CASE("tightness per radius bucket, h in a cap 1.5x the radius") {
                 ratio(Method::safe), ratio(Method::exact), ratio(Method::cone));
     CAPTURE(radius_deg);
     CHECK(t.inside > 20000);
-    CHECK(ratio(Method::exact) <= 1.02);
+    CHECK(ratio(Method::exact) <= 1.005);  // docs/margins.md: exact dilates by ~10u in angle
     if (radius_deg <= 5.0) CHECK(ratio(Method::safe) <= 1.06);
     CHECK(t.missed[int(Method::safe)] == 0);
     CHECK(t.missed[int(Method::exact)] == 0);
