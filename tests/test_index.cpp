@@ -263,6 +263,9 @@ TEST_CASE("index: query equals the detect scan on random soups with wide, degene
 // h near the antipode of the triangle: their exact region has two pieces,
 // filed under two antipodal caps. Probes: the antipodes and their
 // neighbourhoods, where only that second piece can make a triangle count.
+// Since exact's near-form tolerance (docs/margins.md) such slivers are rare:
+// 1 of the level-7 sphere's 327,680 triangles (138 before); it still takes
+// the two-cap path.
 TEST_CASE("index: slivers whose exact region reaches the antipode") {
   const auto m = glint::tools::bumpy_sphere(7);
   Soup all = from_mesh(m.normals, m.indices);
@@ -281,7 +284,7 @@ TEST_CASE("index: slivers whose exact region reaches the antipode") {
       antipodes.push_back({ax[i], ay[i], az[i]});
     }
   MESSAGE(slivers.size() << " of " << all.size() << " triangles accept their antipode under exact");
-  REQUIRE(slivers.size() >= 20);
+  REQUIRE(slivers.size() >= 1);
   // Some ordinary triangles too, so cells are shared.
   for (std::size_t i = 0; i < all.size(); i += 97) slivers.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
   std::mt19937_64 rng(23);

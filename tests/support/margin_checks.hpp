@@ -76,13 +76,35 @@ inline std::optional<double> best(std::optional<double> x, real y) {
   return x ? std::max(*x, double(y)) : double(y);
 }
 
+// The analysed triangle and unit h of a case whose triangle is valid and not
+// degenerate and whose h is usable (the exact and projected tests decide it).
+struct Decided {
+  ref::SphericalTriangle t;
+  ref::Unit h;
+};
+inline std::optional<Decided> decided(const Case& k) {
+  Decided d{ref::analyse(k.a, k.b, k.c), ref::normalize(k.h)};
+  if (!d.t.valid || d.t.degenerate || !d.h.ok) return std::nullopt;
+  return d;
+}
+// ... and safe decides it in projection: its plane and lines.
+struct Projected {
+  ref::Projection p;
+  ref::BoundingLines lines;
+};
+inline std::optional<Projected> projected(const Decided& d) {
+  const ref::Projection p = ref::dominant_projection(d.t);
+  if (!ref::safe_decidable(d.t, p)) return std::nullopt;
+  return Projected{p, ref::safe_lines(d.t, p)};
+}
+
 // exact: for h inside, the kernel's dot(normal_e, h) >= -tolerance_e on every
 // edge (the exact value s det(â, b̂, ĥ) >= 0).
 inline std::optional<double> exact_edge(const Case& k) {
-  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
-  const ref::Unit h = ref::normalize(k.h);
-  if (!t.valid || t.degenerate || !h.ok || !truly_inside(k)) return std::nullopt;
-  const ref::EdgePlanes e = ref::exact_planes(t);
+  const auto d = decided(k);
+  if (!d || !truly_inside(k)) return std::nullopt;
+  const ref::Unit& h = d->h;
+  const ref::EdgePlanes e = ref::exact_planes(d->t);
   std::optional<double> worst;
   for (int l = 0; l < 3; ++l) worst = best(worst, -real(ref::dot(e.normal[l], h.n)) / e.tolerance[l]);
   return worst;
@@ -125,13 +147,12 @@ inline std::optional<double> cone(const Case& k) {
 // g(x) = primary - k secondary over the spherical triangle is at least its
 // minimum there, so the line's margin is that minimum minus its b.
 inline std::optional<double> safe_line(const Case& k) {
-  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
-  const ref::Unit h = ref::normalize(k.h);
-  if (!t.valid || t.degenerate || !h.ok || !truly_inside(k)) return std::nullopt;
-  const ref::Projection p = ref::dominant_projection(t);
-  if (!ref::safe_decidable(t, p)) return std::nullopt;
-  const ref::BoundingLines lines = ref::safe_lines(t, p);
-  const glm::vec2 hp = ref::project(h.n, p.axis);
+  const auto d = decided(k);
+  const auto pr = d && truly_inside(k) ? projected(*d) : std::nullopt;
+  if (!pr) return std::nullopt;
+  const ref::Projection& p = pr->p;
+  const ref::BoundingLines& lines = pr->lines;
+  const glm::vec2 hp = ref::project(d->h.n, p.axis);
   const V A = truth::direction(k.a), B = truth::direction(k.b), C = truth::direction(k.c);
   std::optional<double> worst;
   for (int l = 0; l < 3; ++l) {
@@ -228,12 +249,11 @@ inline std::optional<double> spot_arc(const Case& k, bool between_part) {
 // lines or cap that the cap's proof starts from (docs/index.md). Exact side:
 // dir(h) = h/|h| of the kernel's float unit h.
 inline std::optional<double> cap_exact(const Case& k) {
-  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
-  const ref::Unit h = ref::normalize(k.h);
-  if (!t.valid || t.degenerate || !h.ok) return std::nullopt;
-  const ref::EdgePlanes e = ref::exact_planes(t);
-  if (!ref::exact_test(e, h.n)) return std::nullopt;
-  const V dir = truth::unit(of(h.n));
+  const auto d = decided(k);
+  if (!d) return std::nullopt;
+  const ref::EdgePlanes e = ref::exact_planes(d->t);
+  if (!ref::exact_test(e, d->h.n)) return std::nullopt;
+  const V dir = truth::unit(of(d->h.n));
   std::optional<double> worst;
   for (int l = 0; l < 3; ++l) {
     const glm::vec3& n = e.normal[l];
@@ -247,12 +267,12 @@ inline std::optional<double> cap_exact(const Case& k) {
 }
 
 inline std::optional<double> cap_projected(const Case& k) {
-  const ref::SphericalTriangle t = ref::analyse(k.a, k.b, k.c);
-  const ref::Unit h = ref::normalize(k.h);
-  if (!t.valid || t.degenerate || !h.ok) return std::nullopt;
-  const ref::Projection p = ref::dominant_projection(t);
-  if (!ref::safe_decidable(t, p)) return std::nullopt;
-  const ref::BoundingLines lines = ref::safe_lines(t, p);
+  const auto d = decided(k);
+  const auto pr = d ? projected(*d) : std::nullopt;
+  if (!pr) return std::nullopt;
+  const ref::Projection& p = pr->p;
+  const ref::BoundingLines& lines = pr->lines;
+  const ref::Unit& h = d->h;
   if (!ref::same_hemisphere(p, h.n) || !ref::inside_lines(lines, ref::project(h.n, p.axis))) return std::nullopt;
   const V dir = truth::unit(of(h.n));
   const real x = truth::component(dir, (p.axis + 1) % 3), y = truth::component(dir, (p.axis + 2) % 3);
