@@ -17,7 +17,7 @@
 namespace glint::detail {
 
 // The rounding allowances the caps below are built with (the proofs are in
-// docs/index.md, "Why the index is exact"); named so that the worst-case
+// docs/index.md §2); named so that the worst-case
 // corpus (tests/test_margins.cpp) measures the kernels' rounding against them.
 namespace filing {
 // exact: every accepted h has n_e . dir(h) >= -(tau_e (1 + tau_relative) + dot_rounding |n_e|_1).
