@@ -10,6 +10,8 @@
 //   byte 4   Spot cutoff: 0 -> 1/255, else byte / 256
 //   then     uniform h: 3 floats (x, y, z)
 //   then     per triangle: 12 floats a.xyz b.xyz c.xyz h.xyz
+//   then     glint::Mesh (tests/fuzz/check_mesh.hpp): per triangle 9 floats
+//            (its corner positions), the eye's 3 floats, a byte of kinds
 // Each of the 12 per-triangle component arrays is copied into its own heap
 // buffer of exactly offset + count floats, so AddressSanitizer reports any
 // read past `count`. Outputs get guard bytes after `count`.
@@ -30,6 +32,7 @@
 //   lists exactly the triangles detect() gives 1, for the uniform h and
 //   every per-triangle h, and query_spot(h, spot) exactly those place()
 //   does not class `outside`, on scalar and the widest ISA.
+// - glint::Mesh on the same triangles: tests/fuzz/check_mesh.hpp.
 //
 // Built with -DGLINT_FUZZ_REPLAY the entry point is named
 // glint_fuzz_kernels_one_input instead (tests/fuzz/replay_main.cpp).
@@ -378,6 +381,9 @@ void check_index(const Case& c, std::uint32_t resolution) {
 
 }  // namespace
 
+// glint::Mesh's checks (reopen this file's anonymous namespace).
+#include "check_mesh.hpp"
+
 extern "C" int GLINT_FUZZ_KERNELS_ENTRY(const std::uint8_t* data, std::size_t size) {
   Reader in{data, size};
   Case c;
@@ -420,5 +426,6 @@ extern "C" int GLINT_FUZZ_KERNELS_ENTRY(const std::uint8_t* data, std::size_t si
   glint::reset_isa();
   check_guarantees(c, scalar, rho);
   check_index(c, std::uint32_t(layout >> 5) * 7);
+  check_mesh(c, in, rho);
   return 0;
 }
