@@ -159,21 +159,23 @@ std::optional<CapPair> exact_region_pieces(const float normal[9], const float to
 // holds every accepted h.
 std::optional<Cap> projected_region(const float k[3], const float b[3], std::uint16_t flags) {
   if (flags & prepared::accept_all) return std::nullopt;
-  const int axis = (flags & prepared::axis_z) ? 2 : (flags & prepared::axis_y) ? 1 : 0;
-  const double side = (flags & prepared::positive) ? 1.0 : -1.0;
+  const int axis = prepared::axis_of(flags);
+  if (axis > 2) return std::nullopt;
+  const double side = (flags & prepared::hemisphere_negative) ? -1.0 : 1.0;
   // Line l as g.x' >= c in the plane's (x, y) = (dir[axis+1], dir[axis+2]).
+  // The stored k, b are folded by the kept side's sign sigma
+  // (kernels/prepared_layout.hpp): the test is sigma*p - k'*s - b' >= 0.
   dvec2 g[3];
   double c[3];
   for (int l = 0; l < 3; ++l) {
     const double kl = k[l], bl = b[l];
     if (!finite(kl) || !finite(bl)) return std::nullopt;
     const double delta = 1e-6 * (1 + std::fabs(kl) + std::fabs(bl));
-    const bool steep = flags & (prepared::steep0 << l);
-    const bool keep = flags & (prepared::keep0 << l);
-    // f = primary - k*secondary - b, primary = y (x when steep).
-    const dvec2 gradient = steep ? dvec2(1, -kl) : dvec2(-kl, 1);
-    g[l] = keep ? gradient : -gradient;
-    c[l] = (keep ? bl : -bl) - delta;
+    const bool steep = !(flags & prepared::line_not_steep(l));
+    const double sigma = (flags & prepared::line_negative(l)) ? -1.0 : 1.0;
+    // f = sigma*primary - k'*secondary - b', primary = y (x when steep).
+    g[l] = steep ? dvec2(sigma, -kl) : dvec2(-kl, sigma);
+    c[l] = bl - delta;
   }
   dvec2 q[3];
   for (int l = 0; l < 3; ++l) {

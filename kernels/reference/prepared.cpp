@@ -27,21 +27,24 @@ struct VaryingH {
   Unit at(std::size_t i) const { return normalize({v.x[i], v.y[i], v.z[i]}); }
 };
 
+// The projected frame from the folded code (kernels/prepared_layout.hpp):
+// sigma_h * h_a >= 0 and, per line, (sigma*p - k'*s) - b' >= 0, which is
+// the fused test on_kept_side(side_value(project(h), line), keep) exactly.
+// sigma*p, s and sigma_h * h_a are looked up in the layout's tables T1, T2.
 template <class H>
 void frame_projected(const prepared::ProjectedLines& d, std::size_t count, const H& hs, std::uint8_t* out) {
   for (std::size_t i = 0; i < count; ++i) {
     const Unit h = hs.at(i);
-    const std::uint16_t f = d.flags[i];
-    const Projection p{(f & prepared::axis_z) ? 2 : (f & prepared::axis_y) ? 1 : 0,
-                       (f & prepared::positive) != 0};
-    BoundingLines lines;
+    const vec3 n = h.n;
+    const float t1[8] = {n.x, -n.x, n.y, -n.y, n.z, -n.z, 1.0f, 1.0f};
+    const float t2[8] = {n.y, n.z, n.x, 0.0f, n.z, n.x, n.y, 0.0f};
+    const unsigned code = d.flags[i];
+    bool accept = t1[code & 7] >= 0.0f;
     for (int l = 0; l < 3; ++l) {
-      lines.line[l] = {d.k[l][i], d.b[l][i], (f & (prepared::steep0 << l)) != 0};
-      lines.keep_positive[l] = (f & (prepared::keep0 << l)) != 0;
+      const unsigned field = code >> (prepared::line_shift0 + 4 * l);
+      accept = accept && (t1[field & 7] - d.k[l][i] * t2[(field >> 1) & 7]) - d.b[l][i] >= 0.0f;
     }
-    const bool accept = (same_hemisphere(p, h.n) && inside_lines(lines, project(h.n, p.axis))) ||
-                        (f & prepared::accept_all) || !h.ok;
-    out[i] = accept ? 1 : 0;
+    out[i] = accept || (code & prepared::accept_all) || !h.ok ? 1 : 0;
   }
 }
 
@@ -77,15 +80,16 @@ void prepare_projected(Method method, const TriangleNormalsView& v, const prepar
     const SphericalTriangle t = triangle_at(v, i);
     const Projection p = method == Method::paper_xoy ? xoy_projection(t) : dominant_projection(t);
     const BoundingLines lines = method == Method::safe ? safe_lines(t, p) : paper_lines(t, p);
-    std::uint16_t flags = bit_if(p.axis == 1, prepared::axis_y) | bit_if(p.axis == 2, prepared::axis_z) |
-                          bit_if(p.positive, prepared::positive) | bit_if(!t.valid, prepared::accept_all);
+    bool steep[3], keep[3];
     for (int l = 0; l < 3; ++l) {
-      flags |= bit_if(lines.line[l].steep, prepared::steep0 << l) |
-               bit_if(lines.keep_positive[l], prepared::keep0 << l);
-      out.k[l][i] = lines.line[l].k;
-      out.b[l][i] = lines.line[l].b;
+      steep[l] = lines.line[l].steep;
+      keep[l] = lines.keep_positive[l];
+      // Folded by the kept side's sign (kernels/prepared_layout.hpp).
+      out.k[l][i] = keep[l] ? lines.line[l].k : -lines.line[l].k;
+      out.b[l][i] = keep[l] ? lines.line[l].b : -lines.line[l].b;
     }
-    out.flags[i] = flags;
+    out.flags[i] = std::uint16_t(prepared::code_of(p.axis, p.positive, steep, keep) |
+                                 bit_if(!t.valid, prepared::accept_all));
     route[i] = !t.valid ? prepared::main_pass
                : t.degenerate ? prepared::to_cone
                : method == Method::safe && !safe_decidable(t, p) ? prepared::to_exact

@@ -29,6 +29,11 @@ namespace glint::GLINT_ISA_NAMESPACE {
 // mask_bits: bit i = lane i of a float mask.
 #if defined(__AVX512F__)
 inline constexpr std::size_t kIntrinsicWidth = 16;
+// Table lookups with a per-lane index (the prepared projected frame): the
+// 8-entry table is held twice, as vpermps reads the index's low 4 bits.
+inline constexpr bool kHasLookup = true;
+inline constexpr bool kSignBitSelect = false;  // masks are mask registers
+inline __m512 lookup(__m512 table, __m512i index) { return _mm512_permutexvar_ps(index, table); }
 inline __m512i widen(const std::uint16_t* p) {
   return _mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
 }
@@ -36,6 +41,9 @@ inline __mmask16 as_float_mask(__mmask16 m) { return m; }
 inline unsigned mask_bits(__mmask16 m) { return m; }  // the mask register already is the bits
 #elif defined(__AVX2__)
 inline constexpr std::size_t kIntrinsicWidth = 8;
+inline constexpr bool kHasLookup = true;  // vpermps reads the index's low 3 bits
+inline constexpr bool kSignBitSelect = true;  // vblendvps and vmovmskps read the sign bit only
+inline __m256 lookup(__m256 table, __m256i index) { return _mm256_permutevar8x32_ps(table, index); }
 inline __m256i widen(const std::uint16_t* p) {
   return _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
 }
@@ -43,6 +51,7 @@ inline __m256 as_float_mask(__m256i m) { return _mm256_castsi256_ps(m); }
 inline unsigned mask_bits(__m256 m) { return static_cast<unsigned>(_mm256_movemask_ps(m)); }
 #elif defined(__aarch64__)
 inline constexpr std::size_t kIntrinsicWidth = 4;
+inline constexpr bool kHasLookup = false;
 inline int32x4_t widen(const std::uint16_t* p) { return vreinterpretq_s32_u32(vmovl_u16(vld1_u16(p))); }
 // xsimd's batch_bool<float, neon64> and batch_bool<int32_t, neon64> both hold
 // a uint32x4_t of all-ones/all-zeros lanes: the same register serves both.
@@ -55,6 +64,8 @@ inline unsigned mask_bits(uint32x4_t m) {
 }
 #else
 inline constexpr std::size_t kIntrinsicWidth = 4;
+inline constexpr bool kHasLookup = false;
+inline constexpr bool kSignBitSelect = true;  // blendvps and movmskps read the sign bit only
 inline __m128i widen(const std::uint16_t* p) {
   return _mm_cvtepu16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
 }
@@ -96,7 +107,32 @@ struct Lanes {
   // Lanes whose flag word has `bit` set, as a float mask (a reinterpretation
   // of the integer comparison's register, no conversion).
   static M flag(const I& flags, std::uint16_t bit) {
-    return as_float_mask((flags & I(std::int32_t(bit))) != I(0));
+    return as_float_mask((flags & I(std::int32_t(bit))) == I(std::int32_t(bit)));
+  }
+
+  // The same lanes as flag(), as a mask only for xsimd::select and for & |
+  // ! with other masks whose result goes to select or store_bytes: where
+  // those read just the sign bit (SSE4.1, AVX2), the flag bit shifted there,
+  // one instruction instead of two.
+  static M select_flag(const I& flags, std::uint16_t bit) {
+    if constexpr (kSignBitSelect) {
+      const I moved = flags << (31 - __builtin_ctz(bit));
+      return M(as_float_mask(static_cast<typename I::register_type>(moved)));
+    } else {
+      return flag(flags, bit);
+    }
+  }
+
+  // An 8-entry table for lookup(): entry i & 7 for every index i the
+  // instruction can read.
+  static F table8(const float (&t)[8]) {
+    alignas(64) float buffer[width];
+    for (std::size_t i = 0; i < width; ++i) buffer[i] = t[i % 8];
+    return xsimd::load_aligned<Arch>(buffer);
+  }
+  // Lane i: entry (index[i] & 7) of the table (only where kHasLookup).
+  static F lookup8(const F& table, const I& index) {
+    return F(lookup(static_cast<typename F::register_type>(table), static_cast<typename I::register_type>(index)));
   }
   // The inverse: bit where m is set, 0 elsewhere, as int32 lanes.
   static I bit_where(const M& m, std::uint16_t bit) {
@@ -118,7 +154,10 @@ struct Lanes {
       const std::uint64_t eight = detail::kByteOfBit[(mask >> i) & 0xffu];
       std::memcpy(bytes + i, &eight, 8);
     }
-    std::memcpy(out, bytes, n);
+    if (n == width)
+      std::memcpy(out, bytes, width);  // a constant size: one store, not a call
+    else
+      std::memcpy(out, bytes, n);
   }
   // One Placement code per lane: covering -> 4; else inside*2 + crossing.
   static void store_placements(std::uint8_t* out, const M& covering, const M& inside, const M& crossing,

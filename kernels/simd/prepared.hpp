@@ -38,14 +38,23 @@ struct PreparedKernel {
       const SphericalTriangle<F> t = K::load_triangle(v, i, n);
       const Projection<F> p = method == Method::paper_xoy ? xoy_projection(t) : dominant_projection(t);
       const BoundingLines<F> lines = method == Method::safe ? safe_lines(t, p) : paper_lines(t, p);
-      I flags = L::bit_where(p.axis_y, prepared::axis_y) | L::bit_where(p.axis_z, prepared::axis_z) |
-                L::bit_where(p.positive, prepared::positive) | L::bit_where(!t.valid, prepared::accept_all);
+      // The folded code of kernels/prepared_layout.hpp, summed as small
+      // integers in float (exact) and converted once.
+      const F one(1.0f), zero(0.0f);
+      const F axis = xsimd::select(p.axis_z, F(2.0f), xsimd::select(p.axis_y, one, zero));
+      const F u = xsimd::select(p.axis_z, zero, xsimd::select(p.axis_y, F(2.0f), one));  // (axis + 1) % 3
+      const F v = xsimd::select(p.axis_z, one, xsimd::select(p.axis_y, zero, F(2.0f)));  // (axis + 2) % 3
+      F code = (axis + axis) + xsimd::select(p.positive, zero, one) +
+               xsimd::select(t.valid, zero, F(float(prepared::accept_all)));
       for (int l = 0; l < 3; ++l) {
-        flags = flags | L::bit_where(lines.line[l].steep, std::uint16_t(prepared::steep0 << l)) |
-                L::bit_where(lines.keep_positive[l], std::uint16_t(prepared::keep0 << l));
-        L::store(out.k[l] + i, lines.line[l].k, n);
-        L::store(out.b[l] + i, lines.line[l].b, n);
+        const auto steep = lines.line[l].steep, keep = lines.keep_positive[l];
+        const F primary = xsimd::select(steep, u, v);
+        const F field = (xsimd::select(keep, zero, one) + (primary + primary)) + xsimd::select(steep, zero, F(8.0f));
+        code = code + field * F(float(1u << (prepared::line_shift0 + 4 * l)));
+        L::store(out.k[l] + i, xsimd::select(keep, lines.line[l].k, -lines.line[l].k), n);
+        L::store(out.b[l] + i, xsimd::select(keep, lines.line[l].b, -lines.line[l].b), n);
       }
+      const I flags = xsimd::batch_cast<std::int32_t>(code);
       L::store_flags(out.flags + i, flags, n);
       const M to_cone = t.valid & t.degenerate;
       const M undecidable = method == Method::safe ? !safe_decidable(t, p) : !(F(0.0f) == F(0.0f));
@@ -95,6 +104,36 @@ struct PreparedKernel {
     }
   };
 
+  // The projected frame on the folded code (kernels/prepared_layout.hpp).
+  // With one h for all lanes and a per-lane table lookup (AVX2, AVX-512),
+  // sigma*p, s and sigma_h*h_a are looked up in T1 and T2; otherwise they
+  // are chosen by masks: X = h_u, Y = h_v and h_a by the axis bits, p and s
+  // from X, Y by the line's steepness, sigma by a sign flip. Both give the
+  // same floats (table entries are copies of h's components, negated or not),
+  // so the same bytes; the arithmetic after them is one expression.
+  static M line_passes(const F& signed_primary, const F& secondary, const prepared::ProjectedLines& d, int l,
+                       std::size_t i, std::size_t n) {
+    return (signed_primary - L::load(d.k[l] + i, n) * secondary) - L::load(d.b[l] + i, n) >= F(0.0f);
+  }
+
+  static void frame_projected_lookup(const prepared::ProjectedLines& d, std::size_t count, const float h[3],
+                                     std::uint8_t* out) {
+    const float t1v[8] = {h[0], -h[0], h[1], -h[1], h[2], -h[2], 1.0f, 1.0f};
+    const float t2v[8] = {h[1], h[2], h[0], 0.0f, h[2], h[0], h[1], 0.0f};
+    const F t1 = L::table8(t1v), t2 = L::table8(t2v);
+    for (std::size_t i = 0; i < count; i += width) {
+      const std::size_t n = std::min(width, count - i);
+      const I code = L::load_flags(d.flags + i, n);
+      M accept = L::lookup8(t1, code) >= F(0.0f);
+#pragma GCC unroll 3  // -O2 keeps loops rolled; the shifts must be constants
+      for (int l = 0; l < 3; ++l) {
+        const I field = code >> (prepared::line_shift0 + 4 * l);
+        accept = accept & line_passes(L::lookup8(t1, field), L::lookup8(t2, field >> 1), d, l, i, n);
+      }
+      L::store_bytes(out + i, accept | L::flag(code, prepared::accept_all), n);
+    }
+  }
+
   template <class H>
   static void frame_projected(const prepared::ProjectedLines& d, std::size_t count, const H& hs,
                               std::uint8_t* out) {
@@ -103,20 +142,21 @@ struct PreparedKernel {
       V3<F> h;
       M h_ok;
       hs.at(i, n, h, h_ok);
-      const I flags = L::load_flags(d.flags + i, n);
-      Projection<F> p;
-      p.axis_y = L::flag(flags, prepared::axis_y);
-      p.axis_z = L::flag(flags, prepared::axis_z);
-      p.positive = L::flag(flags, prepared::positive);
-      BoundingLines<F> lines;
+      const I code = L::load_flags(d.flags + i, n);
+      const M axis_1 = L::select_flag(code, 2), axis_2 = L::select_flag(code, 4);
+      const F x = xsimd::select(axis_2, h.x, xsimd::select(axis_1, h.z, h.y));  // h_u
+      const F y = xsimd::select(axis_2, h.y, xsimd::select(axis_1, h.x, h.z));  // h_v
+      const F w = xsimd::select(axis_2, h.z, xsimd::select(axis_1, h.y, h.x));  // h_a
+      M accept = xsimd::select(L::select_flag(code, prepared::hemisphere_negative), -w, w) >= F(0.0f);
+#pragma GCC unroll 3  // -O2 keeps loops rolled; the shifts must be constants
       for (int l = 0; l < 3; ++l) {
-        lines.line[l] = {L::load(d.k[l] + i, n), L::load(d.b[l] + i, n),
-                         L::flag(flags, std::uint16_t(prepared::steep0 << l))};
-        lines.keep_positive[l] = L::flag(flags, std::uint16_t(prepared::keep0 << l));
+        const M not_steep = L::select_flag(code, prepared::line_not_steep(l));
+        const F primary = xsimd::select(not_steep, y, x), secondary = xsimd::select(not_steep, x, y);
+        const F signed_primary =
+            xsimd::select(L::select_flag(code, prepared::line_negative(l)), -primary, primary);
+        accept = accept & line_passes(signed_primary, secondary, d, l, i, n);
       }
-      const M accept = (same_hemisphere(p, h) & inside_lines(lines, project(h, p))) |
-                       L::flag(flags, prepared::accept_all) | (!h_ok);
-      L::store_bytes(out + i, accept, n);
+      L::store_bytes(out + i, accept | L::select_flag(code, prepared::accept_all) | (!h_ok), n);
     }
   }
 
@@ -153,7 +193,10 @@ struct PreparedKernel {
   static UniformH uniform(const float unit_h[3]) { return {{F(unit_h[0]), F(unit_h[1]), F(unit_h[2])}}; }
 
   static void projected_uniform(const prepared::ProjectedLines& d, std::size_t n, const float h[3], std::uint8_t* o) {
-    frame_projected(d, n, uniform(h), o);
+    if constexpr (kHasLookup)
+      frame_projected_lookup(d, n, h, o);
+    else
+      frame_projected(d, n, uniform(h), o);
   }
   static void projected_varying(const prepared::ProjectedLines& d, std::size_t n, const VectorsView& h, std::uint8_t* o) {
     frame_projected(d, n, VaryingH{h}, o);
