@@ -21,6 +21,7 @@ add_library(glint STATIC
   src/cube_map.cpp
   src/region_caps.cpp
   src/normal_index.cpp
+  src/index_filing.cpp
   dispatch/select.cpp
   dispatch/scalar.cpp
   dispatch/byte_of_bit.cpp

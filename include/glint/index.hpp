@@ -20,30 +20,52 @@ namespace glint {
 //
 // In the paper's setting (distant light, distant viewer) one h serves the
 // whole mesh, and only a handful of triangles can hold the highlight centre.
-// The index files every triangle under the cells of a cube map over the
-// sphere of directions (6 x R x R cells, equal-angle) that the region where
-// detect() can answer 1 may touch: its normals are stored once, in the cell
-// holding the region's centre, and the other cells it touches refer to them.
-// A query finds the one cell holding h and runs the same kernels over that
-// cell and a short overflow list (triangles whose region cannot be bounded
-// by a small cap, e.g. hostile normals, or that touch more than 128 cells).
+// The index files every triangle once, by a cap on the sphere of directions
+// proven to hold the region where detect() can answer 1 (docs/index.md):
+// at the level of a multi-level cube map (levels of 6 x R x R equal-angle
+// cells, R halving from the finest resolution down to 1) whose cells fit
+// the cap (radius at most half a cell side), in the cell holding the cap's
+// centre. A query visits, at every level, the cells within that level's cap
+// radius of h (about 2 x 2 of them), and a short overflow list: triangles
+// whose region cannot be bounded by a cap of at most 45 degrees (hostile
+// normals, very wide triangles), scanned in prepared form.
+//
+// Strategy. Where cells cannot beat the scan (small meshes, or normals so
+// spread that most triangles are wide), build() keeps the prepared scan
+// instead and query() runs it: strategy() == IndexStrategy::scan. The rule,
+// with resolution 0 (the default): scan when twice the estimated cost of a
+// query, in prepared-scan triangles, exceeds the triangle count. That cost
+// is the triangles filed in the cells a query visits at each level (about
+// 4 / (6 R^2) of that level's triangles, each costing 12 for safe and 4 for
+// exact: the fused kernel on staged normals against a prepared triangle),
+// plus 128 per level holding triangles, plus the overflow list. An explicit
+// resolution always builds cells.
 //
 // Exactness: the filing region of each triangle is a cap proven to contain
 // every direction for which the float kernels can accept it (the rounding of
 // the kernels' own arithmetic included; docs/index.md gives the proof), so
 //   query(h)          == { i : detect(method, tris, h)[i] == 1 }
 //   query_spot(h, s)  == { i : place(tris, h, s)[i] != Placement::outside }
-// for every h, on every ISA, byte for byte the same decisions as the scans.
+// for every h, on every ISA, byte for byte the same decisions as the scans,
+// with either strategy.
 //
 // The index copies what it needs: the view may be destroyed after build().
 // const members are safe to call from many threads at once.
 
 struct IndexOptions {
-  // Cells per cube-face side, R in [1, 4096]; 0: chosen from the triangle
-  // count and the triangles' angular size (about 2.2 cells per triangle, at
-  // least ~4 triangles at home per cell). Each of the 6 R^2 cells costs 8
-  // bytes of offsets (and the build 8 more while it runs): R = 4096 is 800 MB.
+  // Cells per cube-face side of the finest level, R in [1, 4096]; coarser
+  // levels halve it down to 1. 0: chosen from the triangles (fine enough
+  // that a quarter of the caps fit the finest level, coarse enough that the
+  // cells' offsets cost about a byte per triangle), and the strategy too.
+  // Each of the ~8 R^2 cells of all levels costs 4 bytes (and the build 4
+  // more while it runs): R = 4096 is 537 MB.
   std::uint32_t resolution = 0;
+};
+
+// How queries are answered (see above).
+enum class IndexStrategy : std::uint8_t {
+  cells,  // the multi-level cells and the overflow list
+  scan,   // the prepared scan of every triangle (and place() for query_spot)
 };
 
 class NormalIndex {
@@ -69,13 +91,16 @@ class NormalIndex {
   // std::invalid_argument (before lit is touched), as place() does.
   std::size_t query_spot(const glm::vec3& h, Spot spot, std::vector<std::uint32_t>& lit) const;
 
-  // All bytes the index holds (cell copies, indices, offsets, overflow).
+  // All bytes the index holds (records, indices, offsets, overflow; for
+  // IndexStrategy::scan the prepared data and a copy of the normals).
   std::size_t memory_bytes() const noexcept;
   Method method() const noexcept;
   std::size_t size() const noexcept;              // triangles indexed
-  std::uint32_t resolution() const noexcept;      // R (0 when empty)
-  std::size_t filed_entries() const noexcept;     // sum over cells of their triangle counts
-  std::size_t overflow_count() const noexcept;    // triangles every query scans
+  IndexStrategy strategy() const noexcept;        // scan when empty
+  std::uint32_t resolution() const noexcept;      // R of the finest level (0: empty or scan)
+  std::size_t levels() const noexcept;            // levels of cells (0: empty or scan)
+  std::size_t filed_entries() const noexcept;     // records in cells (a sliver's two caps: two)
+  std::size_t overflow_count() const noexcept;    // triangles every query scans besides its cells
   std::size_t largest_cell() const noexcept;      // most triangles in one cell
 
   struct Data;  // internal

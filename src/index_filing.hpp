@@ -1,0 +1,36 @@
+// The filing caps of the normal index: for each triangle, a cap proven to
+// hold every direction its float kernel can accept (src/region_caps.hpp,
+// docs/index.md "Why the index is exact"), computed from the triangle's
+// prepared forms as the kernels compute them.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "cube_map.hpp"
+#include "glint/glint.hpp"
+
+namespace glint::detail {
+
+// A cap kept as floats during the build: the centre rounded (moving it by at
+// most 1e-7 rad) and the radius widened by 5e-7 rad in widened() to cover that.
+struct StoredCap {
+  float centre[3];
+  float radius;       // angular radius in radians; < 0: no cap (the overflow list)
+  bool holds_inside;  // the cap also holds place()'s "inside" region (else: query_spot's spot list)
+  Cap widened() const;
+};
+
+struct Filings {
+  std::vector<StoredCap> caps;  // one per triangle
+  // Second caps (exact's second piece near the antipode, docs/index.md), by
+  // ascending triangle.
+  std::vector<std::pair<std::uint32_t, StoredCap>> second;
+};
+
+// The caps of every triangle of `tris` for Method::safe or Method::exact,
+// with the active ISA's prepare kernels.
+Filings file_triangles(Method, const TriangleNormalsView& tris);
+
+}  // namespace glint::detail
