@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED CONFIG)
 add_executable(glint_bench main.cpp bench_detect.cpp bench_baselines.cpp bench_index.cpp naive.cpp)
-target_link_libraries(glint_bench PRIVATE glint::glint glint_scene benchmark::benchmark)
+target_link_libraries(glint_bench PRIVATE glint::glint glint_scene glint_mesh_io benchmark::benchmark)
+target_compile_definitions(glint_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(glint_bench PRIVATE -O3)
 # Smoke test: every benchmark once on the smallest size, no timing asserted.
 if(GLINT_BUILD_TESTS)

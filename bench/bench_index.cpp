@@ -5,8 +5,19 @@
 // index/<method>/<isa>/scan/<triangles> (detect(Prepared) with uniform h: the
 // scan a renderer would otherwise run). Each query and scan iteration takes
 // the next of 4096 random unit h.
+//
+// Real meshes: index/<method>/{build,<isa>/query,<isa>/scan}/mesh:<file name>
+// for tests/data/bunny.obj and teapot.obj and every file in the directory
+// $GLINT_BENCH_MESHES (bench/report fills it with scans fetched at benchmark
+// time; nothing is committed), on the widest ISA only. Their counters add the
+// median normal spread (per triangle, the largest angle between two of its
+// corner normals, in degrees) and the strategy the index chose.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <random>
@@ -15,6 +26,7 @@
 #include "corpus.hpp"
 #include "suite.hpp"
 #include "tools/default_scene.hpp"
+#include "tools/mesh_io.hpp"
 
 namespace glint::bench {
 namespace {
@@ -27,21 +39,54 @@ struct SceneMesh {
   std::vector<glm::vec3> h;  // random unit directions
 };
 
+void add_random_h(SceneMesh& s) {
+  std::mt19937_64 rng(17);
+  for (int i = 0; i < 4096; ++i) s.h.push_back(glm::vec3(random_unit(rng)));
+}
+
+void add_triangles(SceneMesh& s, const tools::Mesh& m, int copies) {
+  s.tris.reserve(m.indices.size() / 3 * std::size_t(copies));
+  for (int copy = 0; copy < copies; ++copy)
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3)
+      s.tris.push_back(m.normals[m.indices[t]], m.normals[m.indices[t + 1]], m.normals[m.indices[t + 2]]);
+}
+
+// Real meshes are keyed by negative "levels": -1 - their place in meshes().
+std::vector<std::string>& meshes() {
+  static std::vector<std::string> paths;
+  return paths;
+}
+
 const SceneMesh& scene(int level) {
   static std::map<int, std::unique_ptr<SceneMesh>> cache;
   auto& s = cache[level];
   if (!s) {
     s = std::make_unique<SceneMesh>();
-    const tools::Mesh m = tools::default_scene(level == 9 ? 8 : level);
-    const int copies = level == 9 ? 2 : 1;
-    s->tris.reserve(m.indices.size() / 3 * copies);
-    for (int copy = 0; copy < copies; ++copy)
-      for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3)
-        s->tris.push_back(m.normals[m.indices[t]], m.normals[m.indices[t + 1]], m.normals[m.indices[t + 2]]);
-    std::mt19937_64 rng(17);
-    for (int i = 0; i < 4096; ++i) s->h.push_back(glm::vec3(random_unit(rng)));
+    if (level < 0)
+      add_triangles(*s, tools::load_mesh(meshes()[std::size_t(-1 - level)]).mesh, 1);
+    else
+      add_triangles(*s, tools::default_scene(level == 9 ? 8 : level), level == 9 ? 2 : 1);
+    add_random_h(*s);
   }
   return *s;
+}
+
+// Per triangle the largest angle between two corner normals; the median.
+double median_spread_degrees(const TriangleNormals& t) {
+  const auto v = t.view();
+  std::vector<double> spread(v.count);
+  const auto angle = [](glm::dvec3 a, glm::dvec3 b) {
+    const double la = glm::length(a), lb = glm::length(b);
+    if (!(la > 0) || !(lb > 0)) return 180.0;
+    return std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0)) * 180.0 / M_PI;
+  };
+  for (std::size_t i = 0; i < v.count; ++i) {
+    const glm::dvec3 a(v.ax[i], v.ay[i], v.az[i]), b(v.bx[i], v.by[i], v.bz[i]), c(v.cx[i], v.cy[i], v.cz[i]);
+    spread[i] = std::max({angle(a, b), angle(b, c), angle(c, a)});
+  }
+  if (spread.empty()) return 0;
+  std::nth_element(spread.begin(), spread.begin() + std::ptrdiff_t(spread.size() / 2), spread.end());
+  return spread[spread.size() / 2];
 }
 
 const NormalIndex& index_of(Method m, int level) {
@@ -83,6 +128,9 @@ void build(benchmark::State& state, Method m, int level) {
   state.counters["entries_per_triangle"] = double(index.filed_entries()) / double(s.tris.size());
   state.counters["overflow"] = double(index.overflow_count());
   state.counters["largest_cell"] = double(index.largest_cell());
+  state.counters["levels"] = double(index.levels());
+  state.counters["scan_strategy"] = index.strategy() == IndexStrategy::scan ? 1.0 : 0.0;
+  if (level < 0) state.counters["median_spread_degrees"] = median_spread_degrees(s.tris);
 }
 
 void query(benchmark::State& state, Method m, Isa isa, int level) {
@@ -132,6 +180,30 @@ void register_index() {
       }
     }
   }
+  // Real meshes, on the widest ISA.
+  std::vector<std::string>& paths = meshes();
+  paths = {GLINT_SOURCE_DIR "/tests/data/bunny.obj", GLINT_SOURCE_DIR "/tests/data/teapot.obj"};
+  if (const char* dir = std::getenv("GLINT_BENCH_MESHES"); dir && *dir && std::filesystem::is_directory(dir)) {
+    std::vector<std::string> found;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.is_regular_file()) found.push_back(e.path().string());
+    std::sort(found.begin(), found.end());
+    paths.insert(paths.end(), found.begin(), found.end());
+  }
+  const Isa widest = supported_isas().back();
+  for (Method m : {Method::safe, Method::exact})
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      const int key = -1 - int(i);
+      const std::string name = "mesh:" + std::filesystem::path(paths[i]).filename().string();
+      const std::string method(to_string(m));
+      const std::string prefix = "index/" + method + "/" + std::string(to_string(widest)) + "/";
+      benchmark::RegisterBenchmark(("index/" + method + "/build/" + name).c_str(), build, m, key)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark((prefix + "query/" + name).c_str(), query, m, widest, key)
+          ->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark((prefix + "scan/" + name).c_str(), scan, m, widest, key)
+          ->Unit(benchmark::kMicrosecond);
+    }
 }
 
 }  // namespace glint::bench

@@ -88,4 +88,41 @@ int CubeMap::boxes(const Cap& cap, CellBox out[6]) const {
   return n;
 }
 
+FaceView CubeMap::view_of(const double unit[3]) {
+  FaceView v;
+  const double m[3] = {std::fabs(unit[0]), std::fabs(unit[1]), std::fabs(unit[2])};
+  int axis = 0;  // as cell_of()
+  if (m[1] > m[0]) axis = 1;
+  if (m[2] > m[axis]) axis = 2;
+  for (int i = 0; i < 3; ++i) v.centre[i] = unit[i];
+  v.face = std::uint32_t(2 * axis + (unit[axis] < 0 ? 1 : 0));
+  const double w = m[axis], cu = unit[(axis + 1) % 3], cv = unit[(axis + 2) % 3];
+  v.alpha = std::atan2(cu, w);
+  v.beta = std::atan2(cv, w);
+  v.reach_alpha = std::hypot(cu, w);
+  v.reach_beta = std::hypot(cv, w);
+  return v;
+}
+
+// As face_range: on the face, the cap's alpha range is alpha_c +-
+// asin(sin(radius) / r) unless the cap holds a pole (sin(radius) >= r);
+// asin(z) <= z / sqrt(1 - z^2) bounds it without trigonometry. When both
+// ranges lie strictly inside (-pi/4, pi/4), every point x of the cap has
+// |x_u| < x_axis and |x_v| < x_axis: the cap lies inside this face, and one
+// box holds its cells. Otherwise boxes() decides.
+int CubeMap::boxes_near(const FaceView& v, double radius, double sine, CellBox out[6]) const {
+  const double s = radius >= kPi / 2 ? 1.0 : sine;
+  const double ra2 = v.reach_alpha * v.reach_alpha - s * s, rb2 = v.reach_beta * v.reach_beta - s * s;
+  if (ra2 > 1e-6 && rb2 > 1e-6) {
+    const double half_a = s / std::sqrt(ra2) * (1 + 1e-12) + 1e-9;
+    const double half_b = s / std::sqrt(rb2) * (1 + 1e-12) + 1e-9;
+    const double a0 = v.alpha - half_a, a1 = v.alpha + half_a, b0 = v.beta - half_b, b1 = v.beta + half_b;
+    if (a0 > -kQuarter && a1 < kQuarter && b0 > -kQuarter && b1 < kQuarter) {
+      out[0] = {v.face, step_of(a0, r_), step_of(a1, r_), step_of(b0, r_), step_of(b1, r_)};
+      return 1;
+    }
+  }
+  return boxes(Cap{{v.centre[0], v.centre[1], v.centre[2]}, radius}, out);
+}
+
 }  // namespace glint::detail

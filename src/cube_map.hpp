@@ -20,6 +20,14 @@ struct Cap {
   double radius;     // angular radius in radians, in [0, pi]
 };
 
+// A direction seen from the face that holds it, for boxes_near().
+struct FaceView {
+  double centre[3];      // the direction, unit
+  std::uint32_t face;    // as cell_of() chooses it
+  double alpha, beta;    // its two angles on that face
+  double reach_alpha, reach_beta;  // hypot(x_u, x_axis), hypot(x_v, x_axis): its distance from the v and u axes
+};
+
 // A rectangle of cells on one face: i in [i0, i1] along alpha, j in [j0, j1].
 struct CellBox {
   std::uint32_t face, i0, i1, j0, j1;
@@ -41,6 +49,12 @@ class CubeMap {
   // the cap; returns how many were written to out[0..5]. Conservative: it
   // may include cells the cap misses, never the other way round.
   int boxes(const Cap& cap, CellBox out[6]) const;
+
+  static FaceView view_of(const double unit[3]);
+  // boxes() of the cap around v.centre of angular radius `radius` (sine
+  // `sine`), found without trigonometry when the cap stays inside v's face
+  // (the usual case for small caps), else by boxes().
+  int boxes_near(const FaceView& v, double radius, double sine, CellBox out[6]) const;
 
  private:
   std::uint32_t r_;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <span>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -25,6 +26,7 @@
 #include "spot_limits.hpp"
 
 namespace glint {
+std::size_t g_cells_visited, g_records_visited;
 namespace {
 
 using detail::AlignedArray;
@@ -36,18 +38,30 @@ using detail::CubeMap;
 constexpr std::uint32_t kMaxResolution = 4096;
 constexpr double kPi = 3.14159265358979323846;
 // A level files the caps whose radius is at most this many of its cell
-// sides (pi/2 / R at a face's centre line): a query then meets about 2 x 2
+// sides (pi/2 / R at a face's centre line): a query then meets about 3 x 3
 // of its cells around h.
-constexpr double kCapPerCell = 0.5;
+constexpr double kCapPerCell = 1.0;
 // The default finest level is as fine as the smallest quarter of the caps
 // need (default_finest).
 constexpr double kFinestCapQuantile = 0.25;
+// Resolution of a level over the next coarser one.
+constexpr double kLevelRatio = 2.0;
 // The strategy rule (include/glint/index.hpp): a query's cost in prepared
 // scan triangles. Reading a triangle from a cell (staging its normals and
 // the fused kernel) costs about 12 prepared safe triangles, 4 exact ones;
 // a level about 128 (finding its cells).
 constexpr double kCellTriangleCost[2] = {12.0, 4.0};  // safe, exact
-constexpr double kLevelCost = 128.0;
+constexpr double kLevelCost = 512.0;
+// The estimate above is low by up to ~3x on scanned meshes (their wide
+// triangles take the fused kernel's extra rungs; cells cost memory latency):
+// cells are kept only where the estimate is a quarter of the scan.
+constexpr double kScanMargin = 4.0;
+// Levels join the overflow list only while it stays within 1/kOverflowShare
+// of the mesh.
+constexpr std::size_t kOverflowShare = 256;
+// Cells a query visits per level, on average: a cap of kCapPerCell cell
+// sides around h spans 1 + 2 kCapPerCell cells each way.
+constexpr double kCellsPerQuery = (1 + 2 * kCapPerCell) * (1 + 2 * kCapPerCell);
 constexpr std::size_t kStage = 256;  // triangles per kernel call of a query
 
 double cap_limit(std::uint32_t r) { return kCapPerCell * (kPi / 2) / double(r); }
@@ -65,6 +79,7 @@ void for_each_cell(const CubeMap& map, const CellBox& box, F&& f) {
 struct Level {
   CubeMap map{1};
   double cap_limit = 0;    // caps filed here have radius <= this
+  double query_radius = 0, query_sine = 0;  // a query's cap around h: cap_limit + slack
   std::uint32_t first = 0;  // its cells' offsets start at cell_begin[first]
   std::size_t count = 0;    // records filed here
 };
@@ -72,7 +87,7 @@ struct Level {
 // Levels from the finest resolution down to 1, halving.
 std::vector<Level> levels_from(std::uint32_t finest) {
   std::vector<std::uint32_t> rs;
-  for (std::uint32_t r = finest;; r /= 2) {
+  for (std::uint32_t r = finest;; r = std::uint32_t(double(r) / kLevelRatio)) {
     rs.push_back(r);
     if (r == 1) break;
   }
@@ -82,6 +97,8 @@ std::vector<Level> levels_from(std::uint32_t finest) {
     const std::uint32_t r = rs[rs.size() - 1 - l];
     levels[l].map = CubeMap(r);
     levels[l].cap_limit = cap_limit(r);
+    levels[l].query_radius = levels[l].cap_limit + 2e-6;
+    levels[l].query_sine = std::sin(std::min(levels[l].query_radius, kPi / 2));
     levels[l].first = first;
     first += levels[l].map.cell_count();
   }
@@ -150,15 +167,37 @@ class Stager {
   Stager(const NormalIndex::Data& d, Run& run, Keep& keep, std::vector<std::uint32_t>& hits)
       : d_(d), run_(run), keep_(keep), hits_(hits) {}
   ~Stager() { flush(); }
+  // The cells' record ranges are read first (their offsets load in
+  // parallel) and their first records prefetched, then staged: a query's
+  // cost is mostly the memory latency of its few dozen cells.
   void add_cell(std::size_t cell) {
-    for (std::uint32_t r = d_.cell_begin[cell], e = d_.cell_begin[cell + 1]; r < e; ++r) {
-      const float* p = d_.records.data() + std::size_t(r) * 9;
-      for (int c = 0; c < 9; ++c) stage_[c][staged_] = p[c];
-      where_[staged_++] = r;
-      if (staged_ == kStage) flush();
+    if (cells_ == kCells) stage_cells();
+    cell_[cells_++] = cell;
+  }
+  void stage_cells() {
+    std::uint32_t begin[kCells], end[kCells];
+    for (std::size_t c = 0; c < cells_; ++c) {
+      begin[c] = d_.cell_begin[cell_[c]];
+      end[c] = d_.cell_begin[cell_[c] + 1];
     }
+    for (std::size_t c = 0; c < cells_; ++c)
+      if (begin[c] < end[c]) __builtin_prefetch(d_.records.data() + std::size_t(begin[c]) * 9);
+    for (std::size_t c = 0; c < cells_; ++c)
+      for (std::uint32_t r = begin[c]; r < end[c]; ++r) {
+        const float* p = d_.records.data() + std::size_t(r) * 9;
+        for (int k = 0; k < 9; ++k) stage_[k][staged_] = p[k];
+        where_[staged_++] = r;
+        if (staged_ == kStage) run_stage();
+      }
+    cells_ = 0;
   }
   void flush() {
+    if (cells_) stage_cells();
+    run_stage();
+  }
+
+ private:
+  void run_stage() {
     if (!staged_) return;
     const TriangleNormalsView v{stage_[0], stage_[1], stage_[2], stage_[3], stage_[4],
                                 stage_[5], stage_[6], stage_[7], stage_[8], staged_};
@@ -168,7 +207,6 @@ class Stager {
     staged_ = 0;
   }
 
- private:
   const NormalIndex::Data& d_;
   Run& run_;
   Keep& keep_;
@@ -177,6 +215,9 @@ class Stager {
   std::uint32_t where_[kStage];
   std::uint8_t out_[kStage];
   std::size_t staged_ = 0;
+  static constexpr std::size_t kCells = 64;
+  std::size_t cell_[kCells];
+  std::size_t cells_ = 0;
 };
 
 // Appends the ids of the triangles of `v` whose kernel output byte passes
@@ -274,41 +315,74 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   };
   std::vector<std::uint32_t> slot(n), second_slot(filings.second.size());
   std::vector<std::uint32_t> count(total_cells + 1, 0);
-  std::vector<std::uint32_t> overflow, spot_only;
-  std::size_t next_second = 0, records = 0;
-  for (std::size_t t = 0; t < n; ++t) {
-    std::uint32_t s = slot_of(caps[t]), s2 = none;
-    const bool has_second = next_second < filings.second.size() && filings.second[next_second].first == t;
-    if (has_second) {
-      s2 = slot_of(filings.second[next_second].second);
-      if (s2 == none) s = none;  // both pieces or neither
+  for (std::size_t t = 0, next = 0; t < n; ++t) {
+    slot[t] = slot_of(caps[t]);
+    if (next < filings.second.size() && filings.second[next].first == t) {
+      second_slot[next] = slot_of(filings.second[next].second);
+      if (second_slot[next] == none) slot[t] = none;  // both pieces or neither
+      if (slot[t] != none) ++count[second_slot[next]];
+      ++next;
     }
-    slot[t] = s;
+    if (slot[t] != none) ++count[slot[t]];
+  }
+  for (Level& level : d.levels)
+    for (std::uint32_t c = 0; c < level.map.cell_count(); ++c) level.count += count[level.first + c];
+
+  // 3. A level whose triangles the prepared overflow scan reads faster than a
+  // query would visit the level joins the overflow list; then the strategy:
+  // cells, unless a query would read so much of the mesh that the prepared
+  // scan is as fast (include/glint/index.hpp).
+  const double cell_cost = kCellTriangleCost[method == Method::exact];
+  const auto visit_cost = [&](const Level& level) {
+    return kLevelCost + double(level.count) * std::min(1.0, kCellsPerQuery / double(level.map.cell_count())) * cell_cost;
+  };
+  // Smallest levels first, while the overflow list stays within 1/256 of
+  // the mesh (it is read by every query).
+  std::vector<bool> folded(d.levels.size(), false);
+  std::size_t overflow_count = 0;
+  for (std::size_t t = 0; t < n; ++t) overflow_count += slot[t] == none;
+  std::vector<std::size_t> by_size(d.levels.size());
+  std::iota(by_size.begin(), by_size.end(), std::size_t{0});
+  std::sort(by_size.begin(), by_size.end(), [&](std::size_t a, std::size_t b) { return d.levels[a].count < d.levels[b].count; });
+  for (std::size_t l : by_size) {
+    const Level& level = d.levels[l];
+    if (!level.count || double(level.count) >= visit_cost(level)) continue;
+    if ((overflow_count + level.count) * kOverflowShare > n) break;
+    folded[l] = true;
+    overflow_count += level.count;
+  }
+  const auto level_of_slot = [&](std::uint32_t s) {
+    std::size_t l = 0;
+    while (l + 1 < d.levels.size() && s >= d.levels[l + 1].first) ++l;
+    return l;
+  };
+  std::vector<std::uint32_t> overflow, spot_only;
+  std::size_t records = 0;
+  for (std::size_t t = 0, next = 0; t < n; ++t) {
+    const bool has_second = next < filings.second.size() && filings.second[next].first == t;
+    std::uint32_t& s = slot[t];
+    if (s != none && (folded[level_of_slot(s)] || (has_second && folded[level_of_slot(second_slot[next])]))) {
+      --count[s];
+      if (has_second) --count[second_slot[next]];
+      s = none;
+    }
     if (s == none) {
       overflow.push_back(std::uint32_t(t));
     } else {
-      ++count[s];
-      ++records;
+      records += 1 + has_second;
       if (!caps[t].holds_inside) spot_only.push_back(std::uint32_t(t));
-      if (has_second) ++count[s2], ++records;
     }
-    if (has_second) second_slot[next_second++] = s2;
+    next += has_second;
   }
   if (records > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error(std::string(who) + ": more than 2^32 - 1 cell entries");
-
-  // 3. The strategy: cells, unless a query would read so much of the mesh
-  // that the prepared scan is as fast (include/glint/index.hpp).
-  double read = 0, levels_used = 0;
-  for (Level& level : d.levels) {
-    const std::uint32_t cells = level.map.cell_count();
-    for (std::uint32_t c = 0; c < cells; ++c) level.count += count[level.first + c];
-    read += double(level.count) * std::min(1.0, 4.0 / double(cells));
-    levels_used += level.count > 0;
+  double query_cost = double(overflow.size());
+  for (std::size_t l = 0; l < d.levels.size(); ++l) {
+    Level& level = d.levels[l];
+    if (folded[l]) level.count = 0;
+    if (level.count) query_cost += visit_cost(level);
   }
-  const double query_cost = read * kCellTriangleCost[method == Method::exact] + kLevelCost * levels_used +
-                            double(overflow.size());
-  if (options.resolution == 0 && 2 * query_cost > double(n)) {
+  if (options.resolution == 0 && kScanMargin * query_cost > double(n)) {
     d.strategy = IndexStrategy::scan;
     d.levels.clear();
     std::vector<std::uint32_t> all(n);
@@ -333,7 +407,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     for (int c = 0; c < 9; ++c) out[c] = src[c][t];
     d.ids[r] = std::uint32_t(t);
   };
-  next_second = 0;
+  std::size_t next_second = 0;
   for (std::size_t t = 0; t < n; ++t) {
     const bool has_second = next_second < filings.second.size() && filings.second[next_second].first == t;
     if (slot[t] != none) {
@@ -360,10 +434,13 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
     return hits.size();
   }
   if (!d.overflow_ids.empty()) {
-    std::vector<std::uint8_t> out(d.overflow_ids.size());
-    detect(d.overflow_prepared, h, out);
-    append_nonzero(out.data(), out.size(), d.strategy == IndexStrategy::scan ? nullptr : d.overflow_ids.data(),
-                   hits);
+    // One buffer per thread, kept between queries: a query allocates
+    // nothing once its thread has seen the largest overflow list.
+    thread_local std::vector<std::uint8_t> out;
+    out.resize(std::max(out.size(), d.overflow_ids.size()));
+    detect(d.overflow_prepared, h, std::span<std::uint8_t>(out.data(), d.overflow_ids.size()));
+    append_nonzero(out.data(), d.overflow_ids.size(),
+                   d.strategy == IndexStrategy::scan ? nullptr : d.overflow_ids.data(), hits);
   }
   if (d.strategy == IndexStrategy::scan) return hits.size();
   const dispatch::Kernels& k = dispatch::active_kernels();
@@ -375,10 +452,12 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
     // A triangle accepting h has its cap's centre within its radius (at most
     // the level's cap_limit) of dir(h): in a cell of that cap around dir(h).
     const glm::dvec3 c = glm::normalize(glm::dvec3(unit.n.x, unit.n.y, unit.n.z));
+    const double centre[3] = {c.x, c.y, c.z};
+    const detail::FaceView view = CubeMap::view_of(centre);
     CellBox box[6];
     for (const Level& level : d.levels) {
       if (!level.count) continue;
-      const int boxes = level.map.boxes(Cap{{c.x, c.y, c.z}, level.cap_limit + 2e-6}, box);
+      const int boxes = level.map.boxes_near(view, level.query_radius, level.query_sine, box);
       for (int b = 0; b < boxes; ++b)
         for_each_cell(level.map, box[b], [&](std::uint32_t cell) { stage.add_cell(level.first + cell); });
     }

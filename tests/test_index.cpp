@@ -399,3 +399,79 @@ TEST_CASE("index: contract") {
   CHECK(index.size() == 0);
   CHECK(index.query({0, 0, 1}, out) == 0);
 }
+
+// The default strategy keeps the prepared scan for the bunny and the soups
+// (IndexStrategy::scan); these build cells on them at explicit resolutions,
+// so the levels, the overflow list, the folded levels and the spot list are
+// all checked on wide, degenerate and hostile triangles too.
+TEST_CASE("index: cells on the bunny and random soups at explicit resolutions") {
+  const Soup b = bunny();
+  const Soup soup = random_soup(5);
+  for (std::uint32_t r : {3u, 12u, 40u}) {
+    if (small() && r == 40) continue;
+    CAPTURE(r);
+    for (Method m : {Method::safe, Method::exact}) {
+      const NormalIndex index = NormalIndex::build(m, b.view(), {r});
+      CHECK(index.strategy() == glint::IndexStrategy::cells);
+      CHECK(index.resolution() == r);
+      CHECK(index.levels() >= 2);
+      check_queries(b, m, {r}, 300, 32);
+      check_queries(soup, m, {r}, 300, 32);
+    }
+  }
+}
+
+TEST_CASE("index: query_spot on cells at explicit resolutions") {
+  IsaGuard guard;
+  const Soup soup = random_soup(6);
+  const Soup b = bunny();
+  for (const Soup* s : {&soup, &b}) {
+    const auto v = s->view();
+    for (Method m : {Method::safe, Method::exact}) {
+      glint::reset_isa();
+      const NormalIndex index = NormalIndex::build(m, v, {16});
+      REQUIRE(index.strategy() == glint::IndexStrategy::cells);
+      const auto probes = probe_directions(*s, 16, 13, 60);
+      for (float shininess : {8.0f, 128.0f}) {
+        const glint::Spot spot{shininess};
+        std::vector<std::uint32_t> lit;
+        for (glm::vec3 h : probes) {
+          index.query_spot(h, spot, lit);
+          REQUIRE(lit == place_scan(v, h, spot));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("index: the scan strategy answers as the scans and says so") {
+  IsaGuard guard;
+  const auto m = glint::test::load_obj(GLINT_TEST_DATA "/teapot.obj");
+  const Soup s = from_mesh(m.normals, m.indices);
+  const auto v = s.view();
+  for (Method method : {Method::safe, Method::exact}) {
+    const NormalIndex index = NormalIndex::build(method, v);
+    // 992 triangles: a query would read most of them through the cells.
+    REQUIRE(index.strategy() == glint::IndexStrategy::scan);
+    CHECK(index.resolution() == 0);
+    CHECK(index.levels() == 0);
+    CHECK(index.filed_entries() == 0);
+    CHECK(index.overflow_count() == 0);
+    const auto probes = probe_directions(s, 7, 17, 200);
+    for (glint::Isa isa : glint::supported_isas()) {
+      glint::force_isa(isa);
+      std::vector<std::uint32_t> hits;
+      for (glm::vec3 h : probes) {
+        const std::size_t n = index.query(h, hits);
+        REQUIRE(n == hits.size());
+        REQUIRE(hits == detect_scan(method, v, h));
+        index.query_spot(h, glint::Spot{32.0f}, hits);
+        REQUIRE(hits == place_scan(v, h, glint::Spot{32.0f}));
+      }
+    }
+  }
+  // The default scene's smooth spheres keep cells.
+  const Soup sphere = tiled_sphere();
+  CHECK(NormalIndex::build(Method::safe, sphere.view()).strategy() == glint::IndexStrategy::cells);
+  CHECK(NormalIndex::build(Method::exact, sphere.view()).strategy() == glint::IndexStrategy::cells);
+}

@@ -24,22 +24,24 @@ namespace glint {
 // proven to hold the region where detect() can answer 1 (docs/index.md):
 // at the level of a multi-level cube map (levels of 6 x R x R equal-angle
 // cells, R halving from the finest resolution down to 1) whose cells fit
-// the cap (radius at most half a cell side), in the cell holding the cap's
+// the cap (radius at most one cell side), in the cell holding the cap's
 // centre. A query visits, at every level, the cells within that level's cap
-// radius of h (about 2 x 2 of them), and a short overflow list: triangles
-// whose region cannot be bounded by a cap of at most 45 degrees (hostile
-// normals, very wide triangles), scanned in prepared form.
+// radius of h (about 3 x 3 of them), and an overflow list scanned in
+// prepared form: triangles whose region cannot be bounded by a cap of at
+// most ~80 degrees (hostile normals, very wide or ill-conditioned triangles).
 //
 // Strategy. Where cells cannot beat the scan (small meshes, or normals so
 // spread that most triangles are wide), build() keeps the prepared scan
 // instead and query() runs it: strategy() == IndexStrategy::scan. The rule,
-// with resolution 0 (the default): scan when twice the estimated cost of a
-// query, in prepared-scan triangles, exceeds the triangle count. That cost
-// is the triangles filed in the cells a query visits at each level (about
-// 4 / (6 R^2) of that level's triangles, each costing 12 for safe and 4 for
-// exact: the fused kernel on staged normals against a prepared triangle),
-// plus 128 per level holding triangles, plus the overflow list. An explicit
-// resolution always builds cells.
+// with resolution 0 (the default): estimate a query's cost in prepared-scan
+// triangles as the triangles filed in the cells it visits at each level
+// (about 9 / (6 R^2) of that level's triangles, each costing 12 for safe and
+// 4 for exact: the fused kernel on staged normals against a prepared
+// triangle), plus 512 per level holding triangles, plus the overflow list;
+// keep cells when four times that estimate is at most the triangle count
+// (the estimate runs up to ~3x low on scanned meshes), else scan. A level
+// whose triangles cost less to scan than to visit joins the overflow list.
+// An explicit resolution always builds cells.
 //
 // Exactness: the filing region of each triangle is a cap proven to contain
 // every direction for which the float kernels can accept it (the rounding of
