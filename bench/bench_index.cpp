@@ -190,7 +190,7 @@ void register_index() {
     std::sort(found.begin(), found.end());
     paths.insert(paths.end(), found.begin(), found.end());
   }
-  const Isa widest = supported_isas().back();
+  const Isa widest = supported_isas().front();  // best first
   for (Method m : {Method::safe, Method::exact})
     for (std::size_t i = 0; i < paths.size(); ++i) {
       const int key = -1 - int(i);

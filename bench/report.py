@@ -23,13 +23,20 @@ ROOFLINE_BPT = [16, 26, 36, 48, 60]
 
 
 def load(path):
+    """Rows by benchmark name: the median of the repetitions when the run
+    had several (interleaved), else the one run."""
     with open(path) as f:
         data = json.load(f)
-    rows = {}
+    rows, medians = {}, {}
     for b in data["benchmarks"]:
-        if b.get("run_type", "iteration") != "iteration" or "error_occurred" in b:
+        if "error_occurred" in b:
             continue
-        rows[b["name"]] = b
+        if b.get("run_type") == "aggregate":
+            if b.get("aggregate_name") == "median":
+                medians[b["run_name"]] = b
+            continue
+        rows[b.get("run_name", b["name"])] = b
+    rows.update(medians)
     return data["context"], rows
 
 
@@ -76,39 +83,8 @@ def index_section(md, rows, isas, out_png):
     md.append("The default scene (three bumpy spheres) at subdivision level 5, 7 and twice level 8, random h "
               "(4096, cycled). `query` is `NormalIndex::query`; `scan` is `detect(Prepared, h)` of the same method "
               "on the same ISA, the scan it replaces. Both in one run.\n")
-    md.append("### Targets\n")
-    md.append("| target | measured | |")
-    md.append("|---|---|---|")
     best = max(isas, key=lambda i: LANES[i])  # the targets are for the widest path of the run
-    for m in ("safe", "exact"):
-        for n, want in INDEX_TARGETS.items():
-            q, sc = rows.get(f"index/{m}/{best}/query/{n}"), rows.get(f"index/{m}/{best}/scan/{n}")
-            if q and sc:
-                ratio = real_us(sc) / real_us(q)
-                md.append(f"| `{m}` query ≥ {want}× the prepared scan at {n:,}, {best} | {ratio:.0f}× "
-                          f"({real_us(q):.1f} µs vs {real_us(sc):.0f} µs) | {'achieved' if ratio >= want else 'missed'} |")
-        for n in INDEX_SIZES:
-            b = rows.get(f"index/{m}/build/{n}")
-            sc = rows.get(f"index/{m}/{best}/scan/{n}")
-            if not b:
-                continue
-            ratio = b["memory_ratio"]
-            md.append(f"| `{m}` memory ≤ 2× the prepared data at {n:,} | {ratio:.2f}× "
-                      f"({b['memory_bytes'] / 1e6:.1f} MB vs {b['prepared_bytes'] / 1e6:.1f} MB) | "
-                      f"{'achieved' if ratio <= 2 else 'missed'} |")
-            if sc:
-                build_ratio = real_us(b) / real_us(sc)
-                md.append(f"| `{m}` build ≤ 10× one prepared scan at {n:,} | {build_ratio:.0f}× "
-                          f"({real_us(b) / 1e3:.0f} ms) | {'achieved' if build_ratio <= 10 else 'missed'} |")
-    md.append("")
-    md.append("Why the build target is missed: a build does per triangle what a scan does not, and most of it "
-              "in double precision: it runs all three prepare kernels, proves a cap for the accepted region "
-              "(`src/region_caps.cpp`: a 3×3 cone inversion or a half-plane triangle and its lift, `acos`, "
-              "`sqrt`), finds the cells the cap meets (`atan2`, `asin`, `hypot` per face), and writes 40+ "
-              "bytes per triangle to fresh memory twice sorted by cell. First touch of fresh memory alone is "
-              "slow on this VM: 400 MB take ~0.55 s with transparent huge pages (1.2 s with 4 KiB pages, "
-              "measured outside the suite), which is already ~50 prepared scans at 8M. A build is paid once "
-              "per static mesh; the index pays it back after a few hundred queries.\n")
+    index_targets(md, rows, isas, best)
     md.append("### Query and scan time per ISA (µs per h)\n")
     md.append("| method | ISA | " + " | ".join(f"query {n:,} | scan {n:,} | ratio" for n in INDEX_SIZES) + " |")
     md.append("|---|---|" + "---|---|---|" * len(INDEX_SIZES))
@@ -124,16 +100,16 @@ def index_section(md, rows, isas, out_png):
             md.append(f"| {m} | {isa} | " + " | ".join(cells) + " |")
     md.append("")
     md.append("### The index itself\n")
-    md.append("| method | triangles | R | cells per triangle | overflow | largest cell | hits per query | build | "
-              "memory | prepared |")
-    md.append("|---|---|---|---|---|---|---|---|---|---|")
+    md.append("| method | triangles | finest R | levels | records per triangle | overflow | largest cell | hits per query | "
+              "build | memory | prepared |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for m in ("safe", "exact"):
         for n in INDEX_SIZES:
             b = rows.get(f"index/{m}/build/{n}")
             q = rows.get(f"index/{m}/{best}/query/{n}")
             if not b:
                 continue
-            md.append(f"| {m} | {n:,} | {b['resolution']:.0f} | {b['entries_per_triangle']:.2f} | {b['overflow']:.0f} | "
+            md.append(f"| {m} | {n:,} | {b['resolution']:.0f} | {b.get('levels', 0):.0f} | {b['entries_per_triangle']:.2f} | {b['overflow']:.0f} | "
                       f"{b['largest_cell']:.0f} | {q['hits_per_query']:.1f} | {real_us(b) / 1e3:.0f} ms | "
                       f"{b['memory_bytes'] / 1e6:.1f} MB | {b['prepared_bytes'] / 1e6:.1f} MB |" if q else "")
     md.append("")
@@ -156,6 +132,149 @@ def index_section(md, rows, isas, out_png):
     fig.tight_layout()
     fig.savefig(out_png, dpi=100)
     md.append("![index query time against triangle count](index_performance.png)\n")
+
+
+TODAY = {("safe", 983040): 277, ("safe", 7864320): 645, ("exact", 983040): 458, ("exact", 7864320): 1520}
+
+
+def verdict_cell(ok):
+    return "met" if ok else "**missed**"
+
+
+def index_targets(md, rows, isas, best):
+    """Every target of issues 19 and 23 that this run measures, with its verdict."""
+    md.append("### Targets (issues 19 and 23)\n")
+    md.append("| target | measured | verdict |")
+    md.append("|---|---|---|")
+    for m in ("safe", "exact"):
+        for n in (983040, 7864320):
+            b = rows.get(f"index/{m}/build/{n}")
+            for isa in [i for i in ("avx512", "avx2") if i in isas]:
+                sc = rows.get(f"index/{m}/{isa}/scan/{n}")
+                if b and sc:
+                    ratio = real_us(b) / real_us(sc)
+                    md.append(f"| `{m}` build ≤ 10 prepared scans ({isa}), {n:,} | {ratio:.0f} scans ({real_us(b) / 1e3:.0f} ms) | "
+                              f"{verdict_cell(ratio <= 10) if isa == 'avx512' else 'reported'} |")
+    for n in INDEX_SIZES:
+        b = rows.get(f"index/safe/build/{n}")
+        if b:
+            md.append(f"| `safe` index memory ≤ 1.5× the prepared data, {n:,} | {b['memory_ratio']:.2f}× | "
+                      f"{verdict_cell(b['memory_ratio'] <= 1.5)} |")
+    for m in ("safe", "exact"):
+        for n in INDEX_SIZES:
+            b = rows.get(f"index/{m}/build/{n}")
+            if b:
+                md.append(f"| `{m}` index memory ≤ 2× the prepared data, {n:,} | {b['memory_ratio']:.2f}× | "
+                          f"{verdict_cell(b['memory_ratio'] <= 2)} |")
+    for (m, n), want in TODAY.items():
+        q, sc = rows.get(f"index/{m}/{best}/query/{n}"), rows.get(f"index/{m}/{best}/scan/{n}")
+        if q and sc:
+            ratio = real_us(sc) / real_us(q)
+            md.append(f"| `{m}` query ≥ {want}× the prepared scan (the previous index), {n:,}, {best} | {ratio:.0f}× "
+                      f"({real_us(q):.1f} µs vs {real_us(sc):.0f} µs) | {verdict_cell(ratio >= want)} |")
+    for m in ("safe", "exact"):
+        for name, q, sc, b in mesh_rows(rows, m, best):
+            ratio = real_us(sc) / real_us(q)
+            tris = b["triangles"] if b else 0
+            if tris >= 50000:
+                md.append(f"| `{m}` query ≥ 20× the scan on a real mesh ≥ 50K: {name} ({tris:,.0f}) | {ratio:.1f}× | "
+                          f"{verdict_cell(ratio >= 20)} |")
+            md.append(f"| `{m}` query ≥ 0.9× the scan on any mesh: {name} | {ratio:.2f}× | {verdict_cell(ratio >= 0.9)} |")
+    md.append("")
+    md.append("Why the missed ones are missed (see docs/index.md for the layout):\n")
+    md.append("- **Build.** It still runs the three prepare kernels and proves each cap in double precision "
+              "(`src/region_caps.cpp`: a 3×3 cone inversion or a half-plane triangle and its lift, `acos`, `sqrt`), "
+              "then one `atan2` pair per triangle for its cell, and writes 40 bytes per triangle to fresh memory; "
+              "first touch of fresh memory alone costs tens of scans on this VM. The caps were not moved to SIMD float "
+              "(that needs new margin proofs).")
+    md.append("- **Memory ≤ 1.5× for `safe`.** Each filed triangle is one 36-byte record of its normals (`query_spot` "
+              "needs them: the index copies what it needs) and a 4-byte id: 40 bytes against prepared `safe`'s 26, "
+              "1.54× before the cell offsets. No guest entries remain.")
+    md.append("- **Real meshes.** Scanned meshes have many thin or noisy triangles whose proven caps are wide or "
+              "cannot be bounded (the overflow list, scanned every query) and hundreds of hits per h, each read "
+              "through the fused kernel (about 12 prepared triangles' time for `safe`); where the estimate says the "
+              "cells cannot win, `build` keeps the scan (strategy `scan`, about 1×).")
+    md.append("")
+
+
+def mesh_rows(rows, m, isa):
+    out = []
+    for key in sorted(k for k in rows if k.startswith(f"index/{m}/{isa}/query/mesh:")):
+        name = key.split("mesh:", 1)[1]
+        sc = rows.get(f"index/{m}/{isa}/scan/mesh:{name}")
+        b = rows.get(f"index/{m}/build/mesh:{name}")
+        if sc:
+            out.append((name, rows[key], sc, b))
+    return out
+
+
+def mesh_section(md, rows, isas, out_png):
+    best = max(isas, key=lambda i: LANES[i])
+    if not mesh_rows(rows, "safe", best):
+        return
+    md.append("### Real meshes\n")
+    md.append("The scanned bunny and the teapot of `tests/data`, and the meshes `bench/report` fetched for this run "
+              f"(not committed: `GLINT_BENCH_MESHES`), {best}, random uniform h. Spread: the median over triangles of "
+              "the largest angle between two corner normals. Strategy: what `build` chose.\n")
+    md.append("| method | mesh | triangles | spread | strategy | finest R | overflow | hits | query µs | scan µs | "
+              "query ÷ scan | build ms | memory ÷ prepared |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    points = {"safe": [], "exact": []}
+    for m in ("safe", "exact"):
+        for name, q, sc, b in mesh_rows(rows, m, best):
+            speed = real_us(sc) / real_us(q)
+            b = b or {}
+            md.append(f"| {m} | {name} | {b.get('triangles', 0):,.0f} | {b.get('median_spread_degrees', 0):.1f}° | "
+                      f"{'scan' if b.get('scan_strategy') else 'cells'} | {b.get('resolution', 0):.0f} | "
+                      f"{b.get('overflow', 0):.0f} | {q.get('hits_per_query', 0):.1f} | {real_us(q):.1f} | "
+                      f"{real_us(sc):.1f} | {speed:.2f}× | {real_us(b) / 1e3 if b else 0:.1f} | "
+                      f"{b.get('memory_ratio', 0):.2f}× |")
+            points[m].append((b.get("triangles", 0), b.get("median_spread_degrees", 0), speed, name))
+    md.append("")
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+    for m, marker in (("safe", "o"), ("exact", "s")):
+        pts = points[m]
+        axes[0].scatter([p[0] for p in pts], [p[2] for p in pts], marker=marker, label=m)
+        axes[1].scatter([p[1] for p in pts], [p[2] for p in pts], marker=marker, label=m)
+        for p in pts:
+            axes[0].annotate(p[3], (p[0], p[2]), fontsize=6)
+    for ax, xl in ((axes[0], "triangles"), (axes[1], "median normal spread (degrees)")):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.axhline(1.0, color="k", linestyle="--", linewidth=0.8)
+        ax.axhline(20.0, color="g", linestyle=":", linewidth=0.8)
+        ax.set_xlabel(xl)
+        ax.set_ylabel("query speed ÷ prepared scan speed")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"glint NormalIndex on real meshes, {best} (one run, shared machine)")
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=100)
+    md.append("![index speed-up on real meshes](index_meshes.png)\n")
+
+
+def frame_targets(md, rows, isas):
+    """Issue 19's prepared-frame targets."""
+    n8m = 1 << 23
+    md.append("### Prepared `safe` frame (issue 19)\n")
+    md.append("| target | measured | verdict |")
+    md.append("|---|---|---|")
+    for isa, share_need, ratio_need in (("avx2", 0.7, 1.3), ("sse4_1", 0.5, 1.0)):
+        b = rows.get(f"detect/safe/{isa}/prepared_uniform/{n8m}")
+        e = rows.get(f"detect/exact/{isa}/prepared_uniform/{n8m}")
+        if not b:
+            continue
+        bpt = b.get("bytes_per_triangle", 26)
+        roof = roofline(rows, bpt, n8m)
+        if roof:
+            share = b["bytes_per_second"] / roof
+            md.append(f"| prepared `safe` uniform h, 8M, {isa} ≥ {share_need:.0%} of the streaming-read roofline | "
+                      f"{share:.0%} | {verdict_cell(share >= share_need)} |")
+        if e:
+            r = b["items_per_second"] / e["items_per_second"]
+            md.append(f"| prepared `safe` ≥ {ratio_need}× prepared `exact`, 8M, {isa} | {r:.2f}× | {verdict_cell(r >= ratio_need)} |")
+        md.append(f"| bytes per triangle ≤ 28, 8M, {isa} | {bpt:.0f} | {verdict_cell(bpt <= 28)} |")
+    md.append("")
 
 
 def main():
@@ -230,16 +349,14 @@ def main():
         for ratio, need, isa in worst:
             md.append(f"| fused `paper`, 64K, {isa} ≥ lanes/2 = {need:g}× naive | {ratio:.1f}× | {verdict(ratio >= need)} |")
     md.append("")
+    frame_targets(md, rows, isas)
     md.append("### Why the missed targets are missed\n")
-    md.append("- **Roofline share and safe vs exact below AVX-512.** Both prepared frames are compute-bound at 4 and "
-              "8 lanes (see the roofline-share table: neither reaches the read bandwidth there). Per triangle the "
-              "`safe` frame decodes 10 flag bits into masks (an AND and a compare each), selects the projected h by "
-              "axis (2 selects), and per line selects primary/secondary by steepness (2 selects), then one "
-              "multiply, two subtractions and two compares with the kept-side masks: about 45 vector operations. "
-              "`exact` does three dot products and three compares, about 20, on 49 instead of 27 bytes. Its "
-              "fewer bytes pay only where the kernel becomes memory-bound, which this machine reaches at 16 lanes "
-              "(AVX-512), where both targets are met. Encoding the side bits into the signs of k and b would save "
-              "the keep-side selects; not done yet.")
+    md.append("- **Prepared `safe` on SSE4.1 and the other pre-AVX-512 rows.** The frame reads a 16-bit code per "
+              "triangle whose fields index two 8-entry tables of h's components (`kernels/prepared_layout.hpp`); "
+              "AVX2 and AVX-512 look them up with one permute per operand (vpermps), about 30 vector operations per "
+              "block, and are memory-bound. SSE4.1 has no per-lane lookup: it selects the projected h by the axis "
+              "bits and each line's operands by its bits with blends, about 50 operations per 4 triangles, and stays "
+              "compute-bound below its roofline share target; it is still faster than prepared `exact`.")
     md.append("- **`prepare` at 1M and 8M** is dominated by first-touch page faults of its fresh output arrays on "
               "this virtual machine (a page fault costs microseconds here); a renderer prepares once.")
     md.append("")
@@ -307,6 +424,7 @@ def main():
     md.append("")
 
     index_section(md, rows, isas, out_png.replace("performance.png", "index_performance.png"))
+    mesh_section(md, rows, isas, out_png.replace("performance.png", "index_meshes.png"))
 
     # Plot
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))

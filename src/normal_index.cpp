@@ -14,6 +14,9 @@
 #include <string>
 
 #include <glm/geometric.hpp>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "aligned_floats.hpp"
 #include "checks.hpp"
@@ -237,16 +240,27 @@ void scan(const TriangleNormalsView& v, const std::uint32_t* ids, Run&& run, Kee
   }
 }
 
-// Appends i for every nonzero byte of out[0..n), eight bytes at a time.
-void append_nonzero(const std::uint8_t* out, std::size_t n, const std::uint32_t* ids,
-                    std::vector<std::uint32_t>& hits) {
+// Appends i (or ids[i]) for every byte of out[0..n) that is 1 (the kernels
+// write 0 or 1): 64 bytes at a time as a bit mask of their nonzero bytes (one
+// compare per 16 bytes with SSE2), then the mask's set bits, so the cost is a
+// small fraction of the scan that wrote the bytes.
+void append_ones(const std::uint8_t* out, std::size_t n, const std::uint32_t* ids, std::vector<std::uint32_t>& hits) {
   std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, out + i, 8);
-    if (!word) continue;
-    for (std::size_t j = 0; j < 8; ++j)
-      if (out[i + j]) hits.push_back(ids ? ids[i + j] : std::uint32_t(i + j));
+  for (; i + 64 <= n; i += 64) {
+    std::uint64_t nonzero = 0;
+#if defined(__SSE2__)
+    const __m128i zero = _mm_setzero_si128();
+    for (int q = 0; q < 4; ++q) {
+      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(out + i + 16 * q));
+      nonzero |= std::uint64_t(~unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, zero))) & 0xffffu) << (16 * q);
+    }
+#else
+    for (int b = 0; b < 64; ++b) nonzero |= std::uint64_t(out[i + std::size_t(b)] != 0) << b;
+#endif
+    for (; nonzero; nonzero &= nonzero - 1) {
+      const std::size_t at = i + std::size_t(__builtin_ctzll(nonzero));
+      hits.push_back(ids ? ids[at] : std::uint32_t(at));
+    }
   }
   for (; i < n; ++i)
     if (out[i]) hits.push_back(ids ? ids[i] : std::uint32_t(i));
@@ -439,7 +453,7 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
     thread_local std::vector<std::uint8_t> out;
     out.resize(std::max(out.size(), d.overflow_ids.size()));
     detect(d.overflow_prepared, h, std::span<std::uint8_t>(out.data(), d.overflow_ids.size()));
-    append_nonzero(out.data(), d.overflow_ids.size(),
+    append_ones(out.data(), d.overflow_ids.size(),
                    d.strategy == IndexStrategy::scan ? nullptr : d.overflow_ids.data(), hits);
   }
   if (d.strategy == IndexStrategy::scan) return hits.size();
