@@ -1,6 +1,6 @@
 // The filing caps of the normal index: for each triangle, a cap proven to
 // hold every direction its float kernel can accept (src/region_caps.hpp,
-// docs/index.md "Why the index is exact"), computed from the triangle's
+// docs/index.md §2), computed from the triangle's
 // prepared forms as the kernels compute them.
 #pragma once
 
@@ -24,7 +24,7 @@ struct StoredCap {
 
 struct Filings {
   std::vector<StoredCap> caps;  // one per triangle
-  // Second caps (exact's second piece near the antipode, docs/index.md), by
+  // Second caps (exact's second piece near the antipode, docs/index.md §2), by
   // ascending triangle.
   std::vector<std::pair<std::uint32_t, StoredCap>> second;
 };

@@ -3,7 +3,7 @@
 // centre), query (at every level, the cells within that level's cap radius
 // of h, plus the overflow list) and query_spot (the same with the spot's
 // reach added), or the prepared scan where cells cannot beat it.
-// Layout, proof and the strategy rule: docs/index.md.
+// Layout and the strategy rule: docs/index.md §1 and §2 (the proof).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
