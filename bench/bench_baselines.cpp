@@ -109,8 +109,11 @@ void threads(benchmark::State& state, Isa isa, std::size_t n) {
 void register_baselines(const std::vector<std::size_t>& sizes) {
   for (std::size_t n : sizes) {
     for (std::size_t bpt : {16, 26, 36, 48, 60}) {
-      benchmark::RegisterBenchmark(("roofline/read/" + std::to_string(bpt) + "/" + std::to_string(n)).c_str(),
-                                   roofline_read, bpt, n)->Unit(benchmark::kMicrosecond);
+      // The roofline the targets divide by: long enough to be more than one
+      // pass over memory (one pass also pays the buffer's first touch).
+      auto* read = benchmark::RegisterBenchmark(("roofline/read/" + std::to_string(bpt) + "/" + std::to_string(n)).c_str(),
+                                                roofline_read, bpt, n)->Unit(benchmark::kMicrosecond);
+      if (n >= (1u << 20)) read->MinTime(0.25);
       benchmark::RegisterBenchmark(("roofline/copy/" + std::to_string(bpt) + "/" + std::to_string(n)).c_str(),
                                    roofline_copy, bpt, n)->Unit(benchmark::kMicrosecond);
     }

@@ -107,7 +107,9 @@ void register_glint(const std::vector<std::size_t>& sizes) {
           const std::string name = "detect/" + std::string(glint::to_string(m)) + "/" +
                                    std::string(glint::to_string(isa)) + "/" + kEntryNames[e] + "/" +
                                    std::to_string(n);
-          benchmark::RegisterBenchmark(name.c_str(), run, m, isa, Entry(e), n)->Unit(benchmark::kMicrosecond);
+          auto* b = benchmark::RegisterBenchmark(name.c_str(), run, m, isa, Entry(e), n)->Unit(benchmark::kMicrosecond);
+          // The prepared frames at 1M and 8M carry the roofline targets: several passes each.
+          if (Entry(e) == Entry::prepared_uniform && n >= (1u << 20)) b->MinTime(0.2);
         }
   for (Isa isa : glint::supported_isas())
     for (bool uniform : {true, false})

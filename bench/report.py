@@ -70,9 +70,10 @@ INDEX_TARGETS = {983040: 100, 7864320: 500}
 
 
 def real_us(b):
-    """Mean real time of one iteration in microseconds."""
+    """CPU time of one iteration in microseconds (single-threaded benchmarks:
+    on a shared machine the CPU time leaves out the time others held the core)."""
     scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}[b.get("time_unit", "ns")]
-    return b["real_time"] * scale
+    return b["cpu_time"] * scale
 
 
 def index_section(md, rows, isas, out_png):
@@ -82,7 +83,8 @@ def index_section(md, rows, isas, out_png):
     md.append("## Normal-space index (`NormalIndex`)\n")
     md.append("The default scene (three bumpy spheres) at subdivision level 5, 7 and twice level 8, random h "
               "(4096, cycled). `query` is `NormalIndex::query`; `scan` is `detect(Prepared, h)` of the same method "
-              "on the same ISA, the scan it replaces. Both in one run.\n")
+              "on the same ISA, the scan it replaces. Both in one run; times are CPU time per h (the median of "
+              "the interleaved repetitions).\n")
     best = max(isas, key=lambda i: LANES[i])  # the targets are for the widest path of the run
     index_targets(md, rows, isas, best)
     md.append("### Query and scan time per ISA (µs per h)\n")

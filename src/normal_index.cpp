@@ -29,7 +29,6 @@
 #include "spot_limits.hpp"
 
 namespace glint {
-std::size_t g_cells_visited, g_records_visited;
 namespace {
 
 using detail::AlignedArray;
@@ -52,7 +51,7 @@ constexpr double kLevelRatio = 2.0;
 // The strategy rule (include/glint/index.hpp): a query's cost in prepared
 // scan triangles. Reading a triangle from a cell (staging its normals and
 // the fused kernel) costs about 12 prepared safe triangles, 4 exact ones;
-// a level about 128 (finding its cells).
+// a level about 512 (finding its cells and the memory latency of reading them).
 constexpr double kCellTriangleCost[2] = {12.0, 4.0};  // safe, exact
 constexpr double kLevelCost = 512.0;
 // The estimate above is low by up to ~3x on scanned meshes (their wide
