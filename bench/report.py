@@ -31,11 +31,13 @@ def load(path):
     for b in data["benchmarks"]:
         if "error_occurred" in b:
             continue
+        # A benchmark registered with its own minimum time carries it in its name.
+        name = re.sub(r"/min_time:[0-9.]+", "", b.get("run_name", b["name"]))
         if b.get("run_type") == "aggregate":
             if b.get("aggregate_name") == "median":
-                medians[b["run_name"]] = b
+                medians[name] = b
             continue
-        rows[b.get("run_name", b["name"])] = b
+        rows[name] = b
     rows.update(medians)
     return data["context"], rows
 

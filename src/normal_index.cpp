@@ -239,30 +239,40 @@ void scan(const TriangleNormalsView& v, const std::uint32_t* ids, Run&& run, Kee
   }
 }
 
-// Appends i (or ids[i]) for every byte of out[0..n) that is 1 (the kernels
-// write 0 or 1): 64 bytes at a time as a bit mask of their nonzero bytes (one
-// compare per 16 bytes with SSE2), then the mask's set bits, so the cost is a
-// small fraction of the scan that wrote the bytes.
-void append_ones(const std::uint8_t* out, std::size_t n, const std::uint32_t* ids, std::vector<std::uint32_t>& hits) {
-  std::size_t i = 0;
-  for (; i + 64 <= n; i += 64) {
-    std::uint64_t nonzero = 0;
+// A bit mask of the nonzero bytes of out[0..64) (one compare per 16 bytes
+// with SSE2).
+std::uint64_t nonzero_bytes(const std::uint8_t* out) {
+  std::uint64_t nonzero = 0;
 #if defined(__SSE2__)
-    const __m128i zero = _mm_setzero_si128();
-    for (int q = 0; q < 4; ++q) {
-      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(out + i + 16 * q));
-      nonzero |= std::uint64_t(~unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, zero))) & 0xffffu) << (16 * q);
-    }
-#else
-    for (int b = 0; b < 64; ++b) nonzero |= std::uint64_t(out[i + std::size_t(b)] != 0) << b;
-#endif
-    for (; nonzero; nonzero &= nonzero - 1) {
-      const std::size_t at = i + std::size_t(__builtin_ctzll(nonzero));
-      hits.push_back(ids ? ids[at] : std::uint32_t(at));
-    }
+  const __m128i zero = _mm_setzero_si128();
+  for (int q = 0; q < 4; ++q) {
+    const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(out + 16 * q));
+    nonzero |= std::uint64_t(~unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, zero))) & 0xffffu) << (16 * q);
   }
-  for (; i < n; ++i)
-    if (out[i]) hits.push_back(ids ? ids[i] : std::uint32_t(i));
+#else
+  for (int b = 0; b < 64; ++b) nonzero |= std::uint64_t(out[b] != 0) << b;
+#endif
+  return nonzero;
+}
+
+// Appends i (or ids[i]) for every nonzero byte of out[0..n): the ones are
+// counted first (64 bytes at a time, as bit masks), then written through a
+// pointer, so the cost is a small fraction of the scan that wrote the bytes.
+void append_ones(const std::uint8_t* out, std::size_t n, const std::uint32_t* ids, std::vector<std::uint32_t>& hits) {
+  const std::size_t blocks = n / 64;
+  std::size_t ones = 0;
+  for (std::size_t b = 0; b < blocks; ++b) ones += std::size_t(__builtin_popcountll(nonzero_bytes(out + 64 * b)));
+  for (std::size_t i = 64 * blocks; i < n; ++i) ones += out[i] != 0;
+  const std::size_t first = hits.size();
+  hits.resize(first + ones);
+  std::uint32_t* to = hits.data() + first;
+  for (std::size_t b = 0; b < blocks; ++b)
+    for (std::uint64_t mask = nonzero_bytes(out + 64 * b); mask; mask &= mask - 1) {
+      const std::size_t at = 64 * b + std::size_t(__builtin_ctzll(mask));
+      *to++ = ids ? ids[at] : std::uint32_t(at);
+    }
+  for (std::size_t i = 64 * blocks; i < n; ++i)
+    if (out[i]) *to++ = ids ? ids[i] : std::uint32_t(i);
 }
 
 void every_index(std::size_t n, std::vector<std::uint32_t>& out) {
