@@ -197,7 +197,11 @@ def index_targets(md, rows, isas, best):
     md.append("- **Real meshes.** Scanned meshes have many thin or noisy triangles whose proven caps are wide or "
               "cannot be bounded (the overflow list, scanned every query) and hundreds of hits per h, each read "
               "through the fused kernel (about 12 prepared triangles' time for `safe`); where the estimate says the "
-              "cells cannot win, `build` keeps the scan (strategy `scan`, about 1×).")
+              "cells cannot win, `build` keeps the scan (strategy `scan`).")
+    md.append("- **≥ 0.9× with the scan strategy, `safe`, small meshes.** The query runs the very same prepared "
+              "scan and then turns its bytes into ascending indices (SSE2 masks, two passes); against the "
+              "AVX-512 `safe` frame, which is at the memory roofline, that collection is a visible share. The "
+              "`scan` benchmark only writes the bytes. A frame kernel that wrote bit masks would remove it.")
     md.append("")
 
 
