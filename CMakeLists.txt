@@ -11,12 +11,12 @@ option(GLINT_BUILD_BENCH "Build glint's benchmarks" ${GLINT_TOP_LEVEL})
 option(GLINT_BUILD_EXAMPLES "Build glint's examples" ${GLINT_TOP_LEVEL})
 option(GLINT_BUILD_TOOLS "Build the glint command-line tool" ${GLINT_TOP_LEVEL})
 option(GLINT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-# Mesh import (tools/mesh_io.cpp, through assimp): the tool, its tests and the
-# mesh fuzz targets need it. OFF where there is no assimp for the target (the
+# Mesh import (tools/mesh_io.cpp, through assimp): the tool, its tests, the
+# benchmarks' real meshes and the mesh fuzz targets need it. OFF where there is no assimp for the target (the
 # AArch64 cross build, scripts/cross-test): the rest of the suite still builds.
 option(GLINT_MESH_IO "Build mesh import (needs assimp)" ON)
-if(NOT GLINT_MESH_IO AND (GLINT_BUILD_TOOLS OR GLINT_FUZZ))
-  message(FATAL_ERROR "GLINT_BUILD_TOOLS and GLINT_FUZZ need GLINT_MESH_IO=ON (mesh import)")
+if(NOT GLINT_MESH_IO AND (GLINT_BUILD_TOOLS OR GLINT_FUZZ OR GLINT_BUILD_BENCH))
+  message(FATAL_ERROR "GLINT_BUILD_TOOLS, GLINT_BUILD_BENCH (its real meshes) and GLINT_FUZZ need GLINT_MESH_IO=ON (mesh import)")
 endif()
 
 # Debian's xsimdTargets.cmake names `xtl` as a link dependency without finding
