@@ -11,7 +11,7 @@ find_package(assimp REQUIRED CONFIG)
 # A static library's private dependency is linked by whoever links it (the
 # tests, the fuzzers), in other folders: make the imported target global.
 set_target_properties(assimp::assimp PROPERTIES IMPORTED_GLOBAL TRUE)
-add_library(glint_mesh_io STATIC mesh_io.cpp)
+add_library(glint_mesh_io STATIC mesh_io.cpp scene_import.cpp)
 target_link_libraries(glint_mesh_io PUBLIC glint_scene PRIVATE assimp::assimp)
 endif()
 
@@ -20,7 +20,7 @@ if(GLINT_BUILD_TOOLS)
   find_package(nlohmann_json REQUIRED CONFIG)
   find_package(PNG REQUIRED)
   set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
-  add_executable(glint_tool main.cpp commands.cpp cmd_render.cpp render.cpp culling.cpp font.cpp png.cpp
+  add_executable(glint_tool main.cpp commands.cpp import_report.cpp cmd_render.cpp render.cpp culling.cpp font.cpp png.cpp
                  truth.cpp cmd_figure.cpp svg.cpp raster.cpp figures/plane.cpp figures/construction.cpp
                  figures/projection.cpp figures/miss.cpp figures/placements.cpp figures/accuracy.cpp)
   # The figures evaluate the reference's inline formulas (kernels/reference)

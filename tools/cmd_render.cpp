@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "culling.hpp"
 #include "glint/glint.hpp"
+#include "import_report.hpp"
 #include "mesh_io.hpp"
 #include "render.hpp"
 #include "scene_defaults.hpp"
@@ -64,18 +65,7 @@ int run_render(const RenderArgs& args) {
 
   Progress progress;
   progress.step("loading the mesh");
-  LoadedMesh loaded;
-  if (args.mesh.empty()) {
-    loaded.mesh = default_scene();
-  } else {
-    try {
-      loaded = load_mesh(args.mesh);
-    } catch (const MeshError& e) {
-      throw UsageError(e.what());
-    }
-    if (loaded.normals_generated)
-      std::fprintf(stderr, "glint: %s has no vertex normals: using area-weighted smooth normals\n", args.mesh.c_str());
-  }
+  const LoadedMesh loaded = args.mesh.empty() ? single_mesh(default_scene(), "default scene") : load_for_tool(args.mesh);
   const Mesh& mesh = loaded.mesh;
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (const auto& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -138,6 +128,8 @@ int run_render(const RenderArgs& args) {
                       {"shading_speedup", reference_s / glint_s},
                       {"speedup_including_classification", reference_s / (glint_s + culling.seconds)},
                       {"max_pixel_difference", difference}};
+  // One spot for the whole mesh: every material is shaded with --shininess.
+  add_scene_json(j, loaded, ShininessChoice{args.shininess});
   for (int k = 0; k < 5; ++k) {
     std::size_t n = 0;
     for (Placement c : culling.classes) n += c == Placement(k);
@@ -151,6 +143,7 @@ int run_render(const RenderArgs& args) {
     std::printf("glint render: %s, %zu triangles, %dx%d, shininess %g (spot radius %.2f°), ISA %s\n",
                 args.mesh.empty() ? "embedded default scene" : args.mesh.c_str(), tris.size(), width, height,
                 args.shininess, spot_radius(spot) * 180.0 / M_PI, std::string(to_string(active_isa())).c_str());
+    std::printf("  scene: %s\n", scene_summary(loaded).c_str());
     std::printf("  specular skipped on %.2f%% of triangles, %.2f%% of covered pixels\n",
                 100.0 * double(skipped) / double(tris.size()), covered ? 100.0 * double(skipped_pixels) / double(covered) : 0.0);
     std::printf("  classification %.2f ms; shading: reference %.2f ms, glint %.2f ms: %.2fx (%.2fx with classification)\n",

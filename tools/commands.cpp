@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/glint.hpp"
+#include "import_report.hpp"
 #include "mesh_io.hpp"
 #include "scene_defaults.hpp"
 #include "truth.hpp"
@@ -88,13 +89,7 @@ Prepared prepare_inputs(const CommonArgs& a) {
       throw UsageError("--isa: " + a.isa + " is not supported by this CPU or build (it has: " + have + ")");
     }
   }
-  try {
-    p.loaded = load_mesh(a.mesh);
-  } catch (const MeshError& e) {
-    throw UsageError(e.what());
-  }
-  if (p.loaded.normals_generated)
-    std::fprintf(stderr, "glint: %s has no vertex normals: using area-weighted smooth normals\n", a.mesh.c_str());
+  p.loaded = load_for_tool(a.mesh);
   p.tris = TriangleNormals::gather(p.loaded.mesh.normals, p.loaded.mesh.indices);
   return p;
 }
@@ -109,8 +104,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-nlohmann::json common_json(const char* command, const CommonArgs& a, const Prepared& p, double seconds) {
-  return {{"command", command},
+nlohmann::json common_json(const char* command, const CommonArgs& a, const Prepared& p, double seconds,
+                           const ShininessChoice& choice) {
+  nlohmann::json j = {{"command", command},
           {"mesh", a.mesh},
           {"triangles", p.tris.size()},
           {"normals_generated", p.loaded.normals_generated},
@@ -118,11 +114,14 @@ nlohmann::json common_json(const char* command, const CommonArgs& a, const Prepa
           {"isa", std::string(to_string(active_isa()))},
           {"milliseconds", seconds * 1e3},
           {"triangles_per_second", double(p.tris.size()) / seconds}};
+  add_scene_json(j, p.loaded, choice);
+  return j;
 }
 
 void print_common(const CommonArgs& a, const Prepared& p, double seconds) {
   std::printf("mesh       %s%s\n", a.mesh.c_str(), p.loaded.normals_generated ? " (normals generated)" : "");
   std::printf("triangles  %zu\n", p.tris.size());
+  std::printf("scene      %s\n", scene_summary(p.loaded).c_str());
   std::printf("h          (%.6f, %.6f, %.6f)\n", p.h.x, p.h.y, p.h.z);
   std::printf("isa        %s\n", std::string(to_string(active_isa())).c_str());
   std::printf("time       %.3f ms, %.1f M triangles/s\n", seconds * 1e3, double(p.tris.size()) / seconds / 1e6);
@@ -201,7 +200,7 @@ int run_detect(const DetectArgs& args) {
   IndexReport ix;
   if (args.index) ix = run_index(*method, p, out);
   if (args.common.json) {
-    auto j = common_json("detect", args.common, p, seconds);
+    auto j = common_json("detect", args.common, p, seconds, ShininessChoice{});
     j["method"] = args.method;
     j["flagged"] = flagged;
     if (args.index)
@@ -242,33 +241,91 @@ int run_detect(const DetectArgs& args) {
   return args.index && !ix.agrees ? 3 : 0;
 }
 
+namespace {
+
+// The triangles that share a spot: with --shininess all of them, else one
+// group per material (docs/materials.md §4).
+struct SpotGroup {
+  Spot spot;
+  std::size_t material = 0;             // with --shininess: unused
+  std::vector<std::uint32_t> triangles;  // empty: all, in order
+  TriangleNormals normals;               // when `triangles` is not empty: theirs
+  std::vector<Placement> out;
+};
+
+std::vector<SpotGroup> spot_groups(const Prepared& p, const ShininessChoice& choice, float cutoff) {
+  std::vector<SpotGroup> groups;
+  const std::vector<std::size_t> counts = triangles_per_material(p.loaded);
+  if (choice.given || p.loaded.materials.size() == 1) {
+    const Material& only = p.loaded.materials.front();
+    groups.push_back({Spot{float(choice.of(only)), cutoff}, 0, {}, {}, {}});
+    return groups;
+  }
+  for (std::size_t m = 0; m < p.loaded.materials.size(); ++m)
+    if (counts[m]) groups.push_back({Spot{float(choice.of(p.loaded.materials[m])), cutoff}, m, {}, {}, {}});
+  std::vector<std::size_t> slot(p.loaded.materials.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) slot[groups[g].material] = g;
+  for (std::uint32_t t = 0; t < p.loaded.triangle_material.size(); ++t)
+    groups[slot[p.loaded.triangle_material[t]]].triangles.push_back(t);
+  for (SpotGroup& g : groups) {
+    std::vector<std::uint32_t> indices;
+    indices.reserve(3 * g.triangles.size());
+    for (std::uint32_t t : g.triangles)
+      indices.insert(indices.end(), &p.loaded.mesh.indices[3 * t], &p.loaded.mesh.indices[3 * t] + 3);
+    g.normals = TriangleNormals::gather(p.loaded.mesh.normals, indices);
+  }
+  return groups;
+}
+
+}  // namespace
+
 int run_place(const PlaceArgs& args) {
-  const Spot spot{float(args.shininess), float(args.cutoff)};
+  const ShininessChoice choice{args.shininess_given ? std::optional(args.shininess) : std::nullopt};
   try {
-    spot_radius(spot);
+    spot_radius(Spot{float(args.shininess_given ? args.shininess : kDefaultShininess), float(args.cutoff)});
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--shininess/--cutoff: ") + e.what());
   }
   const Prepared p = prepare_inputs(args.common);
-  std::vector<Placement> out(p.tris.size());
-  place(p.tris.view(), p.h, spot, out);
+  std::vector<SpotGroup> groups = spot_groups(p, choice, float(args.cutoff));
+  auto classify = [&] {
+    for (SpotGroup& g : groups) {
+      const TriangleNormalsView view = g.triangles.empty() ? p.tris.view() : g.normals.view();
+      g.out.resize(view.count);
+      place(view, p.h, g.spot, g.out);
+    }
+  };
+  classify();  // warm-up: page in, resolve dispatch
   const auto t0 = std::chrono::steady_clock::now();
-  place(p.tris.view(), p.h, spot, out);
+  classify();
   const double seconds = seconds_since(t0);
+  std::vector<Placement> out(p.tris.size());
+  for (const SpotGroup& g : groups)
+    for (std::size_t k = 0; k < g.out.size(); ++k) out[g.triangles.empty() ? k : g.triangles[k]] = g.out[k];
   std::size_t counts[5] = {};
   for (Placement c : out) counts[int(c)]++;
   if (!args.common.out.empty()) write_bytes(args.common.out, out.data(), out.size());
+  auto degrees = [](Spot s) { return spot_radius(s) * 180.0 / M_PI; };
   if (args.common.json) {
-    auto j = common_json("place", args.common, p, seconds);
-    j["shininess"] = args.shininess;
+    auto j = common_json("place", args.common, p, seconds, choice);
+    j["shininess"] = choice.given ? nlohmann::json(args.shininess) : nlohmann::json("per material");
     j["cutoff"] = args.cutoff;
-    j["spot_radius_degrees"] = spot_radius(spot) * 180.0 / M_PI;
+    if (choice.given) j["spot_radius_degrees"] = degrees(groups[0].spot);
+    for (std::size_t m = 0; m < p.loaded.materials.size(); ++m)
+      j["materials"][m]["spot_radius_degrees"] =
+          degrees(Spot{float(choice.of(p.loaded.materials[m])), float(args.cutoff)});
     for (int k = 0; k < 5; ++k) j["classes"][std::string(to_string(Placement(k)))] = counts[k];
     std::printf("%s\n", j.dump().c_str());
   } else {
     print_common(args.common, p, seconds);
-    std::printf("spot       shininess %g, cutoff %g: radius %.3f°\n", args.shininess, args.cutoff,
-                spot_radius(spot) * 180.0 / M_PI);
+    if (choice.given)
+      std::printf("spot       shininess %g, cutoff %g: radius %.3f°\n", args.shininess, args.cutoff, degrees(groups[0].spot));
+    for (std::size_t m = 0; !choice.given && m < p.loaded.materials.size(); ++m) {
+      const Material& mat = p.loaded.materials[m];
+      const Spot spot{float(choice.of(mat)), float(args.cutoff)};
+      std::printf("spot       %s: shininess %g (%s), cutoff %g: radius %.3f°\n", mat.name.c_str(), spot.shininess,
+                  choice.source_of(mat).c_str(), args.cutoff, degrees(spot));
+    }
     for (int k = 0; k < 5; ++k)
       std::printf("  %-17s %10zu (%.4f%%)\n", std::string(to_string(Placement(k))).c_str(), counts[k],
                   100.0 * double(counts[k]) / double(out.size()));
@@ -276,7 +333,8 @@ int run_place(const PlaceArgs& args) {
   return 0;
 }
 
-int run_info() {
+int run_info(const std::string& mesh) {
+  const std::optional<LoadedMesh> loaded = mesh.empty() ? std::nullopt : std::optional(load_for_tool(mesh));
   std::printf("glint %s\n", std::string(version()).c_str());
   std::string isas;
   for (Isa i : supported_isas()) isas += (isas.empty() ? "" : " ") + std::string(to_string(i));
@@ -290,6 +348,7 @@ int run_info() {
 #endif
   std::printf("build      %s; kernels -ffp-contract=off, per-ISA objects at -O2 (%s)\n", GLINT_TOOL_BUILD_TYPE,
               isa_flags);
+  if (loaded) print_scene(mesh, *loaded, ShininessChoice{});
   return 0;
 }
 

@@ -39,6 +39,7 @@ struct DetectArgs {
 struct PlaceArgs {
   CommonArgs common;
   double shininess = 0;
+  bool shininess_given = false;  // --shininess overrides every material's; else each material its own
   double cutoff = 1.0 / 255.0;
 };
 struct FigureArgs {
@@ -59,7 +60,7 @@ int run_detect(const DetectArgs&);
 int run_place(const PlaceArgs&);
 int run_render(const RenderArgs&);
 int run_figure(const FigureArgs&);
-int run_info();
+int run_info(const std::string& mesh);  // mesh: empty, or a file whose scene to print
 
 // "X,Y,Z": three finite numbers; `what` names the option in errors.
 glm::vec3 parse_vector(const std::string& text, const char* what);

@@ -3,10 +3,10 @@
 //
 //   glint detect MESH [--method safe] [--index] [--h X,Y,Z | --light X,Y,Z --view X,Y,Z] [--isa ISA] [--out FILE] [--json]
 //                [--truth-samples N [--seed S]]
-//   glint place  MESH --shininess N [--cutoff C] [--h ... | --light ... --view ...] [--isa ISA] [--out FILE] [--json]
+//   glint place  MESH [--shininess N] [--cutoff C] [--h ... | --light ... --view ...] [--isa ISA] [--out FILE] [--json]
 //   glint render [MESH] [--out DIR] [--size WxH] [--shininess N] [--light X,Y,Z] [--eye X,Y,Z] [--json]
 //   glint figure projection|miss|placements|accuracy --out FILE.svg|png [options]
-//   glint info
+//   glint info [MESH]
 //
 // Bad input of any kind: one line on stderr, exit code 2, nothing written.
 #include <cstdio>
@@ -36,7 +36,9 @@ int main(int argc, char** argv) {
   PlaceArgs place;
   auto* p = app.add_subcommand("place", "class each triangle by the light spot's placement");
   p->add_option("mesh", place.common.mesh, "mesh file")->required();
-  p->add_option("--shininess", place.shininess, "Blinn-Phong exponent n (> 0)")->required();
+  auto* place_shininess = p->add_option(
+      "--shininess", place.shininess,
+      "Blinn-Phong exponent n (> 0) for every material; default: each material's own (docs/materials.md), else 128");
   p->add_option("--cutoff", place.cutoff, "visibility cutoff in (0, 1)")->default_val(1.0 / 255.0);
   add_common_options(*p, place.common);
 
@@ -61,7 +63,9 @@ int main(int argc, char** argv) {
   f->add_option("--seed", figure.seed, "accuracy: seed of the h; miss: seed of the search")->default_val(1);
   f->add_option("--data", figure.data, "accuracy: also write the bars' numbers as JSON");
 
-  auto* info = app.add_subcommand("info", "version, ISAs of this CPU, the active one, build flags");
+  std::string info_mesh;
+  auto* info = app.add_subcommand("info", "version, ISAs of this CPU, the active one, build flags; a mesh's scene");
+  info->add_option("mesh", info_mesh, "also print this mesh file's meshes, instances and materials");
 
   try {
     app.parse(argc, argv);
@@ -75,10 +79,13 @@ int main(int argc, char** argv) {
   }
   try {
     if (*d) return run_detect(detect);
-    if (*p) return run_place(place);
+    if (*p) {
+      place.shininess_given = place_shininess->count() > 0;
+      return run_place(place);
+    }
     if (*r) return run_render(render);
     if (*f) return run_figure(figure);
-    if (*info) return run_info();
+    if (*info) return run_info(info_mesh);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "glint: %s\n", e.what());
     return 2;

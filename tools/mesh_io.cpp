@@ -18,6 +18,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "scene_import.hpp"
+
 namespace glint::tools {
 namespace {
 
@@ -26,52 +28,17 @@ namespace {
 // must know whether the file had normals), no vertex joining, no reordering.
 constexpr unsigned kFlags = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType;
 
-// The raw import, before normal generation: what the importer child sends.
-struct Imported {
-  std::vector<glm::vec3> positions, normals;
-  std::vector<std::uint8_t> has_normal;
-  std::vector<std::uint32_t> indices;
-};
-
-Imported convert(const aiScene* scene, const std::string& what, const char* assimp_error) {
-  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw MeshError(what + ": cannot parse: " + (assimp_error && *assimp_error ? assimp_error : "unknown format"));
-  Imported out;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* mesh = scene->mMeshes[m];
-    if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh->mNumVertices == 0) continue;
-    const std::size_t base = out.positions.size();
-    if (base + mesh->mNumVertices > std::numeric_limits<std::uint32_t>::max())
-      throw MeshError(what + ": too many vertices");
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D& p = mesh->mVertices[v];
-      out.positions.emplace_back(p.x, p.y, p.z);
-      if (mesh->mNormals) {
-        const aiVector3D& n = mesh->mNormals[v];
-        out.normals.emplace_back(n.x, n.y, n.z);
-      } else {
-        out.normals.emplace_back(0.0f);
-      }
-      out.has_normal.push_back(mesh->mNormals != nullptr);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines of a mixed mesh
-      for (int k = 0; k < 3; ++k) {
-        if (face.mIndices[k] >= mesh->mNumVertices) throw MeshError(what + ": face index out of range");
-        out.indices.push_back(std::uint32_t(base + face.mIndices[k]));
-      }
-    }
-  }
-  if (out.indices.empty()) throw MeshError(what + ": no triangles");
-  return out;
-}
-
 LoadedMesh finish(Imported in) {
   LoadedMesh out;
   out.mesh.positions = std::move(in.positions);
   out.mesh.normals = std::move(in.normals);
   out.mesh.indices = std::move(in.indices);
+  out.triangle_material = std::move(in.triangle_material);
+  out.materials = std::move(in.materials);
+  out.instances = std::move(in.instances);
+  out.dropped = std::move(in.dropped);
+  out.meshes = in.meshes;
+  out.unreferenced_meshes = in.unreferenced_meshes;
   bool any_missing = false;
   for (auto h : in.has_normal) any_missing |= !h;
   if (any_missing) {
@@ -109,22 +76,111 @@ bool send(int fd, const std::vector<T>& v) {
   return write_all(fd, &n, sizeof n) && write_all(fd, v.data(), n * sizeof(T));
 }
 
+// The small records (materials, instances, dropped instances, counts) as one
+// byte string: fixed-size fields and length-prefixed strings.
+struct Packer {
+  std::vector<char> bytes;
+  template <class T>
+  void put(const T& v) {
+    const char* p = reinterpret_cast<const char*>(&v);
+    bytes.insert(bytes.end(), p, p + sizeof v);
+  }
+  void put(const std::string& s) {
+    put(std::uint64_t(s.size()));
+    bytes.insert(bytes.end(), s.begin(), s.end());
+  }
+};
+
+std::vector<char> pack_records(const Imported& in) {
+  Packer p;
+  p.put(in.meshes), p.put(in.unreferenced_meshes);
+  p.put(std::uint64_t(in.materials.size()));
+  for (const Material& m : in.materials)
+    p.put(m.name), p.put(m.file_index), p.put(m.source), p.put(m.parameter), p.put(m.shininess);
+  p.put(std::uint64_t(in.instances.size()));
+  for (const Instance& i : in.instances)
+    p.put(i.node), p.put(i.mesh), p.put(i.mesh_index), p.put(i.material), p.put(i.first_triangle),
+        p.put(i.triangles), p.put(std::uint8_t(i.mirrored));
+  p.put(std::uint64_t(in.dropped.size()));
+  for (const DroppedInstance& d : in.dropped) p.put(d.node), p.put(d.mesh), p.put(d.triangles), p.put(d.reason);
+  return p.bytes;
+}
+
 struct Reader {
-  const std::string& bytes;
+  std::string_view bytes;
   std::size_t at = 0;
   template <class T>
   bool take(std::vector<T>& v) {
     std::uint64_t n;
-    if (bytes.size() - at < sizeof n) return false;
-    std::memcpy(&n, bytes.data() + at, sizeof n);
-    at += sizeof n;
-    if (n > (bytes.size() - at) / sizeof(T)) return false;
+    if (!get(n) || n > (bytes.size() - at) / sizeof(T)) return false;
     v.resize(n);
     std::memcpy(v.data(), bytes.data() + at, n * sizeof(T));
     at += n * sizeof(T);
     return true;
   }
+  template <class T>
+  bool get(T& v) {
+    if (bytes.size() - at < sizeof v) return false;
+    std::memcpy(&v, bytes.data() + at, sizeof v);
+    at += sizeof v;
+    return true;
+  }
+  bool get(std::string& s) {
+    std::uint64_t n;
+    if (!get(n) || n > bytes.size() - at) return false;
+    s.assign(bytes.data() + at, n);
+    at += n;
+    return true;
+  }
+  template <class T, class F>
+  bool records(std::vector<T>& v, F&& one) {
+    std::uint64_t n;
+    if (!get(n) || n > bytes.size() - at) return false;  // every record takes at least a byte
+    v.resize(n);
+    for (T& r : v)
+      if (!one(r)) return false;
+    return true;
+  }
 };
+
+bool unpack_records(std::string_view bytes, Imported& out) {
+  Reader in{bytes};
+  const bool ok =
+      in.get(out.meshes) && in.get(out.unreferenced_meshes) &&
+      in.records(out.materials, [&](Material& m) {
+        return in.get(m.name) && in.get(m.file_index) && in.get(m.source) && in.get(m.parameter) &&
+               in.get(m.shininess) && std::uint8_t(m.source) <= std::uint8_t(ShininessSource::glossiness);
+      }) &&
+      in.records(out.instances, [&](Instance& i) {
+        std::uint8_t mirrored = 0;
+        const bool got = in.get(i.node) && in.get(i.mesh) && in.get(i.mesh_index) && in.get(i.material) &&
+                         in.get(i.first_triangle) && in.get(i.triangles) && in.get(mirrored) && mirrored <= 1;
+        i.mirrored = mirrored == 1;
+        return got;
+      }) &&
+      in.records(out.dropped, [&](DroppedInstance& d) {
+        return in.get(d.node) && in.get(d.mesh) && in.get(d.triangles) && in.get(d.reason);
+      });
+  return ok && in.at == bytes.size();
+}
+
+// The parent's check of what the child sent: sizes agree, every index in range.
+bool consistent(const Imported& r) {
+  const std::size_t triangles = r.indices.size() / 3;
+  if (r.normals.size() != r.positions.size() || r.has_normal.size() != r.positions.size() ||
+      r.indices.size() % 3 != 0 || r.triangle_material.size() != triangles)
+    return false;
+  for (std::uint32_t i : r.indices)
+    if (i >= r.positions.size()) return false;
+  for (std::uint32_t m : r.triangle_material)
+    if (m >= r.materials.size()) return false;
+  std::size_t next = 0;
+  for (const Instance& i : r.instances) {
+    if (i.first_triangle != next || i.triangles > triangles - next || i.material >= r.materials.size()) return false;
+    next += i.triangles;
+  }
+  return next == triangles;
+}
 
 unsigned import_timeout_seconds() {
   const char* v = std::getenv("GLINT_IMPORT_TIMEOUT");
@@ -161,7 +217,8 @@ LoadedMesh import_isolated(const std::string& what, const std::function<Imported
     bool ok = write_all(fds[1], &status, 1);
     if (status == 'M')
       ok = ok && send(fds[1], result.positions) && send(fds[1], result.normals) && send(fds[1], result.has_normal) &&
-           send(fds[1], result.indices);
+           send(fds[1], result.indices) && send(fds[1], result.triangle_material) &&
+           send(fds[1], pack_records(result));
     else
       ok = ok && send(fds[1], std::vector<char>(message.begin(), message.end()));
     ::_exit(ok ? 0 : 1);  // no destructors, no atexit handlers of the parent's state
@@ -196,12 +253,12 @@ LoadedMesh import_isolated(const std::string& what, const std::function<Imported
   }
   Imported result;
   in.at = 1;
+  std::vector<char> records;
   if (bytes[0] != 'M' || !in.take(result.positions) || !in.take(result.normals) || !in.take(result.has_normal) ||
-      !in.take(result.indices) || result.normals.size() != result.positions.size() ||
-      result.has_normal.size() != result.positions.size())
+      !in.take(result.indices) || !in.take(result.triangle_material) || !in.take(records) ||
+      !unpack_records(std::string_view(records.data(), records.size()), result) || !consistent(result))
     throw MeshError(what + ": cannot parse: garbled importer output");
-  for (std::uint32_t i : result.indices)
-    if (i >= result.positions.size()) throw MeshError(what + ": cannot parse: garbled importer output");
+  bytes = std::string();  // the transfer's copy, before the normals' work
   return finish(std::move(result));
 }
 
@@ -226,8 +283,8 @@ LoadedMesh load_mesh(const std::string& path) {
   check_ply_header(head, path);
   return import_isolated(path, [&] {
     Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(path, kFlags);
-    return convert(scene, path, importer.GetErrorString());
+    const aiScene* scene = importer.ReadFile(path, kFlags);  // before GetErrorString (argument order is unspecified)
+    return flatten_scene(scene, path, importer.GetErrorString());
   });
 }
 
@@ -239,8 +296,19 @@ LoadedMesh load_mesh_from_memory(std::span<const std::uint8_t> bytes, const std:
   return import_isolated(what, [&] {
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags, extension.c_str());
-    return convert(scene, what, importer.GetErrorString());
+    return flatten_scene(scene, what, importer.GetErrorString());
   });
+}
+
+LoadedMesh single_mesh(Mesh mesh, const std::string& name) {
+  LoadedMesh out;
+  const std::uint32_t triangles = std::uint32_t(mesh.indices.size() / 3);
+  out.mesh = std::move(mesh);
+  out.triangle_material.assign(triangles, 0);
+  out.materials.push_back({name, 0, ShininessSource::none, 0.0f, 0.0f});
+  out.instances.push_back({name, name, 0, 0, 0, triangles, false});
+  out.meshes = 1;
+  return out;
 }
 
 }  // namespace glint::tools
