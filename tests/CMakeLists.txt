@@ -94,8 +94,10 @@ set_tests_properties(no_fma.selftest PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0
 # The command-line tool, run as a user would.
 if(GLINT_BUILD_TOOLS)
   find_package(nlohmann_json REQUIRED CONFIG)
-  add_executable(glint_tool_tests test_tool.cpp ${PROJECT_SOURCE_DIR}/tools/png.cpp)
-  target_link_libraries(glint_tool_tests PRIVATE glint::glint glint_mesh_io doctest::doctest
+  # test_flatten_scene builds assimp scenes in memory: it needs assimp itself.
+  add_executable(glint_tool_tests test_tool.cpp test_scene_import.cpp test_materials.cpp test_flatten_scene.cpp
+                 ${PROJECT_SOURCE_DIR}/tools/png.cpp)
+  target_link_libraries(glint_tool_tests PRIVATE glint::glint glint_mesh_io assimp::assimp doctest::doctest
                         nlohmann_json::nlohmann_json PNG::PNG)
   target_include_directories(glint_tool_tests PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(glint_tool_tests PRIVATE GLINT_TOOL="$<TARGET_FILE:glint_tool>"

@@ -166,7 +166,10 @@ bool append_instance(Imported& out, const aiMesh* mesh, const Placement3& p, std
   for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
     const aiVector3D& q = mesh->mVertices[v];
     const glm::vec3 position(p.m * glm::dvec4(q.x, q.y, q.z, 1.0));
-    if (!std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(position.z)) {
+    // A finite vertex the matrix sends beyond float range; a vertex the file
+    // itself gives as non-finite passes through, as without a scene graph.
+    const bool finite_in = std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+    if (finite_in && !(std::isfinite(position.x) && std::isfinite(position.y) && std::isfinite(position.z))) {
       out.positions.resize(base), out.normals.resize(base), out.has_normal.resize(base);
       return false;
     }

@@ -1,0 +1,192 @@
+// flatten_scene (tools/scene_import.hpp) on assimp scenes built in memory:
+// the structures no file reader of ours produces but a hostile or buggy one
+// could (a node reached twice, null children, indices out of range, NaN
+// matrices, meshes no node draws), the instancing limit, and which material
+// key wins (docs/materials.md §1).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include <assimp/material.h>
+#include <assimp/scene.h>
+
+#include "tools/scene_import.hpp"
+
+namespace {
+
+using glint::tools::flatten_scene;
+using glint::tools::Imported;
+using glint::tools::MeshError;
+using glint::tools::ShininessSource;
+
+aiMesh* triangle_mesh(unsigned material = 0) {
+  auto* m = new aiMesh();
+  m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  m->mNumVertices = 3;
+  m->mVertices = new aiVector3D[3]{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m->mNormals = new aiVector3D[3]{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  m->mNumFaces = 1;
+  m->mFaces = new aiFace[1];
+  m->mFaces[0].mNumIndices = 3;
+  m->mFaces[0].mIndices = new unsigned[3]{0, 1, 2};
+  m->mMaterialIndex = material;
+  return m;
+}
+
+// A scene with `meshes` one-triangle meshes, one material, and a root node.
+std::unique_ptr<aiScene> scene_with(unsigned meshes) {
+  auto s = std::make_unique<aiScene>();
+  s->mRootNode = new aiNode("root");
+  s->mNumMeshes = meshes;
+  s->mMeshes = new aiMesh*[meshes];
+  for (unsigned k = 0; k < meshes; ++k) s->mMeshes[k] = triangle_mesh();
+  s->mNumMaterials = 1;
+  s->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  return s;
+}
+
+void draw(aiNode* node, std::initializer_list<unsigned> meshes) {
+  node->mNumMeshes = unsigned(meshes.size());
+  node->mMeshes = new unsigned[meshes.size()];
+  std::copy(meshes.begin(), meshes.end(), node->mMeshes);
+}
+
+aiNode* add_child(aiNode* parent, const char* name) {
+  aiNode* child = new aiNode(name);
+  aiNode** children = new aiNode*[parent->mNumChildren + 1];
+  std::copy(parent->mChildren, parent->mChildren + parent->mNumChildren, children);
+  children[parent->mNumChildren] = child;
+  delete[] parent->mChildren;
+  parent->mChildren = children;
+  parent->mNumChildren += 1;
+  child->mParent = parent;
+  return child;
+}
+
+std::string error_of(const aiScene* s) {
+  try {
+    flatten_scene(s, "test", nullptr);
+  } catch (const MeshError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("flatten_scene: a mesh no node draws is counted, not imported") {
+  auto s = scene_with(2);
+  draw(s->mRootNode, {1});
+  const Imported r = flatten_scene(s.get(), "test", nullptr);
+  CHECK(r.indices.size() == 3);
+  CHECK(r.meshes == 1);
+  CHECK(r.unreferenced_meshes == 1);
+  REQUIRE(r.instances.size() == 1);
+  CHECK(r.instances[0].mesh_index == 1);
+}
+
+TEST_CASE("flatten_scene: hostile node structures are errors, not crashes or hangs") {
+  {
+    auto s = scene_with(1);
+    aiNode* a = add_child(s->mRootNode, "a");
+    draw(a, {0});
+    add_child(s->mRootNode, "placeholder");
+    delete s->mRootNode->mChildren[1];
+    s->mRootNode->mChildren[1] = a;  // reached twice
+    CHECK(error_of(s.get()).find("reaches a node twice") != std::string::npos);
+    s->mRootNode->mNumChildren = 1;  // one owner for the destructor
+  }
+  {
+    auto s = scene_with(1);
+    add_child(s->mRootNode, "a");
+    delete s->mRootNode->mChildren[0];
+    s->mRootNode->mChildren[0] = nullptr;
+    CHECK(error_of(s.get()).find("null child") != std::string::npos);
+  }
+  {
+    auto s = scene_with(1);
+    draw(s->mRootNode, {0, 7});
+    CHECK(error_of(s.get()).find("missing mesh") != std::string::npos);
+  }
+  {
+    auto s = scene_with(1);
+    s->mMeshes[0]->mMaterialIndex = 3;
+    draw(s->mRootNode, {0});
+    CHECK(error_of(s.get()).find("missing material") != std::string::npos);
+  }
+  {
+    auto s = scene_with(1);
+    s->mMeshes[0]->mFaces[0].mIndices[2] = 3;
+    draw(s->mRootNode, {0});
+    CHECK(error_of(s.get()).find("out of range") != std::string::npos);
+  }
+  CHECK(error_of(nullptr).find("cannot parse") != std::string::npos);
+}
+
+TEST_CASE("flatten_scene: NaN and zero matrices drop their instance; deep nesting; the instancing limit") {
+  auto s = scene_with(1);
+  aiNode* bad = add_child(s->mRootNode, "nan");
+  bad->mTransformation.a2 = NAN;
+  draw(bad, {0});
+  aiNode* zero = add_child(s->mRootNode, "zero");
+  zero->mTransformation.b2 = 0;
+  draw(zero, {0});
+  aiNode* deep = s->mRootNode;
+  for (int level = 0; level < 5000; ++level) {
+    deep = add_child(deep, "level");
+    deep->mTransformation.a4 = 0.001f;  // translate x by 1/1000 per level
+  }
+  draw(deep, {0});
+  const Imported r = flatten_scene(s.get(), "test", nullptr);
+  REQUIRE(r.dropped.size() == 2);
+  CHECK(r.dropped[0].reason.find("not finite") != std::string::npos);
+  CHECK(r.dropped[1].reason.find("singular") != std::string::npos);
+  REQUIRE(r.instances.size() == 1);
+  CHECK(r.positions[0].x == doctest::Approx(5.0).epsilon(1e-4));
+  for (const auto& n : r.normals) CHECK(n == glm::vec3(0, 0, 1));
+
+  auto many = scene_with(1);
+  for (int k = 0; k < 5; ++k) draw(add_child(many->mRootNode, "copy"), {0});
+  CHECK(flatten_scene(many.get(), "test", nullptr).indices.size() == 15);
+  ::setenv("GLINT_IMPORT_MAX_TRIANGLES", "4", 1);
+  const std::string e = error_of(many.get());
+  ::unsetenv("GLINT_IMPORT_MAX_TRIANGLES");
+  CHECK(e.find("expand to 5 triangles") != std::string::npos);
+}
+
+TEST_CASE("flatten_scene: glossiness, then roughness, then a stated exponent > 0, else none") {
+  auto s = scene_with(4);
+  delete s->mMaterials[0];
+  delete[] s->mMaterials;
+  s->mNumMaterials = 5;
+  s->mMaterials = new aiMaterial*[5];
+  for (unsigned k = 0; k < 5; ++k) {
+    s->mMaterials[k] = new aiMaterial();
+    if (k < 4) s->mMeshes[k]->mMaterialIndex = k;
+  }
+  const float shininess = 20, zero = 0, roughness = 0.5f, nan = NAN, glossiness = 0.8f;
+  s->mMaterials[0]->AddProperty(&shininess, 1, AI_MATKEY_SHININESS);
+  s->mMaterials[0]->AddProperty(&roughness, 1, AI_MATKEY_ROUGHNESS_FACTOR);
+  s->mMaterials[0]->AddProperty(&glossiness, 1, AI_MATKEY_GLOSSINESS_FACTOR);
+  s->mMaterials[1]->AddProperty(&shininess, 1, AI_MATKEY_SHININESS);
+  s->mMaterials[1]->AddProperty(&roughness, 1, AI_MATKEY_ROUGHNESS_FACTOR);
+  s->mMaterials[2]->AddProperty(&shininess, 1, AI_MATKEY_SHININESS);
+  s->mMaterials[2]->AddProperty(&nan, 1, AI_MATKEY_ROUGHNESS_FACTOR);
+  s->mMaterials[3]->AddProperty(&zero, 1, AI_MATKEY_SHININESS);
+  draw(s->mRootNode, {3, 2, 1, 0});
+  const Imported r = flatten_scene(s.get(), "test", nullptr);
+  REQUIRE(r.materials.size() == 4);  // material 4 is used by no mesh
+  CHECK(r.materials[0].source == ShininessSource::glossiness);
+  CHECK(r.materials[0].shininess == doctest::Approx(1248));
+  CHECK(r.materials[1].source == ShininessSource::roughness);
+  CHECK(r.materials[1].shininess == doctest::Approx(30));
+  CHECK(r.materials[2].source == ShininessSource::stated);
+  CHECK(r.materials[2].shininess == 20);
+  CHECK(r.materials[3].source == ShininessSource::none);
+  CHECK(r.materials[3].name == "material 3");
+  // Triangles in the node's mesh order (3, 2, 1, 0), materials in file order.
+  CHECK(r.triangle_material == std::vector<std::uint32_t>{3, 2, 1, 0});
+}
