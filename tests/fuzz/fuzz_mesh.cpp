@@ -1,8 +1,9 @@
 // libFuzzer target: mesh import (assimp through tools/mesh_io) and the glint
 // calls a tool makes on an imported mesh.
 //
-// Input: byte 0 picks the format ('o' or byte % 3 == 0: obj, 'p' or 1: ply,
-// 's' or 2: stl; the letters keep seed files readable), the rest is the file.
+// Input: byte 0 picks the format ('o' or byte % 5 == 0: obj, 'p' or 1: ply,
+// 's' or 2: stl, 'g' or 3: glTF 2.0 JSON (buffers as data: URIs), 'd' or 4:
+// Collada; the letters keep seed files readable), the rest is the file.
 // The environment variable GLINT_FUZZ_MESH_FORMATS (e.g. "obj,stl") limits
 // the fuzzer to some formats (inputs picking another are skipped), so that a
 // known open issue in one does not stop the search in the others; the replay
@@ -10,7 +11,9 @@
 //
 // Expected outcomes: a glint::tools::MeshError (unparsable, no triangles, ...)
 // or a mesh. For a mesh, its documented shape is checked (one normal per
-// position, whole triangles, indices in range), then TriangleNormals::gather,
+// position, whole triangles, indices in range, normals unit or (0,0,0), a
+// material per triangle, instances tiling the triangles, every material's
+// exponent usable for a Spot), then TriangleNormals::gather,
 // halfway_at_centroids, detect(Method::safe) with a uniform and a per-triangle
 // h, and place() run on it; their outputs must be valid and within count (guard
 // bytes), and safe must not miss where the exact oracle puts h inside. With
@@ -20,6 +23,7 @@
 // Built with -DGLINT_FUZZ_REPLAY the entry point is named
 // glint_fuzz_mesh_one_input instead (tests/fuzz/replay_main.cpp).
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +31,8 @@
 #include <span>
 #include <string>
 #include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "glint/glint.hpp"
 #include "support/oracle.hpp"
@@ -57,10 +63,12 @@ const char* extension_for(std::uint8_t b) {
     case 'o': return "obj";
     case 'p': return "ply";
     case 's': return "stl";
+    case 'g': return "gltf";
+    case 'd': return "dae";
     default: break;
   }
-  static const char* const kExt[] = {"obj", "ply", "stl"};
-  return kExt[b % 3];
+  static const char* const kExt[] = {"obj", "ply", "stl", "gltf", "dae"};
+  return kExt[b % 5];
 }
 
 bool format_enabled(const std::string& ext) {
@@ -107,8 +115,30 @@ void exercise(const std::string& ext, const glint::tools::LoadedMesh& loaded) {
   for (std::uint32_t i : mesh.indices)
     if (i >= mesh.positions.size()) fail(ext, "index " + std::to_string(i) + " out of range");
 
-  const glint::TriangleNormals tris = glint::TriangleNormals::gather(mesh.normals, mesh.indices);
   const std::size_t n = mesh.indices.size() / 3;
+  for (const glm::vec3& v : mesh.normals) {
+    const float len = glm::length(v);
+    if (!(v == glm::vec3(0.0f) || std::abs(len - 1.0f) < 1e-5f))
+      fail(ext, "a normal of length " + std::to_string(len) + " (want 1, or a zero vector)");
+  }
+  // The scene's records: a material per triangle, instances tiling the triangles.
+  if (loaded.triangle_material.size() != n) fail(ext, "triangle_material does not have one entry per triangle");
+  if (loaded.materials.empty()) fail(ext, "no material");
+  for (std::uint32_t m : loaded.triangle_material)
+    if (m >= loaded.materials.size()) fail(ext, "a triangle's material is out of range");
+  for (const glint::tools::Material& m : loaded.materials)
+    if (m.source != glint::tools::ShininessSource::none) glint::spot_radius(glint::Spot{m.shininess});  // throws if unusable
+  std::size_t next = 0;
+  for (const glint::tools::Instance& i : loaded.instances) {
+    if (i.first_triangle != next || i.triangles > n - next) fail(ext, "instances do not tile the triangles");
+    for (std::size_t t = i.first_triangle; t < i.first_triangle + i.triangles; ++t)
+      if (loaded.triangle_material[t] != i.material) fail(ext, "a triangle's material is not its instance's");
+    next += i.triangles;
+  }
+  if (next != n) fail(ext, "instances cover " + std::to_string(next) + " of " + std::to_string(n) + " triangles");
+  if (loaded.meshes == 0 || loaded.meshes > loaded.instances.size()) fail(ext, "more meshes than instances, or none");
+
+  const glint::TriangleNormals tris = glint::TriangleNormals::gather(mesh.normals, mesh.indices);
   if (tris.size() != n) fail(ext, "gather() gives " + std::to_string(tris.size()) + " triangles, not " + std::to_string(n));
   const glint::TriangleNormalsView view = tris.view();
 
@@ -162,8 +192,9 @@ extern "C" int GLINT_FUZZ_MESH_ENTRY(const std::uint8_t* data, std::size_t size)
     fail(ext, std::string("load_mesh_from_memory threw something other than MeshError: ") + e.what());
   }
 #ifdef GLINT_FUZZ_REPLAY
-  std::fprintf(stderr, "  %zu vertices, %zu triangles%s\n", loaded.mesh.positions.size(),
-               loaded.mesh.indices.size() / 3, loaded.normals_generated ? ", normals generated" : "");
+  std::fprintf(stderr, "  %zu vertices, %zu triangles, %zu instances (%zu dropped), %zu materials%s\n",
+               loaded.mesh.positions.size(), loaded.mesh.indices.size() / 3, loaded.instances.size(),
+               loaded.dropped.size(), loaded.materials.size(), loaded.normals_generated ? ", normals generated" : "");
 #endif
   try {
     exercise(ext, loaded);

@@ -193,8 +193,69 @@ def stl_binary():
     return b"s" + head + body
 
 
+def gltf_scene():
+    """glTF 2.0, buffer as a data: URI: a tetrahedron drawn by nested nodes
+    (matrix and TRS, a mirror, a zero scale, instancing), two materials."""
+    import base64
+    import json
+    pos = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+    nor = [(-0.577, -0.577, -0.577), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+    idx = [0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]
+    blob = b"".join(struct.pack("<3f", *v) for v in pos) + b"".join(struct.pack("<3f", *v) for v in nor)
+    blob += struct.pack("<12H", *idx)
+    views = [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+             {"buffer": 0, "byteOffset": 96, "byteLength": 24}]
+    accessors = [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 1]},
+                 {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+                 {"bufferView": 2, "componentType": 5123, "count": 12, "type": "SCALAR"}]
+    prim = {"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}
+    doc = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0, 3]}],
+        "nodes": [
+            {"name": "a", "mesh": 0, "children": [1], "matrix": [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 0, 0, 1]},
+            {"name": "mirror", "mesh": 1, "children": [2], "scale": [-1, 1, 1], "rotation": [0, 0.3826834, 0, 0.9238795]},
+            {"name": "flat", "mesh": 0, "scale": [1, 0, 1]},
+            {"name": "b", "mesh": 0, "translation": [0, 3, 0]},
+        ],
+        "meshes": [{"primitives": [dict(prim, material=0)]}, {"primitives": [dict(prim, material=1)]}],
+        "materials": [{"name": "rough", "pbrMetallicRoughness": {"roughnessFactor": 0.4}},
+                      {"name": "gloss", "extensions": {"KHR_materials_pbrSpecularGlossiness": {"glossinessFactor": 0.9}}}],
+        "extensionsUsed": ["KHR_materials_pbrSpecularGlossiness"],
+        "accessors": accessors,
+        "bufferViews": views,
+        "buffers": [{"byteLength": len(blob),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
+    }
+    return b"g" + json.dumps(doc, separators=(",", ":")).encode()
+
+
+def collada_scene():
+    """Collada: a triangle instanced by a node, a mirrored child, a projective child, <shininess>."""
+    return b"d" + b"""<?xml version="1.0"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<library_effects><effect id="fx"><profile_COMMON><technique sid="t"><phong><shininess><float>42</float></shininess>
+</phong></technique></profile_COMMON></effect></library_effects>
+<library_materials><material id="mat" name="phong42"><instance_effect url="#fx"/></material></library_materials>
+<library_geometries><geometry id="tri"><mesh><source id="p"><float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array>
+<technique_common><accessor source="#pa" count="3" stride="3"><param name="X" type="float"/><param name="Y" type="float"/>
+<param name="Z" type="float"/></accessor></technique_common></source><vertices id="v"><input semantic="POSITION" source="#p"/>
+</vertices><triangles count="1" material="m"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node id="a" name="a"><matrix>1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1</matrix>
+<instance_geometry url="#tri"><bind_material><technique_common><instance_material symbol="m" target="#mat"/>
+</technique_common></bind_material></instance_geometry>
+<node id="b" name="b"><matrix>-1 0 0 2 0 1 0 0 0 0 1 0 0 0 0 1</matrix><instance_geometry url="#tri"/></node>
+<node id="c" name="c"><matrix>1 0 0 0 0 1 0 0 0 0 1 0 0.5 0 0 1</matrix><instance_geometry url="#tri"/></node>
+</node></visual_scene></library_visual_scenes><scene><instance_visual_scene url="#s"/></scene></COLLADA>
+"""
+
+
 def mesh_seeds():
     return {
+        "scene_nodes_materials.gltf": gltf_scene(),
+        "scene_mirror_projective.dae": collada_scene(),
         "tetra_normals.obj": obj("# tetrahedron with normals\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
                                  "vn -0.577 -0.577 -0.577\nvn 1 0 0\nvn 0 1 0\nvn 0 0 1\n"
                                  "f 1//1 3//3 2//2\nf 1//1 2//2 4//4\nf 1//1 4//4 3//3\nf 2//2 3//3 4//4\n"),
