@@ -1,4 +1,4 @@
-// The node tree flattened into world space (docs/import.md §1-§3).
+// The node tree flattened into world space (docs/import.md §1 and §2).
 //
 // Not aiProcess_PreTransformVertices: assimp 5.2's step does transform
 // positions, normals by the inverse transpose and flip the winding of

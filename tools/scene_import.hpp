@@ -1,5 +1,5 @@
 // The scene graph of an assimp scene flattened into world-space triangles
-// (docs/import.md §1-§3): the half of mesh import that runs in the importer's
+// (docs/import.md §1 and §2): the half of mesh import that runs in the importer's
 // child process (tools/mesh_io.cpp), before normal generation.
 #pragma once
 
