@@ -22,28 +22,10 @@
 #include "tools/shininess.hpp"
 
 namespace fs = std::filesystem;
-using namespace glint::test::scene_graph;
-
-namespace {
+using namespace glint::test::scene_graph;  // scratch(), run(), scene(), bytes_of()
 
 using glint::test::Run;
 using glint::test::slurp;
-
-const fs::path& scratch() {
-  static const fs::path dir = glint::test::make_scratch("glint_scene_import_tests");
-  return dir;
-}
-Run run(const std::string& args) { return glint::test::run_command(scratch(), std::string(GLINT_TOOL) + " " + args); }
-const Scene& scene() {
-  static const Scene s = write_scene(scratch());
-  return s;
-}
-std::vector<std::uint8_t> bytes_of(const fs::path& p) {
-  const std::string s = slurp(p);
-  return {s.begin(), s.end()};
-}
-
-}  // namespace
 
 TEST_CASE("scene graph: triangles, bounds, unit outward normals, instances, materials") {
   const Scene& s = scene();

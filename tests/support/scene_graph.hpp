@@ -1,7 +1,8 @@
 // The glTF scene of the scene-graph tests (tests/test_scene_import.cpp,
 // tests/test_materials.cpp), written by the test itself, and the same scene
 // flattened here independently: world matrices by recursion in double,
-// normals by glm::inverse's inverse transpose. Test support only.
+// normals by glm::inverse's inverse transpose; both written once per test
+// process, and the tool (GLINT_TOOL) run as a user would. Test support only.
 #pragma once
 
 #include <array>
@@ -17,6 +18,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
+
+#include "tests/support/run_command.hpp"
 
 namespace glint::test::scene_graph {
 
@@ -260,6 +263,21 @@ inline Scene write_scene(const fs::path& dir) {
   for (int r : kRoots) flatten(nodes, r, glm::dmat4(1.0), s.parts, s.flat);
   write_ply(s.ply, s.flat.all);
   return s;
+}
+
+// This test process's scratch folder, the tool run in it, the scene in it.
+inline const fs::path& scratch() {
+  static const fs::path dir = make_scratch("glint_scene_tests");
+  return dir;
+}
+inline Run run(const std::string& args) { return run_command(scratch(), std::string(GLINT_TOOL) + " " + args); }
+inline const Scene& scene() {
+  static const Scene s = write_scene(scratch());
+  return s;
+}
+inline std::vector<std::uint8_t> bytes_of(const fs::path& p) {
+  const std::string s = slurp(p);
+  return {s.begin(), s.end()};
 }
 
 }  // namespace glint::test::scene_graph
