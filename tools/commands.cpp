@@ -319,7 +319,8 @@ int run_place(const PlaceArgs& args) {
   } else {
     print_common(args.common, p, seconds);
     if (choice.given)
-      std::printf("spot       shininess %g, cutoff %g: radius %.3f°\n", args.shininess, args.cutoff, degrees(groups[0].spot));
+      std::printf("spot       shininess %g, cutoff %g: radius %.3f°\n", args.shininess, args.cutoff,
+                  degrees(groups[0].spot));
     for (std::size_t m = 0; !choice.given && m < p.loaded.materials.size(); ++m) {
       const Material& mat = p.loaded.materials[m];
       const Spot spot{float(choice.of(mat)), float(args.cutoff)};

@@ -4,12 +4,18 @@
 #include <cstdio>
 
 #include <glm/common.hpp>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 
 namespace glint::tools {
+namespace {
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace
 
 double ShininessChoice::of(const Material& m) const {
   if (given) return *given;
@@ -32,18 +38,18 @@ LoadedMesh load_for_tool(const std::string& path) {
   if (loaded.normals_generated)
     std::fprintf(stderr, "glint: %s has no vertex normals: using area-weighted smooth normals\n", p);
   for (const DroppedInstance& d : loaded.dropped)
-    std::fprintf(stderr, "glint: %s: node '%s' draws mesh '%s' (%u triangles) with a matrix that cannot place them: "
-                         "%s; not imported\n", p, d.node.c_str(), d.mesh.c_str(), d.triangles, d.reason.c_str());
+    std::fprintf(stderr,
+                 "glint: %s: node '%s' draws mesh '%s' (%s) with a matrix that cannot place them: %s; "
+                 "not imported\n",
+                 p, d.node.c_str(), d.mesh.c_str(), plural(d.triangles, "triangle", "triangles").c_str(),
+                 d.reason.c_str());
   if (loaded.unreferenced_meshes)
-    std::fprintf(stderr, "glint: %s: %u meshes with triangles are drawn by no node: not imported\n", p,
-                 loaded.unreferenced_meshes);
+    std::fprintf(stderr, "glint: %s: %s drawn by no node: not imported\n", p,
+                 plural(loaded.unreferenced_meshes, "mesh with triangles is", "meshes with triangles are").c_str());
   return loaded;
 }
 
 std::string scene_summary(const LoadedMesh& m) {
-  auto plural = [](std::size_t n, const char* one, const char* many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-  };
   std::string s = plural(m.meshes, "mesh", "meshes") + ", " + plural(m.instances.size(), "instance", "instances") +
                   ", " + plural(m.materials.size(), "material", "materials");
   if (!m.dropped.empty()) s += " (" + plural(m.dropped.size(), "instance", "instances") + " dropped)";

@@ -119,7 +119,8 @@ Material read_material(const aiMaterial* mat, std::uint32_t index) {
 }
 
 std::uint32_t triangle_count(const aiMesh* mesh) {
-  if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh->mNumVertices == 0 || !mesh->mFaces) return 0;
+  if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh->mNumVertices == 0 || !mesh->mFaces)
+    return 0;
   std::uint32_t n = 0;
   for (unsigned f = 0; f < mesh->mNumFaces; ++f) n += mesh->mFaces[f].mNumIndices == 3;
   return n;
@@ -224,7 +225,8 @@ Imported flatten_scene(const aiScene* scene, const std::string& what, const char
     referenced[i.mesh] = 1;
     if (mesh->mMaterialIndex >= scene->mNumMaterials)
       throw MeshError(what + ": cannot parse: a mesh references a missing material");
-    const std::string node = name_of(i.node->mName, "(unnamed node)"), mesh_name = name_of(mesh->mName, "(unnamed mesh)");
+    const std::string node = name_of(i.node->mName, "(unnamed node)");
+    const std::string mesh_name = name_of(mesh->mName, "(unnamed mesh)");
     std::string unusable = i.placement.unusable;
     const std::uint32_t first = std::uint32_t(out.triangle_material.size());
     if (unusable.empty() && !append_instance(out, mesh, i.placement, mesh->mMaterialIndex, what))
@@ -234,7 +236,8 @@ Imported flatten_scene(const aiScene* scene, const std::string& what, const char
       continue;
     }
     drawn[i.mesh] = 1;
-    out.instances.push_back({node, mesh_name, i.mesh, mesh->mMaterialIndex, first, triangles[i.mesh], i.placement.mirrored});
+    out.instances.push_back(
+        {node, mesh_name, i.mesh, mesh->mMaterialIndex, first, triangles[i.mesh], i.placement.mirrored});
   }
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     out.meshes += drawn[m];

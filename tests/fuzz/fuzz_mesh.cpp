@@ -127,7 +127,8 @@ void exercise(const std::string& ext, const glint::tools::LoadedMesh& loaded) {
   for (std::uint32_t m : loaded.triangle_material)
     if (m >= loaded.materials.size()) fail(ext, "a triangle's material is out of range");
   for (const glint::tools::Material& m : loaded.materials)
-    if (m.source != glint::tools::ShininessSource::none) glint::spot_radius(glint::Spot{m.shininess});  // throws if unusable
+    if (m.source != glint::tools::ShininessSource::none)
+      glint::spot_radius(glint::Spot{m.shininess});  // throws (a finding) if unusable
   std::size_t next = 0;
   for (const glint::tools::Instance& i : loaded.instances) {
     if (i.first_triangle != next || i.triangles > n - next) fail(ext, "instances do not tile the triangles");

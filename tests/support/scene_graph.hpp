@@ -44,7 +44,8 @@ inline std::vector<Part> ellipsoid_halves() {
     std::vector<std::array<glm::dvec3, 3>> finer;
     for (auto& [a, b, c] : tris) {
       const glm::dvec3 ab = glm::normalize(a + b), bc = glm::normalize(b + c), ca = glm::normalize(c + a);
-      finer.push_back({a, ab, ca}), finer.push_back({ab, b, bc}), finer.push_back({ca, bc, c}), finer.push_back({ab, bc, ca});
+      finer.push_back({a, ab, ca}), finer.push_back({ab, b, bc});
+      finer.push_back({ca, bc, c}), finer.push_back({ab, bc, ca});
     }
     tris = finer;
   }
@@ -103,7 +104,8 @@ inline glm::dmat4 rotate(double degrees, glm::dvec3 axis) {
 inline Node matrix_node(std::string name, glm::dmat4 m, int mesh, std::vector<int> children = {}) {
   return {std::move(name), as_floats(m), false, {}, {1, 1, 1}, {1, 0, 0, 0}, mesh, std::move(children)};
 }
-inline Node trs_node(std::string name, glm::vec3 t, glm::quat r, glm::vec3 s, int mesh, std::vector<int> children = {}) {
+inline Node trs_node(std::string name, glm::vec3 t, glm::quat r, glm::vec3 s, int mesh,
+                     std::vector<int> children = {}) {
   const glm::dmat4 m = translate(glm::dvec3(t)) * glm::dmat4(glm::mat3_cast(glm::dquat(r))) * scale(glm::dvec3(s));
   return {std::move(name), m, true, t, s, r, mesh, std::move(children)};
 }
@@ -138,7 +140,8 @@ inline void write_gltf(const fs::path& path, const std::vector<Part>& parts) {
   auto add = [&](const void* data, std::size_t bytes, std::size_t count, const char* type, int component) {
     views.push_back({{"buffer", 0}, {"byteOffset", buffer.size()}, {"byteLength", bytes}});
     buffer.append(static_cast<const char*>(data), bytes);
-    accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}});
+    accessors.push_back(
+        {{"bufferView", views.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}});
     return accessors.size() - 1;
   };
   auto add_part = [&](const Part& p, int material) {
@@ -152,7 +155,8 @@ inline void write_gltf(const fs::path& path, const std::vector<Part>& parts) {
   };
   json mesh0 = {{"name", "ellipsoid"}, {"primitives", {add_part(parts[0], 0), add_part(parts[1], 1)}}};
   Part lone;
-  lone.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, lone.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}}, lone.indices = {0, 1, 2};
+  lone.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, lone.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  lone.indices = {0, 1, 2};
   json mesh1 = {{"name", "lone"}, {"primitives", {add_part(lone, 2)}}};
   json nodes = json::array();
   for (const Node& n : scene_nodes()) {
@@ -182,7 +186,8 @@ inline void write_gltf(const fs::path& path, const std::vector<Part>& parts) {
         {{"name", "unused"}}}},
       {"accessors", accessors},
       {"bufferViews", views},
-      {"buffers", {{{"byteLength", buffer.size()}, {"uri", "data:application/octet-stream;base64," + base64(buffer)}}}}};
+      {"buffers",
+       {{{"byteLength", buffer.size()}, {"uri", "data:application/octet-stream;base64," + base64(buffer)}}}}};
   std::ofstream(path) << gltf.dump();
 }
 
@@ -202,7 +207,8 @@ struct Flat {
   std::vector<glm::dvec3> centres;  // per instance: the ellipsoid's centre in world space
   std::vector<bool> mirrored;
 };
-inline void flatten(const std::vector<Node>& nodes, int k, const glm::dmat4& parent, const std::vector<Part>& parts, Flat& out) {
+inline void flatten(const std::vector<Node>& nodes, int k, const glm::dmat4& parent, const std::vector<Part>& parts,
+                    Flat& out) {
   const glm::dmat4 world = parent * nodes[k].local;
   const glm::dmat3 a(world);
   const double det = glm::determinant(a);
@@ -231,7 +237,8 @@ inline void flatten(const std::vector<Node>& nodes, int k, const glm::dmat4& par
 inline void write_ply(const fs::path& path, const Part& m) {
   std::ofstream f(path, std::ios::binary);
   f << "ply\nformat binary_little_endian 1.0\nelement vertex " << m.positions.size()
-    << "\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+    << "\nproperty float x\nproperty float y\nproperty float z\n"
+       "property float nx\nproperty float ny\nproperty float nz\n"
        "element face " << m.indices.size() / 3 << "\nproperty list uchar int vertex_indices\nend_header\n";
   for (std::size_t v = 0; v < m.positions.size(); ++v) {
     f.write(reinterpret_cast<const char*>(&m.positions[v]), 12);
