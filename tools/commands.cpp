@@ -1,6 +1,7 @@
 // glint detect, glint place, glint info.
 #include "commands.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -321,11 +322,22 @@ int run_place(const PlaceArgs& args) {
     if (choice.given)
       std::printf("spot       shininess %g, cutoff %g: radius %.3f°\n", args.shininess, args.cutoff,
                   degrees(groups[0].spot));
+    // One line per distinct exponent and source (a scene may have hundreds of materials).
+    std::vector<std::pair<std::pair<float, std::string>, std::vector<std::string>>> lines;
     for (std::size_t m = 0; !choice.given && m < p.loaded.materials.size(); ++m) {
       const Material& mat = p.loaded.materials[m];
-      const Spot spot{float(choice.of(mat)), float(args.cutoff)};
-      std::printf("spot       %s: shininess %g (%s), cutoff %g: radius %.3f°\n", mat.name.c_str(), spot.shininess,
-                  choice.source_of(mat).c_str(), args.cutoff, degrees(spot));
+      const std::pair<float, std::string> key{float(choice.of(mat)), choice.source_of(mat)};
+      auto line = std::find_if(lines.begin(), lines.end(), [&](const auto& l) { return l.first == key; });
+      if (line == lines.end()) line = lines.insert(lines.end(), {key, {}});
+      line->second.push_back(mat.name);
+    }
+    for (const auto& [key, names] : lines) {
+      std::string list;
+      for (std::size_t k = 0; k < names.size() && k < 3; ++k) list += (k ? ", " : "") + names[k];
+      if (names.size() > 3) list += ", ...";
+      std::printf("spot       shininess %g (%s), cutoff %g: radius %.3f°: %zu material%s (%s)\n", key.first,
+                  key.second.c_str(), args.cutoff, degrees(Spot{key.first, float(args.cutoff)}), names.size(),
+                  names.size() == 1 ? "" : "s", list.c_str());
     }
     for (int k = 0; k < 5; ++k)
       std::printf("  %-17s %10zu (%.4f%%)\n", std::string(to_string(Placement(k))).c_str(), counts[k],
