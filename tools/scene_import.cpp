@@ -42,7 +42,7 @@ glm::dmat4 to_double(const aiMatrix4x4& a) {
 // A node's world matrix, checked, with what transforms its normals: the
 // columns of the inverse transpose of the 3x3 part A times det(A), which are
 // the cross products of A's columns (no division), and the sign of det(A).
-struct Placement3 {
+struct WorldTransform {
   glm::dmat4 m;
   glm::dvec3 normal_columns[3];
   bool mirrored = false;
@@ -55,8 +55,8 @@ struct Placement3 {
 // singular to the precision of the floats it came from.
 constexpr double kMinVolumeRatio = 0x1p-24;
 
-Placement3 check(const glm::dmat4& m) {
-  Placement3 p;
+WorldTransform check(const glm::dmat4& m) {
+  WorldTransform p;
   p.m = m;
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
@@ -118,18 +118,22 @@ Material read_material(const aiMaterial* mat, std::uint32_t index) {
   return out;
 }
 
+// A face that is a triangle (points and lines of a mixed mesh are not).
+bool is_triangle(const aiFace& face) { return face.mNumIndices == 3 && face.mIndices; }
+
 std::uint32_t triangle_count(const aiMesh* mesh) {
-  if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh->mNumVertices == 0 || !mesh->mFaces)
+  if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh->mNumVertices == 0 || !mesh->mVertices ||
+      !mesh->mFaces)
     return 0;
   std::uint32_t n = 0;
-  for (unsigned f = 0; f < mesh->mNumFaces; ++f) n += mesh->mFaces[f].mNumIndices == 3;
+  for (unsigned f = 0; f < mesh->mNumFaces; ++f) n += is_triangle(mesh->mFaces[f]);
   return n;
 }
 
 struct PendingInstance {
   const aiNode* node;
   std::uint32_t mesh;
-  Placement3 placement;
+  WorldTransform placement;
 };
 
 // Pass 1: every (node, mesh) pair with its checked world matrix, in walk order.
@@ -145,7 +149,8 @@ std::vector<PendingInstance> walk(const aiScene* scene, const std::vector<std::u
     stack.pop_back();
     if (!seen.insert(node).second) throw MeshError(what + ": cannot parse: the node tree reaches a node twice");
     const glm::dmat4 world = parent * to_double(node->mTransformation);
-    const Placement3 placement = check(world);
+    const WorldTransform placement = check(world);
+    if (node->mNumMeshes && !node->mMeshes) throw MeshError(what + ": cannot parse: a node without its mesh list");
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
       const std::uint32_t m = node->mMeshes[k];
       if (m >= scene->mNumMeshes) throw MeshError(what + ": cannot parse: a node references a missing mesh");
@@ -161,7 +166,7 @@ std::vector<PendingInstance> walk(const aiScene* scene, const std::vector<std::u
 }
 
 // Pass 2: one instance's triangles, appended in world space.
-bool append_instance(Imported& out, const aiMesh* mesh, const Placement3& p, std::uint32_t material,
+bool append_instance(Imported& out, const aiMesh* mesh, const WorldTransform& p, std::uint32_t material,
                      const std::string& what) {
   const std::size_t base = out.positions.size();
   for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
@@ -187,7 +192,7 @@ bool append_instance(Imported& out, const aiMesh* mesh, const Placement3& p, std
   }
   for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
     const aiFace& face = mesh->mFaces[f];
-    if (face.mNumIndices != 3) continue;  // points and lines of a mixed mesh
+    if (!is_triangle(face)) continue;
     for (int k : {0, p.mirrored ? 2 : 1, p.mirrored ? 1 : 2}) {
       if (face.mIndices[k] >= mesh->mNumVertices) throw MeshError(what + ": face index out of range");
       out.indices.push_back(std::uint32_t(base + face.mIndices[k]));
