@@ -19,16 +19,26 @@ inline constexpr float u = 0x1p-24f;
 // the length) moves it by at most 4.5u; we use delta = 5u below
 // (docs/margins.md §1).
 
-// exact: |computed s*det(A,B,H) - true s*det(A,B,H)| <=
-//   exact_corner * (bound|H-A| + bound|H-B| + |B-A|) + exact_edge * |B-A|
-// for every H inside the triangle. exact_corner covers the normalization of
-// A, B and H (delta each, first order), exact_edge the cross and dot products
-// (docs/margins.md §2).
-inline constexpr float exact_corner = 7.5f * u;
-inline constexpr float exact_edge = 12.0f * u;
+// exact (docs/margins.md §2): edge ab accepts h when
+//   s (a x (b - a)) . h >= -tau,  tau = min(near, far),
+//   near = (exact_corner (1 + g) + exact_edge) (|B-A| + exact_length_slack),
+//          g = 1 / (1 - R^2 / 2), R = the larger reach of A and B (< convex_cap_chord),
+//   far  = exact_corner ((reach A + reach B) + |B-A| + 3 exact_length_slack)
+//          + exact_edge (|B-A| + exact_length_slack).
+// exact_corner covers the direction error of one normalization (2u: only the
+// per-component roundings turn a vector; the length's rounding scales it,
+// which no sign depends on), exact_edge the cross and dot products (6.2u),
+// exact_length_slack what normalization does to a tiny chord (|Â - B̂| <=
+// computed |B - A| + 9u). Each is the bound times 1.25 or more.
+inline constexpr float exact_corner = 2.25f * u;
+inline constexpr float exact_edge = 5.5f * u;
+inline constexpr float exact_length_slack = 12.0f * u;
 // det(A,B,C) itself, for the orientation sign and the degeneracy test:
-//   exact_corner * (|AB| + |BC| + |CA|) + degenerate_area * |AB| * |CA|.
-inline constexpr float degenerate_area = 14.0f * u;
+//   2 exact_corner (|AB| + |BC| + |CA| + 3 exact_length_slack) + degenerate_area |AB| |CA|,
+// twice the normalization term, so that a non-degenerate triangle's |det| also
+// exceeds what the corners' rounding can move det(a, b, h) for h inside (the
+// proof of exact's near form needs it).
+inline constexpr float degenerate_area = 8.0f * u;
 // A chord shorter than this is < 90° (chord sqrt 2), with room for rounding:
 // below it, the farthest point of the triangle from a corner is a corner.
 inline constexpr float convex_cap_chord = 1.4f;
@@ -38,7 +48,7 @@ inline constexpr float convex_cap_chord = 1.4f;
 // the cap is no longer convex (half-angle ~90°): accept everything
 // (docs/margins.md §3).
 inline constexpr float cone_relative = 16.0f * u;
-inline constexpr float cone_absolute = 16.0f * u;
+inline constexpr float cone_absolute = 5.0f * u;
 inline constexpr float cone_hemisphere = 1.99f;
 
 // safe: a triangle is decided in projection only if all three normals have
@@ -55,6 +65,12 @@ inline constexpr float safe_per_bisector = 43.0f * u;
 }  // namespace glint::margins
 
 namespace glint::margins {
+
+// place()'s great-circle distance test keeps the tolerance exact had before
+// its proof was tightened (docs/margins.md §5): h is not inside there,
+// so the near form's compensation does not apply.
+inline constexpr float spot_corner = 7.5f * u;
+inline constexpr float spot_edge = 12.0f * u;
 
 // place(): the spot is the cap of angular radius rho around h. A corner or
 // edge counts as reached by the spot when it is within rho plus rounding, so
@@ -73,5 +89,40 @@ inline constexpr float spot_absolute = 16.0f * u;
 inline constexpr float spot_normal = 16.0f * u;
 inline constexpr float spot_normal_per_length = 10.0f * u;
 inline constexpr float spot_between = 24.0f * u;
+
+}  // namespace glint::margins
+
+namespace glint::margins {
+
+// glint::Mesh (docs/margins.md §6, docs/mesh.md §3). The halfway vector at a ball's centre c is
+// w_f = fl(l_f + v_f), l_f and v_f the normalized float directions to the
+// light and the eye; over the ball, h(p) stays within asin(sigma) of w_f's
+// direction, sigma = fl((chord_L + chord_V + turn_absolute) / |w_f|) *
+// (1 + turn_relative), where chord_X = x (1 + x^2 / 2), x = r / |X - c|.
+// turn_absolute bounds |w_f - w(c)| (17u: each direction's normalization,
+// 5.5u, and the rounding of source - c, 2u; the sum's, 2u); turn_relative the
+// relative error of the chords, their sum, 1/|w_f| and the product (31u).
+inline constexpr float turn_absolute = 26.0f * u;
+inline constexpr float turn_relative = 48.0f * u;
+// The spot limits widened by that turn are computed per lane in float:
+// (chord(rho) + chord(sigma)) * (1 + spot_relative + limit_relative) +
+// spot_absolute, likewise the sine. limit_relative covers the 6u of those
+// few float operations.
+inline constexpr float limit_relative = 10.0f * u;
+// Cluster level: (cluster, light) is decided "not reached" when
+// axis . h_f < cos(theta + rho + asin(sigma)) - cluster_cosine, the cosine
+// formed from the cone's and the spot's cos/sin in float (17u) and the dot
+// product's error with h_f's normalization (9u); only while sigma <=
+// cluster_max_turn, which keeps sqrt(1 - sigma^2) well-conditioned.
+inline constexpr float cluster_cosine = 44.0f * u;
+inline constexpr float cluster_max_turn = 0.5f;
+// Triangle level, before the placement test: the triangle's cone cap (the
+// cone rule's, radius `limit` about X) holds its spherical triangle, so no
+// normal is within the widened reach of h when |h - X| > (limit + reach) *
+// (1 + beyond_relative) + beyond_absolute: the rounding of |h - X| (2u
+// relative, 3.5u absolute), of sqrt(limit^2) (1.5u) and of the sum (3u), and
+// h's normalization (4.5u absolute).
+inline constexpr float beyond_relative = 12.0f * u;
+inline constexpr float beyond_absolute = 24.0f * u;
 
 }  // namespace glint::margins

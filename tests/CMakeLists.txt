@@ -4,7 +4,8 @@ find_package(doctest REQUIRED CONFIG)
 # so a failure names its file.
 set(GLINT_TEST_FILES
   test_formulas test_methods test_contract test_dispatch test_oracle test_guarantees test_bunny
-  test_prepared test_placement test_index)
+  test_prepared test_placement test_index test_margins test_mesh test_mesh_contract test_mesh_bounds
+  test_mesh_threads)
 add_executable(glint_tests main.cpp)
 foreach(t IN LISTS GLINT_TEST_FILES)
   target_sources(glint_tests PRIVATE ${t}.cpp)
@@ -18,20 +19,43 @@ target_compile_definitions(glint_tests PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_
 foreach(t IN LISTS GLINT_TEST_FILES)
   add_test(NAME ${t} COMMAND glint_tests --source-file=*${t}.cpp --no-intro=true)
 endforeach()
+# Run under ThreadSanitizer in CI (the tests whose label is `threads`).
+set_tests_properties(test_mesh_threads PROPERTIES LABELS threads)
 # The longest tests first under ctest -j, before ctest has timings of its own
 # (a fresh build, as in CI): they bound the wall time, most of all emulated.
 set_tests_properties(test_guarantees PROPERTIES COST 100)
 set_tests_properties(test_index PROPERTIES COST 90)
 # Under emulation (~30x slower) the index test runs a sixteenth of its probes
-# of every kind (tests/test_index.cpp); natively and sanitized, all of them.
+# of every kind (tests/test_index.cpp), the margins test a tenth of its fresh
+# search and near-boundary corpus; natively and sanitized, all of them.
+# The Mesh tests' double-precision oracle (libm's atan2, asin) is slower
+# still under emulation: they take smaller meshes there too.
 if(CMAKE_CROSSCOMPILING)
-  set_tests_properties(test_index PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
+  set_tests_properties(test_index test_margins test_mesh test_mesh_threads PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
 endif()
+
+# Thread safety: concurrent calls and force_isa/reset_isa racing with them.
+# Every test labelled `threads` (this one, and any added later, in any
+# executable) is what the ThreadSanitizer stage of .ci/run builds and runs.
+find_package(Threads REQUIRED)
+add_executable(glint_thread_tests test_threads.cpp)
+target_link_libraries(glint_thread_tests PRIVATE glint::glint doctest::doctest Threads::Threads)
+target_include_directories(glint_thread_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME threads COMMAND glint_thread_tests --no-intro=true)
+set_tests_properties(threads PROPERTIES LABELS threads)
+
+# The worst-case search that regenerates tests/data/margins/ (not a test:
+# test_margins reads its output and runs a short search of its own).
+add_executable(glint_margin_search margin_search.cpp)
+target_link_libraries(glint_margin_search PRIVATE glint::glint doctest::doctest)
+target_include_directories(glint_margin_search PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(glint_margin_search PRIVATE ${GLINT_NUMERIC_FLAGS})
 
 # Per-ISA conformance: one test per ISA, labelled with it (ctest -L avx2);
 # exit code 77 = this CPU lacks the ISA = reported as skipped.
-add_executable(glint_conformance conformance.cpp)
-target_link_libraries(glint_conformance PRIVATE glint::glint doctest::doctest)
+add_executable(glint_conformance conformance.cpp conformance_mesh.cpp)
+target_link_libraries(glint_conformance PRIVATE glint::glint glint_scene doctest::doctest)
+target_compile_definitions(glint_conformance PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(glint_conformance PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 # The corpora are computed: the same on every target only with the same flags.
 target_compile_options(glint_conformance PRIVATE ${GLINT_NUMERIC_FLAGS})
