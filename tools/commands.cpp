@@ -245,10 +245,10 @@ int run_detect(const DetectArgs& args) {
 namespace {
 
 // The triangles that share a spot: with --shininess all of them, else one
-// group per material (docs/materials.md §4).
+// group per distinct exponent among the materials (docs/materials.md §4; a
+// scene's many materials often share one).
 struct SpotGroup {
   Spot spot;
-  std::size_t material = 0;             // with --shininess: unused
   std::vector<std::uint32_t> triangles;  // empty: all, in order
   TriangleNormals normals;               // when `triangles` is not empty: theirs
   std::vector<Placement> out;
@@ -256,16 +256,15 @@ struct SpotGroup {
 
 std::vector<SpotGroup> spot_groups(const Prepared& p, const ShininessChoice& choice, float cutoff) {
   std::vector<SpotGroup> groups;
-  const std::vector<std::size_t> counts = triangles_per_material(p.loaded);
-  if (choice.given || p.loaded.materials.size() == 1) {
-    const Material& only = p.loaded.materials.front();
-    groups.push_back({Spot{float(choice.of(only)), cutoff}, 0, {}, {}, {}});
-    return groups;
+  std::vector<std::size_t> slot(p.loaded.materials.size());  // material -> group
+  for (std::size_t m = 0; m < p.loaded.materials.size(); ++m) {
+    const Spot spot{float(choice.of(p.loaded.materials[m])), cutoff};
+    const auto same = std::find_if(groups.begin(), groups.end(),
+                                   [&](const SpotGroup& g) { return g.spot.shininess == spot.shininess; });
+    slot[m] = std::size_t(same - groups.begin());
+    if (same == groups.end()) groups.push_back({spot, {}, {}, {}});
   }
-  for (std::size_t m = 0; m < p.loaded.materials.size(); ++m)
-    if (counts[m]) groups.push_back({Spot{float(choice.of(p.loaded.materials[m])), cutoff}, m, {}, {}, {}});
-  std::vector<std::size_t> slot(p.loaded.materials.size());
-  for (std::size_t g = 0; g < groups.size(); ++g) slot[groups[g].material] = g;
+  if (groups.size() == 1) return groups;
   for (std::uint32_t t = 0; t < p.loaded.triangle_material.size(); ++t)
     groups[slot[p.loaded.triangle_material[t]]].triangles.push_back(t);
   for (SpotGroup& g : groups) {
