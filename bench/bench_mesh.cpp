@@ -5,7 +5,7 @@
 //
 // Names: mesh/flat/<isa>/<triangles> (the baseline), mesh/place/<isa>/<n>,
 // mesh/masks/<lights>/<isa>/<n>, mesh/threads/<1|2>/{place,masks8}/<n> (the
-// widest ISA), mesh/build/<n>. Counters: triangle_lights (per second: work
+// widest ISA, wall-clock time), mesh/build/<n>. Counters: triangle_lights (per second: work
 // rate), pairs_decided (share of (cluster, light) pairs the cones decide),
 // kept (share of (triangle, light) bits set), bytes_per_triangle.
 #include <benchmark/benchmark.h>
@@ -161,12 +161,14 @@ void register_mesh() {
                                    [=](benchmark::State& st) {
                                      with_threads(st, threads, [&](auto& s) { place(s, widest, level, Threads::all); });
                                    })
-          ->Unit(benchmark::kMillisecond);
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
       benchmark::RegisterBenchmark((prefix + "masks8/" + n).c_str(),
                                    [=](benchmark::State& st) {
                                      with_threads(st, threads, [&](auto& s) { masks(s, widest, level, 8, Threads::all); });
                                    })
-          ->Unit(benchmark::kMillisecond);
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
     }
   }
 }

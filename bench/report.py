@@ -11,6 +11,8 @@ import sys
 
 import matplotlib
 
+import report_mesh
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -433,6 +435,7 @@ def main():
 
     index_section(md, rows, isas, out_png.replace("performance.png", "index_performance.png"))
     mesh_section(md, rows, isas, out_png.replace("performance.png", "index_meshes.png"))
+    report_mesh.mesh_section(md, rows, isas, verdict_cell)
 
     # Plot
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))

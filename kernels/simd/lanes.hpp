@@ -52,6 +52,7 @@ inline unsigned mask_bits(__m256 m) { return static_cast<unsigned>(_mm256_movema
 #elif defined(__aarch64__)
 inline constexpr std::size_t kIntrinsicWidth = 4;
 inline constexpr bool kHasLookup = false;
+inline constexpr bool kSignBitSelect = false;  // vbslq selects bit by bit: masks must be whole lanes
 inline int32x4_t widen(const std::uint16_t* p) { return vreinterpretq_s32_u32(vmovl_u16(vld1_u16(p))); }
 // xsimd's batch_bool<float, neon64> and batch_bool<int32_t, neon64> both hold
 // a uint32x4_t of all-ones/all-zeros lanes: the same register serves both.
