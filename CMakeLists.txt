@@ -11,6 +11,10 @@ option(GLINT_BUILD_BENCH "Build glint's benchmarks" ${GLINT_TOP_LEVEL})
 option(GLINT_BUILD_EXAMPLES "Build glint's examples" ${GLINT_TOP_LEVEL})
 option(GLINT_BUILD_TOOLS "Build the glint command-line tool" ${GLINT_TOP_LEVEL})
 option(GLINT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# The Python module `glint` (python/, pybind11 + numpy, for Debian's
+# /usr/bin/python3 unless Python_EXECUTABLE says otherwise) and, with the
+# tests, its pytest suite (ctest -L python).
+option(GLINT_BUILD_PYTHON "Build the Python bindings (needs pybind11, Python headers, numpy)" ${GLINT_TOP_LEVEL})
 # Mesh import (tools/mesh_io.cpp, through assimp): the tool, its tests and the
 # mesh fuzz targets need it. OFF where there is no assimp for the target (the
 # AArch64 cross build, scripts/cross-test): the rest of the suite still builds.
@@ -54,3 +58,8 @@ endif()
 
 # Install rules, CMake package, pkg-config (cmake/GlintInstall.cmake).
 include(cmake/GlintInstall.cmake OPTIONAL)
+
+# After the install rules: python/ installs its module when GLINT_INSTALL is on.
+if(GLINT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -1,0 +1,273 @@
+// numpy arrays in and out of glint's views (arrays.hpp): the layout rules.
+#include "arrays.hpp"
+
+#include <bit>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+namespace glint::python {
+
+namespace {
+
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && alignof(glm::vec3) == alignof(float),
+              "points are handed to the C++ API as a contiguous glm::vec3 array");
+
+py::module_ numpy() {
+  // Imported once; the reference is kept for the life of the process (no
+  // destructor that could run after the interpreter has finalized).
+  static py::module_* np = new py::module_(py::module_::import("numpy"));
+  return *np;
+}
+
+std::string text(py::handle obj) { return py::str(obj).cast<std::string>(); }
+std::string shape_of(const py::array& a) { return text(a.attr("shape")); }
+std::string type_name(py::handle obj) { return text(py::type::handle_of(obj).attr("__name__")); }
+
+// The argument as an ndarray of real numbers (integer or floating kinds; not
+// bool, complex, object, string, datetime or structured). Sequences are
+// converted by numpy.asarray, so their errors (ragged lists, ...) are numpy's.
+py::array real_array(py::handle obj, const std::string& what) {
+  if (obj.is_none()) throw py::type_error(what + " is None, not an array");
+  py::array a = py::isinstance<py::array>(obj) ? py::reinterpret_borrow<py::array>(obj)
+                                               : py::array(numpy().attr("asarray")(obj));
+  const char kind = a.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u')
+    throw py::type_error(what + " must hold real numbers (float32 is read in place, other integer and float dtypes "
+                                "are converted), not dtype " +
+                         text(a.dtype()) + " (from a " + type_name(obj) + ")");
+  return a;
+}
+
+bool native_order(const py::dtype& d) {
+  const char order = d.byteorder();
+  return order == '=' || order == '|' || order == (std::endian::native == std::endian::little ? '<' : '>');
+}
+
+// float32 in native byte order with every element 4-byte aligned: the bytes
+// are floats the kernels can read as they are.
+bool float32_readable(const py::array& a) {
+  const py::dtype d = a.dtype();
+  if (d.kind() != 'f' || d.itemsize() != 4 || !native_order(d)) return false;
+  if (reinterpret_cast<std::uintptr_t>(a.data()) % alignof(float) != 0) return false;
+  for (py::ssize_t axis = 0; axis < a.ndim(); ++axis)
+    if (a.strides(axis) % py::ssize_t(sizeof(float)) != 0) return false;
+  return true;
+}
+
+// ... and the first axis (triangles) has unit stride, so each component is
+// one run of floats: a pointer per component is a view of it.
+bool soa_readable(const py::array& a) {
+  return float32_readable(a) && (a.shape(0) <= 1 || a.strides(0) == py::ssize_t(sizeof(float)));
+}
+
+const float* at(const py::array& a, py::ssize_t byte_offset) {
+  return reinterpret_cast<const float*>(static_cast<const char*>(a.data()) + byte_offset);
+}
+
+py::array empty_float32(py::tuple shape) { return numpy().attr("empty")(shape, "float32"); }
+void copy_into(const py::array& to, py::handle from) {
+  // Real dtypes only reach here (real_array), so "unsafe" casting is the
+  // rounding of float64 (or int) to the nearest float32, as astype() does.
+  numpy().attr("copyto")(to, from, py::arg("casting") = "unsafe");
+}
+
+void check_corner_shape(const py::array& a, const std::string& what) {
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw py::value_error(what + " must have shape (n, 3) (triangle, xyz), not " + shape_of(a));
+}
+
+Normals corners_arg(const py::tuple& corners, const char* who) {
+  const std::string what = std::string(who) + ": normals";
+  if (corners.size() != 3)
+    throw py::value_error(what + " as a tuple must be the three corners (a, b, c), not " +
+                          std::to_string(corners.size()) + " items");
+  py::array a[3];
+  for (int c = 0; c < 3; ++c) {
+    const std::string name = what + " corner " + "abc"[c];
+    a[c] = real_array(corners[c], name);
+    check_corner_shape(a[c], name);
+  }
+  const py::ssize_t n = a[0].shape(0);
+  if (a[1].shape(0) != n || a[2].shape(0) != n)
+    throw py::value_error(what + ": the corner arrays have " + std::to_string(n) + ", " +
+                          std::to_string(a[1].shape(0)) + " and " + std::to_string(a[2].shape(0)) +
+                          " rows; they must be equal");
+  Normals out;
+  const float* p[9];
+  if (soa_readable(a[0]) && soa_readable(a[1]) && soa_readable(a[2])) {
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) p[3 * c + k] = at(a[c], k * a[c].strides(1));
+    out.keep_alive = py::make_tuple(a[0], a[1], a[2]);
+  } else {
+    py::array soa = empty_float32(py::make_tuple(3, 3, n));
+    for (int c = 0; c < 3; ++c) copy_into(soa[py::int_(c)], a[c].attr("T"));
+    for (int i = 0; i < 9; ++i) p[i] = static_cast<const float*>(soa.data()) + i * n;
+    out.keep_alive = soa;
+    out.copied = true;
+  }
+  out.view = {p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], std::size_t(n)};
+  return out;
+}
+
+}  // namespace
+
+Normals normals_arg(py::handle obj, const char* who) {
+  if (py::isinstance<py::tuple>(obj)) return corners_arg(py::reinterpret_borrow<py::tuple>(obj), who);
+  const std::string what = std::string(who) + ": normals";
+  // A list of three 2-D arrays is either three corner arrays or, when n is 3,
+  // three triangles: numpy would read it as the latter. Refused rather than
+  // guessed.
+  if (py::isinstance<py::list>(obj)) {
+    const py::list list = py::reinterpret_borrow<py::list>(obj);
+    bool arrays = list.size() == 3;
+    for (py::handle item : list)
+      arrays = arrays && py::isinstance<py::array>(item) && py::reinterpret_borrow<py::array>(item).ndim() == 2;
+    if (arrays)
+      throw py::value_error(what + ": a list of three 2-D arrays is ambiguous; pass three corner arrays as a tuple "
+                                   "(a, b, c), or one array of shape (n, 3, 3)");
+  }
+  const py::array a = real_array(obj, what);
+  if (a.ndim() != 3 || a.shape(1) != 3 || a.shape(2) != 3)
+    throw py::value_error(what + " must have shape (n, 3, 3) (triangle, corner, xyz), not " + shape_of(a));
+  const py::ssize_t n = a.shape(0);
+  Normals out;
+  const float* p[9];
+  if (soa_readable(a)) {
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) p[3 * c + k] = at(a, c * a.strides(1) + k * a.strides(2));
+    out.keep_alive = a;
+  } else {
+    py::array soa = empty_float32(py::make_tuple(3, 3, n));
+    copy_into(soa, a.attr("transpose")(1, 2, 0));
+    for (int i = 0; i < 9; ++i) p[i] = static_cast<const float*>(soa.data()) + i * n;
+    out.keep_alive = soa;
+    out.copied = true;
+  }
+  out.view = {p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], std::size_t(n)};
+  return out;
+}
+
+Halfway h_arg(py::handle obj, const char* who) {
+  const std::string what = std::string(who) + ": h";
+  const py::array a = real_array(obj, what);
+  Halfway out;
+  if (a.ndim() == 1 && a.shape(0) == 3) {
+    out.h = vec3_arg(a, who, "h");
+    return out;
+  }
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw py::value_error(what + " must be one direction, shape (3,), or one per triangle, shape (n, 3); not " +
+                          shape_of(a));
+  out.uniform = false;
+  const py::ssize_t n = a.shape(0);
+  if (soa_readable(a)) {
+    out.per_triangle = {at(a, 0), at(a, a.strides(1)), at(a, 2 * a.strides(1)), std::size_t(n)};
+    out.keep_alive = a;
+  } else {
+    py::array soa = empty_float32(py::make_tuple(3, n));
+    copy_into(soa, a.attr("T"));
+    const float* x = static_cast<const float*>(soa.data());
+    out.per_triangle = {x, x + n, x + 2 * n, std::size_t(n)};
+    out.keep_alive = soa;
+    out.copied = true;
+  }
+  return out;
+}
+
+glm::vec3 vec3_arg(py::handle obj, const char* who, const char* name) {
+  const std::string what = std::string(who) + ": " + name;
+  const py::array a = real_array(obj, what);
+  if (a.ndim() != 1 || a.shape(0) != 3) throw py::value_error(what + " must have shape (3,), not " + shape_of(a));
+  const py::array f = float32_readable(a) ? a : py::array(numpy().attr("asarray")(a, "float32"));
+  return {*at(f, 0), *at(f, f.strides(0)), *at(f, 2 * f.strides(0))};
+}
+
+Points points_arg(py::handle obj, const char* who, const char* name) {
+  const std::string what = std::string(who) + ": " + name;
+  py::array a = real_array(obj, what);
+  if (a.ndim() != 2 || a.shape(1) != 3) throw py::value_error(what + " must have shape (v, 3), not " + shape_of(a));
+  const py::ssize_t v = a.shape(0);
+  const bool packed = float32_readable(a) && a.strides(1) == py::ssize_t(sizeof(float)) &&
+                      (v <= 1 || a.strides(0) == py::ssize_t(sizeof(glm::vec3)));
+  if (!packed) a = numpy().attr("ascontiguousarray")(a, "float32");
+  return {{reinterpret_cast<const glm::vec3*>(a.data()), std::size_t(v)}, a};
+}
+
+Indices indices_arg(py::handle obj, const char* who) {
+  const std::string what = std::string(who) + ": indices";
+  if (obj.is_none()) throw py::type_error(what + " is None, not an array");
+  py::array a = py::isinstance<py::array>(obj) ? py::reinterpret_borrow<py::array>(obj)
+                                               : py::array(numpy().attr("asarray")(obj));
+  const py::dtype d = a.dtype();
+  if (d.kind() != 'i' && d.kind() != 'u')
+    throw py::type_error(what + " must be integers, not dtype " + text(d) + " (from a " +
+                         type_name(obj) + ")");
+  if (a.ndim() == 2 ? a.shape(1) != 3 : a.ndim() != 1)
+    throw py::value_error(what + " must have shape (t, 3) or (3t,), not " + shape_of(a));
+  if (a.size() > 0) {
+    // Vertex numbers are 0 .. 2^32 - 2; read as uint32, a negative or wider
+    // value would wrap onto a valid one.
+    const auto index_at = [&](const char* arg) {
+      const py::ssize_t flat = py::int_(a.attr(arg)());
+      return std::pair{text(a.attr("ravel")()[py::int_(flat)]), flat};
+    };
+    if (d.kind() == 'i' && py::int_(a.attr("min")()).cast<long long>() < 0) {
+      const auto [value, position] = index_at("argmin");
+      throw py::index_error(what + ": index " + value + " at position " + std::to_string(position) + " is negative");
+    }
+    if (d.itemsize() > 4 && py::int_(a.attr("max")()) > py::int_(std::numeric_limits<std::uint32_t>::max())) {
+      const auto [value, position] = index_at("argmax");
+      throw py::index_error(what + ": index " + value + " at position " + std::to_string(position) +
+                            " does not fit in 32 bits");
+    }
+  }
+  // Non-negative int32 has the bits of the same uint32: read either in place.
+  const bool in_place = d.itemsize() == 4 && native_order(d) && (a.flags() & py::array::c_style) != 0 &&
+                        reinterpret_cast<std::uintptr_t>(a.data()) % alignof(std::uint32_t) == 0;
+  if (!in_place) a = numpy().attr("ascontiguousarray")(a, "uint32");
+  return {{static_cast<const std::uint32_t*>(a.data()), std::size_t(a.size())}, a};
+}
+
+py::array bool_array(std::size_t n) { return py::array(py::dtype("bool"), {py::ssize_t(n)}, {}); }
+py::array uint8_array(std::size_t n) { return py::array(py::dtype("uint8"), {py::ssize_t(n)}, {}); }
+
+Vectors vectors_array(std::size_t n) {
+  const py::array rows = empty_float32(py::make_tuple(3, n));
+  float* x = static_cast<float*>(const_cast<void*>(rows.data()));
+  return {py::array(rows.attr("T")), x, x + n, x + 2 * n};
+}
+
+py::array uint32_array(std::vector<std::uint32_t>&& values) {
+  auto owned = std::make_unique<std::vector<std::uint32_t>>(std::move(values));
+  const py::ssize_t n = py::ssize_t(owned->size());
+  const std::uint32_t* data = owned->data();
+  py::capsule base(owned.get(), [](void* p) { delete static_cast<std::vector<std::uint32_t>*>(p); });
+  owned.release();
+  return py::array(py::dtype("uint32"), {n}, {py::ssize_t(sizeof(std::uint32_t))}, data, base);
+}
+
+py::array normals_array(TriangleNormals&& tris) {
+  auto owned = std::make_unique<TriangleNormals>(std::move(tris));
+  const TriangleNormalsView v = owned->view();
+  const py::ssize_t n = py::ssize_t(v.count);
+  if (n == 0) return empty_float32(py::make_tuple(0, 3, 3));
+  // TriangleNormals keeps its nine component arrays at one spacing (its
+  // capacity): one strided array covers them.
+  const float* lanes[9] = {v.ax, v.ay, v.az, v.bx, v.by, v.bz, v.cx, v.cy, v.cz};
+  const std::ptrdiff_t spacing = v.ay - v.ax;
+  for (int i = 0; i < 9; ++i)
+    if (lanes[i] != v.ax + i * spacing)
+      throw std::logic_error("glint.triangle_normals: TriangleNormals' component arrays are not evenly spaced");
+  const py::ssize_t s = py::ssize_t(spacing) * py::ssize_t(sizeof(float));
+  py::capsule base(owned.get(), [](void* p) { delete static_cast<TriangleNormals*>(p); });
+  owned.release();
+  return py::array(py::dtype("float32"), {n, py::ssize_t(3), py::ssize_t(3)},
+                   {py::ssize_t(sizeof(float)), 3 * s, s}, v.ax, base);
+}
+
+}  // namespace glint::python

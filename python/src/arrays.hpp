@@ -1,0 +1,88 @@
+// numpy arrays in and out of glint's views: which layouts are read in place,
+// which are copied, which are refused (python/README.md, "Arrays").
+//
+// Every function here runs with the GIL held and checks everything about an
+// argument that the C++ contract does not (Python types, dtypes, shapes,
+// strides, index signs); what the C++ contract checks itself (counts that
+// must agree, index ranges, Spot values) is left to it, so that its message
+// reaches Python unchanged. `who` names the Python function in messages.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "glint/glint.hpp"
+
+namespace glint::python {
+
+namespace py = pybind11;
+
+// Triangle normals from a Python argument: an array of shape (n, 3, 3)
+// (triangle, corner, xyz) or a tuple (a, b, c) of three (n, 3) corner arrays.
+// Read in place when float32, native byte order, 4-byte aligned and with
+// unit stride along the triangle axis (strides[0] == 4: the array is an SoA
+// buffer seen through a transpose, as np.asfortranarray(normals) or
+// glint.triangle_normals() give); otherwise copied once into glint's own SoA
+// buffer (converting other real dtypes to float32).
+struct Normals {
+  TriangleNormalsView view{};
+  py::object keep_alive;  // the caller's array(s) or the copy: what `view` points into
+  bool copied = false;
+};
+Normals normals_arg(py::handle obj, const char* who);
+
+// h: one direction (shape (3,)) or one per triangle (shape (n, 3); read in
+// place under the same conditions as the normals, strides[0] == 4).
+struct Halfway {
+  bool uniform = true;
+  glm::vec3 h{0.0f};  // when uniform
+  VectorsView per_triangle{};
+  py::object keep_alive;
+  bool copied = false;
+};
+Halfway h_arg(py::handle obj, const char* who);
+
+// One 3-vector (any real sequence or array of shape (3,)), rounded to float32.
+glm::vec3 vec3_arg(py::handle obj, const char* who, const char* name);
+
+// Points of shape (v, 3), as the contiguous glm::vec3 array the C++ API takes
+// (read in place when C-contiguous float32, else copied).
+struct Points {
+  std::span<const glm::vec3> points;
+  py::object keep_alive;
+};
+Points points_arg(py::handle obj, const char* who, const char* name);
+
+// Triangle vertex indices, shape (t, 3) or flat (3t,), any integer dtype:
+// negative values and values above 2^32 - 1 raise IndexError (they cannot be
+// vertex numbers; read as uint32 they would wrap onto valid ones). Read in
+// place when C-contiguous 32-bit; otherwise copied to uint32.
+struct Indices {
+  std::span<const std::uint32_t> indices;
+  py::object keep_alive;
+};
+Indices indices_arg(py::handle obj, const char* who);
+
+// Outputs, allocated with the GIL held and filled after it is released.
+py::array bool_array(std::size_t n);
+py::array uint8_array(std::size_t n);
+// An (n, 3) float32 array laid out as three rows of n (strides (4, 4n)): what
+// detect() reads in place as per-triangle h. Fill through the row pointers.
+struct Vectors {
+  py::array array;
+  float *x, *y, *z;
+};
+Vectors vectors_array(std::size_t n);
+// Takes the vector's storage: no copy.
+py::array uint32_array(std::vector<std::uint32_t>&& values);
+
+// Triangle normals owned by a C++ TriangleNormals, handed to numpy as an
+// (n, 3, 3) array over its nine component arrays (no copy).
+py::array normals_array(TriangleNormals&& tris);
+
+}  // namespace glint::python

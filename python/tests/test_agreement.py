@@ -1,0 +1,1 @@
+def test_placeholder(): raise AssertionError('not written')
