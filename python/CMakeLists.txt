@@ -33,7 +33,9 @@ foreach(need IN LISTS glint_python_needs)
 endforeach()
 
 # The extension module: one binding source per public header (python/README.md).
-pybind11_add_module(glint_python MODULE
+# NO_EXTRAS: no link-time optimization (the kernels are in libglint.a, built
+# without it; LTO here would only slow the link of the glue) and no strip.
+pybind11_add_module(glint_python MODULE NO_EXTRAS
   src/module.cpp
   src/arrays.cpp
   src/arguments.cpp
