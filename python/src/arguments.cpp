@@ -53,7 +53,11 @@ E enum_arg(py::handle obj, const char* who, const char* what, const py::object& 
     if (const std::optional<E> e = parse(name)) return *e;
     throw py::value_error(arg + " '" + name + "' is not one of " + names_of(cls));
   }
-  if (!is_bool(obj) && PyIndex_Check(obj.ptr())) {
+  // A member of another enum (an Isa where a Method is wanted) is refused,
+  // not taken for its value.
+  static py::object* enum_base = new py::object(py::module_::import("enum").attr("Enum"));
+  const bool foreign_enum = py::isinstance(obj, *enum_base) && !py::isinstance(obj, cls);
+  if (!is_bool(obj) && !foreign_enum && PyIndex_Check(obj.ptr())) {
     const py::int_ value = py::reinterpret_steal<py::int_>(PyNumber_Index(obj.ptr()));
     if (!value) throw py::error_already_set();
     const py::ssize_t count = py::len(cls);

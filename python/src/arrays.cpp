@@ -204,7 +204,8 @@ Indices indices_arg(py::handle obj, const char* who) {
   py::array a = py::isinstance<py::array>(obj) ? py::reinterpret_borrow<py::array>(obj)
                                                : py::array(numpy().attr("asarray")(obj));
   const py::dtype d = a.dtype();
-  if (d.kind() != 'i' && d.kind() != 'u')
+  // (An empty list becomes a float64 array: nothing to misread.)
+  if (d.kind() != 'i' && d.kind() != 'u' && !(a.size() == 0 && d.kind() == 'f'))
     throw py::type_error(what + " must be integers, not dtype " + text(d) + " (from a " +
                          type_name(obj) + ")");
   if (a.ndim() == 2 ? a.shape(1) != 3 : a.ndim() != 1)
