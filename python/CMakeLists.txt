@@ -32,7 +32,7 @@ foreach(need IN LISTS glint_python_needs)
   endif()
 endforeach()
 
-# The extension module: one binding source per public header (python/README.md).
+# The extension module: one binding source per public header (docs/python.md §8).
 # NO_EXTRAS: no link-time optimization (the kernels are in libglint.a, built
 # without it; LTO here would only slow the link of the glue) and no strip.
 pybind11_add_module(glint_python MODULE NO_EXTRAS

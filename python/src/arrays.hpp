@@ -1,5 +1,5 @@
 // numpy arrays in and out of glint's views: which layouts are read in place,
-// which are copied, which are refused (python/README.md, "Arrays").
+// which are copied, which are refused (docs/python.md §3).
 //
 // Every function here runs with the GIL held and checks everything about an
 // argument that the C++ contract does not (Python types, dtypes, shapes,

@@ -4,7 +4,7 @@
 // Each function converts and checks its arguments with the GIL held
 // (arrays.hpp, arguments.hpp), allocates its output, then releases the GIL
 // for the C++ call. The docstrings are the Python side of the contract in
-// glint.hpp; python/README.md has the layout rules in full.
+// glint.hpp; docs/python.md §3 has the layout rules in full.
 #include <cstdint>
 #include <vector>
 
@@ -157,7 +157,7 @@ normals -- the triangles' vertex normals: shape (n, 3, 3) (triangle, corner,
            place when float32 with unit stride along the triangle axis (e.g.
            numpy.asfortranarray(normals, dtype=numpy.float32), or what
            glint.triangle_normals() returns); any other real dtype or layout
-           is copied once per call (python/README.md, "Arrays").
+           is copied once per call (docs/python.md §3).
 h       -- one direction, shape (3,), or one per triangle, shape (n, 3)
            (read in place under the same condition).
 

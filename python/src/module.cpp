@@ -1,5 +1,5 @@
 // The Python module `glint`: numpy arrays in, the C++ library's kernels,
-// numpy arrays out. python/README.md is its manual.
+// numpy arrays out. docs/python.md is its manual.
 #include <string>
 
 #include "arguments.hpp"

@@ -1,6 +1,6 @@
 """The install rule: `cmake --install build --component python --prefix P`
 puts the module in P/lib/python3/dist-packages, where a fresh interpreter
-imports it (with that directory on PYTHONPATH, as the README says) and finds
+imports it (with that directory on PYTHONPATH, as docs/python.md §1 says) and finds
 the same version and kernels."""
 import os
 import subprocess

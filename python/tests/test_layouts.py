@@ -1,8 +1,8 @@
-"""Which layouts are read in place and which are copied (python/README.md,
-"Arrays"), measured with tracemalloc (numpy reports its buffers to it): a call
-on a layout read in place allocates its output and nothing in proportion to
-the input; a copied layout allocates the copy. Also: what outlives what, and
-that objects built from arrays hold their own copies."""
+"""Which layouts are read in place and which are copied (docs/python.md §3),
+measured with tracemalloc (numpy reports its buffers to it): a call on a
+layout read in place allocates its output and nothing in proportion to the
+input; a copied layout allocates the copy. Also: what outlives what, and that
+objects built from arrays hold their own copies."""
 import gc
 import tracemalloc
 
