@@ -21,6 +21,16 @@ def tris():
     return cp.random_triangles(np.random.default_rng(3), N)
 
 
+@pytest.fixture(scope="module")
+def normals_layouts(tris):
+    return {name: arg for name, arg, _ in cp.layouts(tris)}
+
+
+@pytest.fixture(scope="module")
+def h_layouts():
+    return {name: arg for name, arg, _ in cp.layouts(cp.random_units(np.random.default_rng(5), N).astype(np.float32))}
+
+
 def peak_allocation(call):
     call()  # first use: imports, ISA choice
     gc.collect()
@@ -35,27 +45,26 @@ def peak_allocation(call):
 
 
 IN_PLACE_NORMALS = ["fortran", "soa_transposed", "corners_fortran"]
-COPIED_NORMALS = ["c_order", "float64", "big_endian", "reversed", "unaligned", "every_other", "corners", "list"]
+COPIED_NORMALS = ["c_order", "float64", "big_endian", "reversed", "unaligned", "every_other", "corners"]
 
 
 @pytest.mark.parametrize("layout", IN_PLACE_NORMALS + COPIED_NORMALS)
-def test_normals_read_in_place_or_copied(tris, layout):
-    normals = {name: arg for name, arg, _ in cp.layouts(tris)}[layout]
+def test_normals_read_in_place_or_copied(normals_layouts, layout):
+    normals = normals_layouts[layout]
     h_soa = np.asfortranarray(cp.random_units(np.random.default_rng(4), N).astype(np.float32))
     for call, output in ((lambda: glint.detect("safe", normals, [0, 0, 1]), N),
                          (lambda: glint.place(normals, h_soa, 64.0), N)):
         peak, _ = peak_allocation(call)
         if layout in IN_PLACE_NORMALS:
             assert peak <= output + SLACK, f"{layout}: {peak} bytes allocated for {N} triangles"
-        elif layout != "list":  # a list is first made an array by numpy, whose allocation is counted too
+        else:
             assert peak >= output + 36 * N, f"{layout}: {peak} bytes, no copy of the normals?"
 
 
 @pytest.mark.parametrize("layout", ["fortran", "c_order", "float64", "reversed", "every_other"])
-def test_per_triangle_h_read_in_place_or_copied(tris, layout):
+def test_per_triangle_h_read_in_place_or_copied(tris, h_layouts, layout):
     normals = np.asfortranarray(tris)
-    h = {name: arg for name, arg, _ in cp.layouts(cp.random_units(np.random.default_rng(5), N).astype(np.float32))}
-    argument = h[layout]
+    argument = h_layouts[layout]
     if layout == "reversed":
         normals = np.asfortranarray(tris[::-1])
     peak, _ = peak_allocation(lambda: glint.detect("exact", normals, argument))
