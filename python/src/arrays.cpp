@@ -70,6 +70,13 @@ const float* at(const py::array& a, py::ssize_t byte_offset) {
 }
 
 py::array empty_float32(py::tuple shape) { return numpy().attr("empty")(shape, "float32"); }
+
+// `a` as the dtype, aligned and (when `c_order`) C-contiguous: `a` itself when
+// it already is, else a copy. (numpy.ascontiguousarray returns an unaligned
+// array as it is.)
+py::array require(const py::array& a, const char* dtype, bool c_order) {
+  return numpy().attr("require")(a, dtype, c_order ? "CA" : "A");
+}
 void copy_into(const py::array& to, py::handle from) {
   // Real dtypes only reach here (real_array), so "unsafe" casting is the
   // rounding of float64 (or int) to the nearest float32, as astype() does.
@@ -183,7 +190,7 @@ glm::vec3 vec3_arg(py::handle obj, const char* who, const char* name) {
   const std::string what = std::string(who) + ": " + name;
   const py::array a = real_array(obj, what);
   if (a.ndim() != 1 || a.shape(0) != 3) throw py::value_error(what + " must have shape (3,), not " + shape_of(a));
-  const py::array f = float32_readable(a) ? a : py::array(numpy().attr("asarray")(a, "float32"));
+  const py::array f = float32_readable(a) ? a : require(a, "float32", false);
   return {*at(f, 0), *at(f, f.strides(0)), *at(f, 2 * f.strides(0))};
 }
 
@@ -194,7 +201,7 @@ Points points_arg(py::handle obj, const char* who, const char* name) {
   const py::ssize_t v = a.shape(0);
   const bool packed = float32_readable(a) && a.strides(1) == py::ssize_t(sizeof(float)) &&
                       (v <= 1 || a.strides(0) == py::ssize_t(sizeof(glm::vec3)));
-  if (!packed) a = numpy().attr("ascontiguousarray")(a, "float32");
+  if (!packed) a = require(a, "float32", true);
   return {{reinterpret_cast<const glm::vec3*>(a.data()), std::size_t(v)}, a};
 }
 
@@ -230,7 +237,7 @@ Indices indices_arg(py::handle obj, const char* who) {
   // Non-negative int32 has the bits of the same uint32: read either in place.
   const bool in_place = d.itemsize() == 4 && native_order(d) && (a.flags() & py::array::c_style) != 0 &&
                         reinterpret_cast<std::uintptr_t>(a.data()) % alignof(std::uint32_t) == 0;
-  if (!in_place) a = numpy().attr("ascontiguousarray")(a, "uint32");
+  if (!in_place) a = require(a, "uint32", true);
   return {{static_cast<const std::uint32_t*>(a.data()), std::size_t(a.size())}, a};
 }
 

@@ -8,6 +8,7 @@ call's bytes (or the exception it threw) to a file; these tests make the same
 calls through the module and compare. Contract errors must come with the C++
 message, as the Python exception the mapping names.
 """
+import os
 import subprocess
 
 import meshio
@@ -18,7 +19,12 @@ import corpus as cp
 import glint
 from conftest import env_path
 
+# Every ISA; under the sanitizers (GLINT_PY_SANITIZED, set by CTest there)
+# the widest and scalar: the binding's code is the same for all, and the
+# kernels' own sanitized runs are the C++ suite's.
 ISAS = [isa.name for isa in glint.supported_isas()]
+if os.environ.get("GLINT_PY_SANITIZED"):
+    ISAS = [ISAS[0], "scalar"] if ISAS[0] != "scalar" else ["scalar"]
 ERROR_TYPES = {"invalid_argument": ValueError, "out_of_range": IndexError, "length_error": OverflowError}
 
 
@@ -176,13 +182,18 @@ def test_normal_index(case, isa):
 def test_mesh_entry_points(case, isa):
     glint.force_isa(isa)
     faces = case["faces"]
+    raw = np.zeros(faces.size * 4 + 1, dtype=np.uint8)
+    unaligned = np.frombuffer(raw.data, dtype=np.uint32, count=faces.size, offset=1)
+    unaligned[...] = faces.reshape(-1)
     index_forms = [("int64 (t, 3)", faces.astype(np.int64)), ("uint32 flat", faces.astype(np.uint32).reshape(-1)),
-                   ("int32 fortran", np.asfortranarray(faces.astype(np.int32))), ("list", faces.tolist())]
+                   ("int32 fortran", np.asfortranarray(faces.astype(np.int32))), ("list", faces.tolist()),
+                   ("uint32 unaligned", unaligned)]
+    light = {name: arg for name, arg, order in cp.layouts(case["light"]) if order is None}  # one vector, each layout
     for layout, positions, _ in cp.layouts(case["positions"]):
         if layout == "reversed":
             continue  # would renumber the vertices
-        for form, indices in index_forms:
-            h = glint.halfway_at_centroids(positions, indices, case["light"], tuple(case["eye"]))
+        for (form, indices), light_form in zip(index_forms * 2, list(light) * 2):
+            h = glint.halfway_at_centroids(positions, indices, light[light_form], tuple(case["eye"]))
             assert h.shape == (len(faces), 3) and h.strides[0] == 4
             same_bytes(h, out(case, isa, "halfway_at_centroids.f32"), None, f"halfway_at_centroids {layout} {form}")
     for layout, vertex_normals, _ in cp.layouts(case["vertex_normals"]):
@@ -220,6 +231,6 @@ def test_mesh_errors_carry_the_cpp_message(tmp_path):
 def test_same_isas_and_version_as_cpp():
     reference = str(env_path("GLINT_PY_REFERENCE"))
     isas = subprocess.run([reference, "--isas"], check=True, capture_output=True, text=True).stdout.split()
-    assert isas == ISAS
+    assert isas == [isa.name for isa in glint.supported_isas()]
     version = subprocess.run([reference, "--version"], check=True, capture_output=True, text=True).stdout.strip()
     assert glint.__version__ == version
