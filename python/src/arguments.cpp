@@ -17,6 +17,8 @@ namespace {
 // could run after the interpreter has finalized).
 py::object* method_class = nullptr;
 py::object* isa_class = nullptr;
+py::object* numpy_bool = nullptr;  // numpy.bool_
+py::object* enum_base = nullptr;   // enum.Enum
 
 std::string text(py::handle obj) { return py::str(obj).cast<std::string>(); }
 std::string type_name(py::handle obj) { return text(py::type::handle_of(obj).attr("__name__")); }
@@ -38,10 +40,7 @@ std::string names_of(const py::object& cls) {
   return names;
 }
 
-bool is_bool(py::handle obj) {
-  static py::object* numpy_bool = new py::object(py::module_::import("numpy").attr("bool_"));
-  return PyBool_Check(obj.ptr()) || py::isinstance(obj, *numpy_bool);
-}
+bool is_bool(py::handle obj) { return PyBool_Check(obj.ptr()) || py::isinstance(obj, *numpy_bool); }
 
 template <class E>
 E enum_arg(py::handle obj, const char* who, const char* what, const py::object& cls,
@@ -55,7 +54,6 @@ E enum_arg(py::handle obj, const char* who, const char* what, const py::object& 
   }
   // A member of another enum (an Isa where a Method is wanted) is refused,
   // not taken for its value.
-  static py::object* enum_base = new py::object(py::module_::import("enum").attr("Enum"));
   const bool foreign_enum = py::isinstance(obj, *enum_base) && !py::isinstance(obj, cls);
   if (!is_bool(obj) && !foreign_enum && PyIndex_Check(obj.ptr())) {
     const py::int_ value = py::reinterpret_steal<py::int_>(PyNumber_Index(obj.ptr()));
@@ -72,6 +70,8 @@ E enum_arg(py::handle obj, const char* who, const char* what, const py::object& 
 }  // namespace
 
 void add_enums(py::module_& m) {
+  numpy_bool = new py::object(py::module_::import("numpy").attr("bool_"));
+  enum_base = new py::object(py::module_::import("enum").attr("Enum"));
   method_class = new py::object(make_enum<Method>(m, "Method", std::size(all_methods),
                                                   "glint's detection methods (glint.hpp: enum class Method)."));
   make_enum<Placement>(m, "Placement", std::size_t(Placement::covering) + 1,

@@ -17,12 +17,14 @@ namespace {
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && alignof(glm::vec3) == alignof(float),
               "points are handed to the C++ API as a contiguous glm::vec3 array");
 
-py::module_ numpy() {
-  // Imported once; the reference is kept for the life of the process (no
-  // destructor that could run after the interpreter has finalized).
-  static py::module_* np = new py::module_(py::module_::import("numpy"));
-  return *np;
-}
+// Set at import (import_numpy), kept for the life of the process (no
+// destructor that could run after the interpreter has finalized). Not a
+// function-local static: its first use could import numpy, which may release
+// the GIL inside the static's guarded initialization, and a second thread
+// waiting on the guard with the GIL would then deadlock the first.
+py::module_* numpy_module = nullptr;
+
+py::module_ numpy() { return *numpy_module; }
 
 std::string text(py::handle obj) { return py::str(obj).cast<std::string>(); }
 std::string shape_of(const py::array& a) { return text(a.attr("shape")); }
@@ -123,6 +125,8 @@ Normals corners_arg(const py::tuple& corners, const char* who) {
 
 }  // namespace
 
+void import_numpy() { numpy_module = new py::module_(py::module_::import("numpy")); }
+
 Normals normals_arg(py::handle obj, const char* who) {
   if (py::isinstance<py::tuple>(obj)) return corners_arg(py::reinterpret_borrow<py::tuple>(obj), who);
   const std::string what = std::string(who) + ": normals";
@@ -203,6 +207,13 @@ Points points_arg(py::handle obj, const char* who, const char* name) {
                       (v <= 1 || a.strides(0) == py::ssize_t(sizeof(glm::vec3)));
   if (!packed) a = require(a, "float32", true);
   return {{reinterpret_cast<const glm::vec3*>(a.data()), std::size_t(v)}, a};
+}
+
+Vec3Rows vec3_rows_arg(py::handle obj, const char* who, const char* name) {
+  const py::array a = real_array(obj, std::string(who) + ": " + name);
+  if (a.ndim() == 1) return {{vec3_arg(a, who, name)}, true};
+  const Points p = points_arg(a, who, name);
+  return {{p.points.begin(), p.points.end()}, false};
 }
 
 Indices indices_arg(py::handle obj, const char* who) {

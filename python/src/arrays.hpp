@@ -22,6 +22,9 @@ namespace glint::python {
 
 namespace py = pybind11;
 
+// Imports numpy for the functions below; called once, at import.
+void import_numpy();
+
 // Triangle normals from a Python argument: an array of shape (n, 3, 3)
 // (triangle, corner, xyz) or a tuple (a, b, c) of three (n, 3) corner arrays.
 // Read in place when float32, native byte order, 4-byte aligned and with
@@ -49,6 +52,13 @@ Halfway h_arg(py::handle obj, const char* who);
 
 // One 3-vector (any real sequence or array of shape (3,)), rounded to float32.
 glm::vec3 vec3_arg(py::handle obj, const char* who, const char* name);
+
+// One 3-vector, shape (3,) (`single`), or rows of them, shape (m, 3); copied.
+struct Vec3Rows {
+  std::vector<glm::vec3> rows;
+  bool single;
+};
+Vec3Rows vec3_rows_arg(py::handle obj, const char* who, const char* name);
 
 // Points of shape (v, 3), as the contiguous glm::vec3 array the C++ API takes
 // (read in place when C-contiguous float32, else copied).

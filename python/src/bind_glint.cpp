@@ -77,17 +77,8 @@ Prepared prepare_normals(py::handle method, py::handle normals) {
 // (m, 3) or (3,), give (m, 3) (in the layout detect() reads in place).
 py::array halfway_vectors(py::handle to_light, py::handle to_eye) {
   constexpr const char* who = "glint.halfway";
-  const auto rows = [&](py::handle obj, const char* name) {
-    const bool one = py::array(py::module_::import("numpy").attr("asarray")(obj)).ndim() == 1;
-    if (one) {
-      const glm::vec3 v = vec3_arg(obj, who, name);
-      return std::pair{std::vector<glm::vec3>{v}, true};
-    }
-    const Points p = points_arg(obj, who, name);
-    return std::pair{std::vector<glm::vec3>(p.points.begin(), p.points.end()), false};
-  };
-  const auto [light, light_one] = rows(to_light, "to_light");
-  const auto [eye, eye_one] = rows(to_eye, "to_eye");
+  const auto [light, light_one] = vec3_rows_arg(to_light, who, "to_light");
+  const auto [eye, eye_one] = vec3_rows_arg(to_eye, who, "to_eye");
   if (light_one && eye_one) {
     const glm::vec3 h = halfway(light[0], eye[0]);
     py::array one(py::dtype("float32"), {py::ssize_t(3)}, {});

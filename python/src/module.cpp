@@ -3,6 +3,7 @@
 #include <string>
 
 #include "arguments.hpp"
+#include "arrays.hpp"
 #include "bindings.hpp"
 
 PYBIND11_MODULE(glint, m) {
@@ -28,6 +29,7 @@ raises TypeError or ValueError. The GIL is released while the kernels run;
 an input array must not be written by another thread during a call that
 reads it.)";
   m.attr("__version__") = std::string(glint::version());
+  glint::python::import_numpy();
   glint::python::register_exceptions();
   glint::python::add_enums(m);
   glint::python::bind_glint(m);
