@@ -92,9 +92,9 @@ def python_times(todo, repetitions, min_time, rng):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--cpp", required=True, help="the glint_py_bench_cpp binary")
-    parser.add_argument("--sizes", default="1024,1048576")
-    parser.add_argument("--rounds", type=int, default=3, help="alternations of the C++ and the Python runs")
-    parser.add_argument("--repetitions", type=int, default=5, help="repetitions per round and side")
+    parser.add_argument("--sizes", default="16,1024,1048576", help="triangle counts (16: the fixed cost alone)")
+    parser.add_argument("--rounds", type=int, default=6, help="alternations of the C++ and the Python runs")
+    parser.add_argument("--repetitions", type=int, default=3, help="repetitions per round and side")
     parser.add_argument("--min-time", type=float, default=0.2, help="seconds per repetition")
     parser.add_argument("--smoke", action="store_true", help="1024 triangles, one short round: does it run")
     args = parser.parse_args()
@@ -102,8 +102,9 @@ def main():
         args.sizes, args.rounds, args.repetitions, args.min_time = "1024", 1, 1, 0.01
     rng = np.random.default_rng(0)
     print(f"glint {glint.__version__}, ISA {glint.active_isa().name}, {args.rounds} rounds x {args.repetitions} "
-          f"repetitions per side; medians")
-    print(f"{'case':44} {'triangles':>9} {'C++ us':>10} {'Python us':>10} {'overhead us':>12} {'Python/C++':>10}")
+          f"repetitions per side; medians (and the overhead between the two sides' fastest repetitions)")
+    print(f"{'case':44} {'triangles':>9} {'C++ us':>10} {'Python us':>10} {'overhead us':>12} {'Python/C++':>10} "
+          f"{'(fastest) us':>12}")
     for n in (int(s) for s in args.sizes.split(",")):
         tris = mesh_like(n)
         todo = cases(tris)
@@ -118,7 +119,8 @@ def main():
                     py.setdefault(k, []).extend(v)
         for name, (_, cpp_name) in todo.items():
             c, p = statistics.median(cpp[cpp_name]) * 1e6, statistics.median(py[name]) * 1e6
-            print(f"{name:44} {n:9d} {c:10.2f} {p:10.2f} {p - c:12.2f} {p / c:10.3f}")
+            fastest = (min(py[name]) - min(cpp[cpp_name])) * 1e6
+            print(f"{name:44} {n:9d} {c:10.2f} {p:10.2f} {p - c:12.2f} {p / c:10.3f} {fastest:12.2f}")
     sys.stdout.flush()
 
 

@@ -79,10 +79,82 @@ py::array empty_float32(py::tuple shape) { return numpy().attr("empty")(shape, "
 py::array require(const py::array& a, const char* dtype, bool c_order) {
   return numpy().attr("require")(a, dtype, c_order ? "CA" : "A");
 }
-void copy_into(const py::array& to, py::handle from) {
+// The strided reading of readable float32 (n, 3) or (n, 3, 3) arrays: one
+// (n, 3, 3) array, or three (n, 3) corners; components in C order of the
+// trailing axes (a.x, a.y, ..., c.z).
+Strided strided_of(const py::array* arrays, int count) {
+  Strided s;
+  for (int i = 0; i < count; ++i) {
+    const py::array& a = arrays[i];
+    const char* base = static_cast<const char*>(a.data());
+    const int corners = a.ndim() == 3 ? 3 : 1;
+    for (int c = 0; c < corners; ++c)
+      for (int k = 0; k < 3; ++k) {
+        s.base[s.components] = base + (a.ndim() == 3 ? c * a.strides(1) : 0) + k * a.strides(a.ndim() - 1);
+        s.step[s.components++] = a.strides(0);
+      }
+  }
+  return s;
+}
+
+// `arrays` (one (n, 3, 3) or (n, 3), or three (n, 3) corners) copied whole
+// into `rows`, a C-ordered float32 array of their 9 or 3 components x n:
+// readable float32 (any strides) here, in one pass with the GIL released;
+// anything else by numpy, which converts the dtype.
+void copy_rows(const py::array* arrays, int count, const py::array& rows) {
+  const py::ssize_t n = arrays[0].shape(0);
+  bool readable = true;
+  for (int i = 0; i < count; ++i) readable = readable && float32_readable(arrays[i]);
+  if (readable) {
+    const Strided s = strided_of(arrays, count);
+    float* dst = static_cast<float*>(const_cast<void*>(rows.data()));
+    py::gil_scoped_release nogil;
+    s.gather(0, std::size_t(n), dst, std::size_t(n));
+    return;
+  }
   // Real dtypes only reach here (real_array), so "unsafe" casting is the
   // rounding of float64 (or int) to the nearest float32, as astype() does.
-  numpy().attr("copyto")(to, from, py::arg("casting") = "unsafe");
+  for (int i = 0; i < count; ++i) {
+    const py::array& a = arrays[i];
+    numpy().attr("copyto")(count == 1 ? py::object(rows) : py::object(rows[py::int_(i)]),
+                           a.ndim() == 3 ? a.attr("transpose")(1, 2, 0) : a.attr("T"), py::arg("casting") = "unsafe");
+  }
+}
+
+// The normals' view over 9 rows of n floats.
+TriangleNormalsView rows_view(const float* rows, std::size_t n) {
+  const float* p[9];
+  for (int i = 0; i < 9; ++i) p[i] = rows + i * n;
+  return {p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], n};
+}
+
+// Normals from one (n, 3, 3) array or three (n, 3) corners, by the rules of
+// arrays.hpp.
+Normals normals_of(const py::array* arrays, int count, Use use) {
+  const py::ssize_t n = arrays[0].shape(0);
+  bool in_place = true, readable = true;
+  for (int i = 0; i < count; ++i) {
+    in_place = in_place && soa_readable(arrays[i]);
+    readable = readable && float32_readable(arrays[i]);
+  }
+  Normals out;
+  out.keep_alive = count == 1 ? py::object(arrays[0]) : py::object(py::make_tuple(arrays[0], arrays[1], arrays[2]));
+  if (in_place) {
+    // Unit stride along the triangles: each component's pointer is the view.
+    const Strided s = strided_of(arrays, count);
+    const float* p[9];
+    for (int i = 0; i < 9; ++i) p[i] = reinterpret_cast<const float*>(s.base[i]);
+    out.view = {p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], std::size_t(n)};
+  } else if (readable && use == Use::batches) {
+    out.strided = strided_of(arrays, count);
+    out.view.count = std::size_t(n);
+  } else {
+    const py::array soa = empty_float32(py::make_tuple(3, 3, n));
+    copy_rows(arrays, count, soa);
+    out.view = rows_view(static_cast<const float*>(soa.data()), std::size_t(n));
+    out.keep_alive = soa;
+  }
+  return out;
 }
 
 void check_corner_shape(const py::array& a, const std::string& what) {
@@ -90,7 +162,7 @@ void check_corner_shape(const py::array& a, const std::string& what) {
     throw py::value_error(what + " must have shape (n, 3) (triangle, xyz), not " + shape_of(a));
 }
 
-Normals corners_arg(const py::tuple& corners, const char* who) {
+Normals corners_arg(const py::tuple& corners, const char* who, Use use) {
   const std::string what = std::string(who) + ": normals";
   if (corners.size() != 3)
     throw py::value_error(what + " as a tuple must be the three corners (a, b, c), not " +
@@ -106,29 +178,41 @@ Normals corners_arg(const py::tuple& corners, const char* who) {
     throw py::value_error(what + ": the corner arrays have " + std::to_string(n) + ", " +
                           std::to_string(a[1].shape(0)) + " and " + std::to_string(a[2].shape(0)) +
                           " rows; they must be equal");
-  Normals out;
-  const float* p[9];
-  if (soa_readable(a[0]) && soa_readable(a[1]) && soa_readable(a[2])) {
-    for (int c = 0; c < 3; ++c)
-      for (int k = 0; k < 3; ++k) p[3 * c + k] = at(a[c], k * a[c].strides(1));
-    out.keep_alive = py::make_tuple(a[0], a[1], a[2]);
-  } else {
-    py::array soa = empty_float32(py::make_tuple(3, 3, n));
-    for (int c = 0; c < 3; ++c) copy_into(soa[py::int_(c)], a[c].attr("T"));
-    for (int i = 0; i < 9; ++i) p[i] = static_cast<const float*>(soa.data()) + i * n;
-    out.keep_alive = soa;
-    out.copied = true;
-  }
-  out.view = {p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], std::size_t(n)};
-  return out;
+  return normals_of(a, 3, use);
 }
 
 }  // namespace
 
 void import_numpy() { numpy_module = new py::module_(py::module_::import("numpy")); }
 
-Normals normals_arg(py::handle obj, const char* who) {
-  if (py::isinstance<py::tuple>(obj)) return corners_arg(py::reinterpret_borrow<py::tuple>(obj), who);
+namespace {
+
+// The packed case (a C-ordered (n, 3, 3) or (n, 3) array): components
+// adjacent, one step of exactly their size; a constant inner loop the
+// compiler unrolls.
+template <int Components>
+void gather_packed(const char* base, std::size_t first, std::size_t count, float* rows, std::size_t row_stride) {
+  const float* src = reinterpret_cast<const float*>(base) + first * Components;
+  for (std::size_t t = 0; t < count; ++t, src += Components)
+    for (int j = 0; j < Components; ++j) rows[j * row_stride + t] = src[j];
+}
+
+}  // namespace
+
+void Strided::gather(std::size_t first, std::size_t count, float* rows, std::size_t row_stride) const noexcept {
+  bool packed = true;
+  for (int j = 0; j < components; ++j)
+    packed = packed && base[j] == base[0] + j * std::ptrdiff_t(sizeof(float)) &&
+             step[j] == components * std::ptrdiff_t(sizeof(float));
+  if (packed && components == 9) return gather_packed<9>(base[0], first, count, rows, row_stride);
+  if (packed && components == 3) return gather_packed<3>(base[0], first, count, rows, row_stride);
+  for (std::size_t t = 0; t < count; ++t)
+    for (int j = 0; j < components; ++j)
+      std::memcpy(rows + j * row_stride + t, base[j] + std::ptrdiff_t(first + t) * step[j], sizeof(float));
+}
+
+Normals normals_arg(py::handle obj, const char* who, Use use) {
+  if (py::isinstance<py::tuple>(obj)) return corners_arg(py::reinterpret_borrow<py::tuple>(obj), who, use);
   const std::string what = std::string(who) + ": normals";
   // A list of three 2-D arrays is either three corner arrays or, when n is 3,
   // three triangles: numpy would read it as the latter. Refused rather than
@@ -145,25 +229,10 @@ Normals normals_arg(py::handle obj, const char* who) {
   const py::array a = real_array(obj, what);
   if (a.ndim() != 3 || a.shape(1) != 3 || a.shape(2) != 3)
     throw py::value_error(what + " must have shape (n, 3, 3) (triangle, corner, xyz), not " + shape_of(a));
-  const py::ssize_t n = a.shape(0);
-  Normals out;
-  const float* p[9];
-  if (soa_readable(a)) {
-    for (int c = 0; c < 3; ++c)
-      for (int k = 0; k < 3; ++k) p[3 * c + k] = at(a, c * a.strides(1) + k * a.strides(2));
-    out.keep_alive = a;
-  } else {
-    py::array soa = empty_float32(py::make_tuple(3, 3, n));
-    copy_into(soa, a.attr("transpose")(1, 2, 0));
-    for (int i = 0; i < 9; ++i) p[i] = static_cast<const float*>(soa.data()) + i * n;
-    out.keep_alive = soa;
-    out.copied = true;
-  }
-  out.view = {p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], std::size_t(n)};
-  return out;
+  return normals_of(&a, 1, use);
 }
 
-Halfway h_arg(py::handle obj, const char* who) {
+Halfway h_arg(py::handle obj, const char* who, Use use) {
   const std::string what = std::string(who) + ": h";
   const py::array a = real_array(obj, what);
   Halfway out;
@@ -176,16 +245,18 @@ Halfway h_arg(py::handle obj, const char* who) {
                           shape_of(a));
   out.uniform = false;
   const py::ssize_t n = a.shape(0);
+  out.keep_alive = a;
   if (soa_readable(a)) {
     out.per_triangle = {at(a, 0), at(a, a.strides(1)), at(a, 2 * a.strides(1)), std::size_t(n)};
-    out.keep_alive = a;
+  } else if (float32_readable(a) && use == Use::batches) {
+    out.strided = strided_of(&a, 1);
+    out.per_triangle.count = std::size_t(n);
   } else {
-    py::array soa = empty_float32(py::make_tuple(3, n));
-    copy_into(soa, a.attr("T"));
+    const py::array soa = empty_float32(py::make_tuple(3, n));
+    copy_rows(&a, 1, soa);
     const float* x = static_cast<const float*>(soa.data());
     out.per_triangle = {x, x + n, x + 2 * n, std::size_t(n)};
     out.keep_alive = soa;
-    out.copied = true;
   }
   return out;
 }

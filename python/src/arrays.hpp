@@ -25,30 +25,50 @@ namespace py = pybind11;
 // Imports numpy for the functions below; called once, at import.
 void import_numpy();
 
-// Triangle normals from a Python argument: an array of shape (n, 3, 3)
-// (triangle, corner, xyz) or a tuple (a, b, c) of three (n, 3) corner arrays.
-// Read in place when float32, native byte order, 4-byte aligned and with
-// unit stride along the triangle axis (strides[0] == 4: the array is an SoA
-// buffer seen through a transpose, as np.asfortranarray(normals) or
-// glint.triangle_normals() give); otherwise copied once into glint's own SoA
-// buffer (converting other real dtypes to float32).
-struct Normals {
-  TriangleNormalsView view{};
-  py::object keep_alive;  // the caller's array(s) or the copy: what `view` points into
-  bool copied = false;
+// Float rows read through strides: component j of triangle t is the float
+// at base[j] + t * step[j] (bytes). How an aligned float32 array that is not
+// in glint's layout (the C-ordered (n, 3, 3) array above all) is read.
+struct Strided {
+  const char* base[9] = {};
+  std::ptrdiff_t step[9] = {};
+  int components = 0;  // 9 (normals), 3 (h); 0: not strided
+  // Triangles [first, first + count) into `components` rows of `count`
+  // floats, row j at rows + j * row_stride. Needs no GIL.
+  void gather(std::size_t first, std::size_t count, float* rows, std::size_t row_stride) const noexcept;
 };
-Normals normals_arg(py::handle obj, const char* who);
 
-// h: one direction (shape (3,)) or one per triangle (shape (n, 3); read in
-// place under the same conditions as the normals, strides[0] == 4).
+// What an argument is needed for: `whole`, one view of every triangle (what
+// prepare() and NormalIndex::build() keep); `batches`, read batch by batch by
+// run_batched() (batches.hpp), so that a strided source is transposed a few
+// thousand triangles at a time instead of copied whole.
+enum class Use { whole, batches };
+
+// Triangle normals from a Python argument: an array of shape (n, 3, 3)
+// (triangle, corner, xyz) or a tuple (a, b, c) of three (n, 3) corner arrays
+// (docs/python.md §3). Read in place when float32, native byte order, 4-byte
+// aligned and with unit stride along the triangle axis (strides[0] == 4: an
+// SoA buffer seen through a transpose, as np.asfortranarray(normals) or
+// glint.triangle_normals() give). Otherwise: for Use::batches, an aligned
+// float32 array is read through `strided`; anything else (and, for
+// Use::whole, everything else) is copied once into glint's own SoA buffer,
+// other real dtypes converted to float32.
+struct Normals {
+  TriangleNormalsView view{};  // glint's layout (in place or copied); when strided, only view.count
+  Strided strided;
+  py::object keep_alive;  // the caller's array(s) or the copy: what `view` or `strided` points into
+};
+Normals normals_arg(py::handle obj, const char* who, Use use = Use::whole);
+
+// h: one direction (shape (3,)) or one per triangle (shape (n, 3); read as
+// the normals are, strides[0] == 4 in place).
 struct Halfway {
   bool uniform = true;
   glm::vec3 h{0.0f};  // when uniform
-  VectorsView per_triangle{};
+  VectorsView per_triangle{};  // when strided, only per_triangle.count
+  Strided strided;
   py::object keep_alive;
-  bool copied = false;
 };
-Halfway h_arg(py::handle obj, const char* who);
+Halfway h_arg(py::handle obj, const char* who, Use use = Use::whole);
 
 // One 3-vector (any real sequence or array of shape (3,)), rounded to float32.
 glm::vec3 vec3_arg(py::handle obj, const char* who, const char* name);

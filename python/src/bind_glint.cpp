@@ -10,6 +10,7 @@
 
 #include "arguments.hpp"
 #include "arrays.hpp"
+#include "batches.hpp"
 #include "bindings.hpp"
 
 namespace glint::python {
@@ -19,16 +20,19 @@ namespace {
 py::array detect_fused(py::handle method, py::handle normals, py::handle h) {
   constexpr const char* who = "glint.detect";
   const Method m = method_arg(method, who);
-  const Normals tris = normals_arg(normals, who);
-  const Halfway hv = h_arg(h, who);
+  const Normals tris = normals_arg(normals, who, Use::batches);
+  const Halfway hv = h_arg(h, who, Use::batches);
   py::array out = bool_array(tris.view.count);
   const std::span<std::uint8_t> bytes(static_cast<std::uint8_t*>(out.mutable_data()), tris.view.count);
   {
     py::gil_scoped_release nogil;
-    if (hv.uniform)
-      detect(m, tris.view, hv.h, bytes);
-    else
-      detect(m, tris.view, hv.per_triangle, bytes);
+    run_batched(tris, hv, [&](const TriangleNormalsView& v, const VectorsView* per_triangle, std::size_t first) {
+      const std::span<std::uint8_t> part = bytes.subspan(first, v.count);
+      if (per_triangle)
+        detect(m, v, *per_triangle, part);
+      else
+        detect(m, v, hv.h, part);
+    });
   }
   return out;
 }
@@ -50,17 +54,20 @@ py::array detect_prepared(const Prepared& p, py::handle h) {
 
 py::array place_spot(py::handle normals, py::handle h, double shininess, double cutoff) {
   constexpr const char* who = "glint.place";
-  const Normals tris = normals_arg(normals, who);
-  const Halfway hv = h_arg(h, who);
+  const Normals tris = normals_arg(normals, who, Use::batches);
+  const Halfway hv = h_arg(h, who, Use::batches);
   const Spot spot{float_arg(shininess), float_arg(cutoff)};
   py::array out = uint8_array(tris.view.count);
   const std::span<Placement> codes(static_cast<Placement*>(out.mutable_data()), tris.view.count);
   {
     py::gil_scoped_release nogil;
-    if (hv.uniform)
-      place(tris.view, hv.h, spot, codes);
-    else
-      place(tris.view, hv.per_triangle, spot, codes);
+    run_batched(tris, hv, [&](const TriangleNormalsView& v, const VectorsView* per_triangle, std::size_t first) {
+      const std::span<Placement> part = codes.subspan(first, v.count);
+      if (per_triangle)
+        place(v, *per_triangle, spot, part);
+      else
+        place(v, hv.h, spot, part);
+    });
   }
   return out;
 }

@@ -45,33 +45,47 @@ def peak_allocation(call):
 
 
 IN_PLACE_NORMALS = ["fortran", "soa_transposed", "corners_fortran"]
-COPIED_NORMALS = ["c_order", "float64", "big_endian", "reversed", "unaligned", "every_other", "corners"]
+# Aligned float32 in any other strides: detect() and place() read it batch by
+# batch (a 192 KiB buffer of the C++ side's, invisible to tracemalloc and far
+# below 36 bytes per triangle); prepare() and build() copy it whole.
+STRIDED_NORMALS = ["c_order", "reversed", "every_other", "corners"]
+COPIED_NORMALS = ["float64", "big_endian", "unaligned"]
 
 
-@pytest.mark.parametrize("layout", IN_PLACE_NORMALS + COPIED_NORMALS)
-def test_normals_read_in_place_or_copied(normals_layouts, layout):
+@pytest.mark.parametrize("layout", IN_PLACE_NORMALS + STRIDED_NORMALS + COPIED_NORMALS)
+def test_normals_read_in_place_in_batches_or_copied(normals_layouts, layout):
     normals = normals_layouts[layout]
     h_soa = np.asfortranarray(cp.random_units(np.random.default_rng(4), N).astype(np.float32))
-    for call, output in ((lambda: glint.detect("safe", normals, [0, 0, 1]), N),
-                         (lambda: glint.place(normals, h_soa, 64.0), N)):
+    for call in (lambda: glint.detect("safe", normals, [0, 0, 1]), lambda: glint.place(normals, h_soa, 64.0)):
         peak, _ = peak_allocation(call)
-        if layout in IN_PLACE_NORMALS:
-            assert peak <= output + SLACK, f"{layout}: {peak} bytes allocated for {N} triangles"
+        if layout in COPIED_NORMALS:
+            assert peak >= N + 36 * N, f"{layout}: {peak} bytes, no copy of the normals?"
         else:
-            assert peak >= output + 36 * N, f"{layout}: {peak} bytes, no copy of the normals?"
+            assert peak <= N + SLACK, f"{layout}: {peak} bytes allocated for {N} triangles"
+    peak, _ = peak_allocation(lambda: glint.prepare("exact", normals))
+    if layout in IN_PLACE_NORMALS:
+        assert peak <= SLACK, f"{layout}: prepare allocated {peak} bytes"
+    else:
+        assert peak >= 36 * N, f"{layout}: prepare allocated {peak} bytes, no whole copy?"
 
 
-@pytest.mark.parametrize("layout", ["fortran", "c_order", "float64", "reversed", "every_other"])
-def test_per_triangle_h_read_in_place_or_copied(tris, h_layouts, layout):
+@pytest.mark.parametrize("layout", ["fortran", "c_order", "reversed", "every_other", "float64"])
+def test_per_triangle_h_read_in_place_in_batches_or_copied(tris, h_layouts, layout):
     normals = np.asfortranarray(tris)
     argument = h_layouts[layout]
     if layout == "reversed":
         normals = np.asfortranarray(tris[::-1])
     peak, _ = peak_allocation(lambda: glint.detect("exact", normals, argument))
-    if layout == "fortran":
-        assert peak <= N + SLACK, f"{peak} bytes"
-    else:
+    if layout == "float64":
         assert peak >= N + 12 * N, f"{layout}: {peak} bytes, no copy of h?"
+    else:
+        assert peak <= N + SLACK, f"{layout}: {peak} bytes"
+    prepared = glint.prepare("exact", normals)
+    peak, _ = peak_allocation(lambda: prepared.detect(argument))
+    if layout == "fortran":
+        assert peak <= N + SLACK, f"Prepared.detect: {peak} bytes"
+    else:
+        assert peak >= N + 12 * N, f"Prepared.detect, {layout}: {peak} bytes, no copy of h?"
 
 
 def test_outputs_feed_the_next_call_in_place(tris):
