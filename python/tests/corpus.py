@@ -72,7 +72,7 @@ def adversarial_triangles(rng):
         return np.concatenate(out).astype(F32)
 
 
-def corpus(seed=18, random_count=3000):
+def corpus(seed=18, random_count=9000):
     """Triangles (n, 3, 3), uniform h list (k, 3), per-triangle h (n, 3)."""
     rng = np.random.default_rng(seed)
     tris = np.concatenate([random_triangles(rng, random_count), adversarial_triangles(rng)])
