@@ -154,10 +154,12 @@ normals -- the triangles' vertex normals: shape (n, 3, 3) (triangle, corner,
            xyz), or a tuple (a, b, c) of three (n, 3) corner arrays. Read in
            place when float32 with unit stride along the triangle axis (e.g.
            numpy.asfortranarray(normals, dtype=numpy.float32), or what
-           glint.triangle_normals() returns); any other real dtype or layout
-           is copied once per call (docs/python.md §3).
+           glint.triangle_normals() returns); other float32 strides (the
+           C-ordered array) 4096 triangles at a time through a small buffer;
+           other real dtypes converted, copied once per call
+           (docs/python.md §3).
 h       -- one direction, shape (3,), or one per triangle, shape (n, 3)
-           (read in place under the same condition).
+           (read by the same rules).
 
 Raises ValueError (bad shape, unknown method, h rows != n), TypeError (not
 real numbers). The GIL is released while the kernel runs.)");

@@ -24,8 +24,9 @@ corner arrays; h: (3,) for all triangles or (n, 3), one per triangle. Read in
 place (no copy) when float32, native byte order, aligned and with unit stride
 along the triangle axis, i.e. glint's SoA layout: numpy.asfortranarray(x,
 dtype=numpy.float32), glint.triangle_normals() and halfway_at_centroids()
-give it. Other real dtypes and layouts are copied per call; anything else
-raises TypeError or ValueError. The GIL is released while the kernels run;
+give it. Other float32 strides (the C-ordered array) are read in batches
+through a small buffer by detect() and place(), other real dtypes converted
+(copied); anything else raises TypeError or ValueError. The GIL is released while the kernels run;
 an input array must not be written by another thread during a call that
 reads it.)";
   m.attr("__version__") = std::string(glint::version());
