@@ -22,9 +22,14 @@ from conftest import env_path
 # Every ISA; under the sanitizers (GLINT_PY_SANITIZED, set by CTest there)
 # the widest and scalar: the binding's code is the same for all, and the
 # kernels' own sanitized runs are the C++ suite's.
+# The corpus: 9,000 random triangles (and 536 adversarial ones), 5,000 under
+# the sanitizers; either way more than one batch of run_batched() (4096) and
+# a ragged tail.
 ISAS = [isa.name for isa in glint.supported_isas()]
+RANDOM_COUNT = 9000
 if os.environ.get("GLINT_PY_SANITIZED"):
     ISAS = [ISAS[0], "scalar"] if ISAS[0] != "scalar" else ["scalar"]
+    RANDOM_COUNT = 5000
 ERROR_TYPES = {"invalid_argument": ValueError, "out_of_range": IndexError, "length_error": OverflowError}
 
 
@@ -32,7 +37,8 @@ ERROR_TYPES = {"invalid_argument": ValueError, "out_of_range": IndexError, "leng
 def case(tmp_path_factory):
     """Writes the corpus, runs the C++ reference once per ISA, returns the inputs."""
     d = tmp_path_factory.mktemp("agreement")
-    tris, hs, hv = cp.corpus()
+    tris, hs, hv = cp.corpus(random_count=RANDOM_COUNT)
+    assert len(tris) > 4096 and len(tris) % 4096 != 0
     tris.tofile(d / "normals.f32")
     hs.tofile(d / "h_uniform.f32")
     hv.tofile(d / "h_varying.f32")
