@@ -55,7 +55,7 @@ def cases(tris):
     # name: (Python call, the C++ benchmark it is compared with)
     return {
         "detect safe, uniform h (SoA, in place)": (lambda: glint.detect("safe", soa, H), "detect_safe_uniform"),
-        "detect safe, uniform h (AoS, copied)": (lambda: glint.detect("safe", aos, H), "detect_safe_uniform"),
+        "detect safe, uniform h (AoS, in batches)": (lambda: glint.detect("safe", aos, H), "detect_safe_uniform"),
         "detect exact, per-triangle h (in place)": (lambda: glint.detect("exact", soa, per_triangle),
                                                     "detect_exact_per_triangle"),
         "Prepared.detect safe, uniform h": (lambda: prepared.detect(H), "prepared_safe_uniform"),

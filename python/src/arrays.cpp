@@ -14,6 +14,32 @@ namespace glint::python {
 
 namespace {
 
+// The packed case (a C-ordered (n, 3, 3) or (n, 3) array): components
+// adjacent, one step of exactly their size; a constant inner loop the
+// compiler unrolls.
+template <int Components>
+void gather_packed(const char* base, std::size_t first, std::size_t count, float* rows, std::size_t row_stride) {
+  const float* src = reinterpret_cast<const float*>(base) + first * Components;
+  for (std::size_t t = 0; t < count; ++t, src += Components)
+    for (int j = 0; j < Components; ++j) rows[j * row_stride + t] = src[j];
+}
+
+}  // namespace
+
+void Strided::gather(std::size_t first, std::size_t count, float* rows, std::size_t row_stride) const noexcept {
+  bool packed = true;
+  for (int j = 0; j < components; ++j)
+    packed = packed && base[j] == base[0] + j * std::ptrdiff_t(sizeof(float)) &&
+             step[j] == components * std::ptrdiff_t(sizeof(float));
+  if (packed && components == 9) return gather_packed<9>(base[0], first, count, rows, row_stride);
+  if (packed && components == 3) return gather_packed<3>(base[0], first, count, rows, row_stride);
+  for (std::size_t t = 0; t < count; ++t)
+    for (int j = 0; j < components; ++j)
+      std::memcpy(rows + j * row_stride + t, base[j] + std::ptrdiff_t(first + t) * step[j], sizeof(float));
+}
+
+namespace {
+
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && alignof(glm::vec3) == alignof(float),
               "points are handed to the C++ API as a contiguous glm::vec3 array");
 
@@ -79,6 +105,7 @@ py::array empty_float32(py::tuple shape) { return numpy().attr("empty")(shape, "
 py::array require(const py::array& a, const char* dtype, bool c_order) {
   return numpy().attr("require")(a, dtype, c_order ? "CA" : "A");
 }
+
 // The strided reading of readable float32 (n, 3) or (n, 3, 3) arrays: one
 // (n, 3, 3) array, or three (n, 3) corners; components in C order of the
 // trailing axes (a.x, a.y, ..., c.z).
@@ -184,32 +211,6 @@ Normals corners_arg(const py::tuple& corners, const char* who, Use use) {
 }  // namespace
 
 void import_numpy() { numpy_module = new py::module_(py::module_::import("numpy")); }
-
-namespace {
-
-// The packed case (a C-ordered (n, 3, 3) or (n, 3) array): components
-// adjacent, one step of exactly their size; a constant inner loop the
-// compiler unrolls.
-template <int Components>
-void gather_packed(const char* base, std::size_t first, std::size_t count, float* rows, std::size_t row_stride) {
-  const float* src = reinterpret_cast<const float*>(base) + first * Components;
-  for (std::size_t t = 0; t < count; ++t, src += Components)
-    for (int j = 0; j < Components; ++j) rows[j * row_stride + t] = src[j];
-}
-
-}  // namespace
-
-void Strided::gather(std::size_t first, std::size_t count, float* rows, std::size_t row_stride) const noexcept {
-  bool packed = true;
-  for (int j = 0; j < components; ++j)
-    packed = packed && base[j] == base[0] + j * std::ptrdiff_t(sizeof(float)) &&
-             step[j] == components * std::ptrdiff_t(sizeof(float));
-  if (packed && components == 9) return gather_packed<9>(base[0], first, count, rows, row_stride);
-  if (packed && components == 3) return gather_packed<3>(base[0], first, count, rows, row_stride);
-  for (std::size_t t = 0; t < count; ++t)
-    for (int j = 0; j < components; ++j)
-      std::memcpy(rows + j * row_stride + t, base[j] + std::ptrdiff_t(first + t) * step[j], sizeof(float));
-}
 
 Normals normals_arg(py::handle obj, const char* who, Use use) {
   if (py::isinstance<py::tuple>(obj)) return corners_arg(py::reinterpret_borrow<py::tuple>(obj), who, use);

@@ -61,8 +61,9 @@ void run_batched(const Normals& tris, const Halfway& h, Kernel&& kernel) {
     kernel(detail::normals_rows(tris, 0, n, t.data(), n), &hv, std::size_t{0});
     return;
   }
-  constexpr std::size_t batch = 4096;
-  std::vector<float> t(9 * batch), r(3 * batch);
+  // No larger than the triangles: a small call allocates (and faults in) little.
+  const std::size_t batch = std::min<std::size_t>(4096, n);
+  std::vector<float> t(tris.strided.components ? 9 * batch : 0), r(h.strided.components ? 3 * batch : 0);
   for (std::size_t first = 0; first < n; first += batch) {
     const std::size_t m = std::min(batch, n - first);
     const TriangleNormalsView v = detail::normals_rows(tris, first, m, t.data(), batch);
