@@ -15,12 +15,12 @@ option(GLINT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # /usr/bin/python3 unless Python_EXECUTABLE says otherwise) and, with the
 # tests, its pytest suite (ctest -L python).
 option(GLINT_BUILD_PYTHON "Build the Python bindings (needs pybind11, Python headers, numpy)" ${GLINT_TOP_LEVEL})
-# Mesh import (tools/mesh_io.cpp, through assimp): the tool, its tests and the
-# mesh fuzz targets need it. OFF where there is no assimp for the target (the
+# Mesh import (tools/mesh_io.cpp, through assimp): the tool, its tests, the
+# benchmarks' real meshes and the mesh fuzz targets need it. OFF where there is no assimp for the target (the
 # AArch64 cross build, scripts/cross-test): the rest of the suite still builds.
 option(GLINT_MESH_IO "Build mesh import (needs assimp)" ON)
-if(NOT GLINT_MESH_IO AND (GLINT_BUILD_TOOLS OR GLINT_FUZZ))
-  message(FATAL_ERROR "GLINT_BUILD_TOOLS and GLINT_FUZZ need GLINT_MESH_IO=ON (mesh import)")
+if(NOT GLINT_MESH_IO AND (GLINT_BUILD_TOOLS OR GLINT_FUZZ OR GLINT_BUILD_BENCH))
+  message(FATAL_ERROR "GLINT_BUILD_TOOLS, GLINT_BUILD_BENCH (its real meshes) and GLINT_FUZZ need GLINT_MESH_IO=ON (mesh import)")
 endif()
 
 # Debian's xsimdTargets.cmake names `xtl` as a link dependency without finding
