@@ -41,6 +41,7 @@ pybind11_add_module(glint_python MODULE NO_EXTRAS
   src/arguments.cpp
   src/bind_glint.cpp
   src/bind_index.cpp
+  src/bind_mesh.cpp
 )
 target_link_libraries(glint_python PRIVATE glint::glint)
 target_compile_options(glint_python PRIVATE ${GLINT_NUMERIC_FLAGS} -Wall -Wextra)

@@ -17,17 +17,27 @@ namespace {
 // could run after the interpreter has finalized).
 py::object* method_class = nullptr;
 py::object* isa_class = nullptr;
+py::object* threads_class = nullptr;
 py::object* numpy_bool = nullptr;  // numpy.bool_
 py::object* enum_base = nullptr;   // enum.Enum
 
 std::string text(py::handle obj) { return py::str(obj).cast<std::string>(); }
 std::string type_name(py::handle obj) { return text(py::type::handle_of(obj).attr("__name__")); }
 
+// glint::Threads has no to_string()/parse in the C++ API: its enumerators'
+// names, here and nowhere else.
+std::string_view threads_name(Threads t) { return t == Threads::calling ? "calling" : "all"; }
+std::optional<Threads> parse_threads(std::string_view name) {
+  if (name == "calling") return Threads::calling;
+  if (name == "all") return Threads::all;
+  return std::nullopt;
+}
+
 template <class E>
-py::object make_enum(py::module_& m, const char* name, std::size_t count, const char* doc) {
+py::object make_enum(py::module_& m, const char* name, std::size_t count, const char* doc,
+                     std::string_view (*name_of)(E)) {
   py::list members;
-  for (std::size_t i = 0; i < count; ++i)
-    members.append(py::make_tuple(std::string(to_string(static_cast<E>(i))), i));
+  for (std::size_t i = 0; i < count; ++i) members.append(py::make_tuple(std::string(name_of(static_cast<E>(i))), i));
   py::object cls = py::module_::import("enum").attr("IntEnum")(name, members, py::arg("module") = m.attr("__name__"));
   cls.attr("__doc__") = doc;
   m.attr(name) = cls;
@@ -73,22 +83,33 @@ void add_enums(py::module_& m) {
   numpy_bool = new py::object(py::module_::import("numpy").attr("bool_"));
   enum_base = new py::object(py::module_::import("enum").attr("Enum"));
   method_class = new py::object(make_enum<Method>(m, "Method", std::size(all_methods),
-                                                  "glint's detection methods (glint.hpp: enum class Method)."));
+                                                  "glint's detection methods (glint.hpp: enum class Method).",
+                                                  to_string));
   make_enum<Placement>(m, "Placement", std::size_t(Placement::covering) + 1,
-                       "Where the light spot sits on a triangle: the codes glint.place() returns "
-                       "(glint.hpp: enum class Placement).");
+                       "Where the light spot sits on a triangle: the codes glint.place() and Mesh.place() return "
+                       "(glint.hpp: enum class Placement).",
+                       to_string);
   isa_class = new py::object(make_enum<Isa>(m, "Isa", std::size_t(Isa::neon) + 1,
                                             "Instruction sets (glint.hpp: enum class Isa); supported_isas() lists "
-                                            "those of this build and CPU."));
+                                            "those of this build and CPU.",
+                                            to_string));
+  threads_class = new py::object(make_enum<Threads>(m, "Threads", std::size_t(Threads::all) + 1,
+                                                    "Who runs a Mesh query (mesh.hpp: enum class Threads): the calling "
+                                                    "thread only, or it and oneTBB's worker threads.",
+                                                    threads_name));
 }
 
 py::object method_object(Method m) { return (*method_class)(static_cast<int>(m)); }
 py::object isa_object(Isa isa) { return (*isa_class)(static_cast<int>(isa)); }
+py::object threads_object(Threads t) { return (*threads_class)(static_cast<int>(t)); }
 
 Method method_arg(py::handle obj, const char* who) {
   return enum_arg<Method>(obj, who, "method", *method_class, parse_method);
 }
 Isa isa_arg(py::handle obj, const char* who) { return enum_arg<Isa>(obj, who, "isa", *isa_class, parse_isa); }
+Threads threads_arg(py::handle obj, const char* who) {
+  return enum_arg<Threads>(obj, who, "threads", *threads_class, parse_threads);
+}
 
 float float_arg(double d) {
   constexpr double largest = std::numeric_limits<float>::max();

@@ -12,19 +12,22 @@ namespace glint::python {
 
 namespace py = pybind11;
 
-// glint.Method, glint.Placement and glint.Isa: enum.IntEnum classes whose
-// members are named by the C++ to_string() and valued as the C++ enums, so
-// the two never disagree. Added to `m` once, at import.
+// glint.Method, glint.Placement, glint.Isa and glint.Threads: enum.IntEnum
+// classes whose members are named by the C++ to_string() (for Threads, which
+// has none, by its enumerators' names) and valued as the C++ enums, so the
+// two never disagree. Added to `m` once, at import.
 void add_enums(py::module_& m);
 py::object method_object(Method);
 py::object isa_object(Isa);
+py::object threads_object(Threads);
 
-// A Method or Isa argument: a member of the IntEnum, its name ("safe",
+// A Method, Isa or Threads argument: a member of the IntEnum, its name ("safe",
 // "avx2") or its integer value. Unknown names and values raise ValueError,
 // anything else (bool, float, None, ...) TypeError. `what` names it in
 // messages ("glint.detect: method").
 Method method_arg(py::handle obj, const char* who);
 Isa isa_arg(py::handle obj, const char* who);
+Threads threads_arg(py::handle obj, const char* who);
 
 // The default visibility threshold of a Spot, as C++'s Spot{} has it.
 inline const float default_cutoff = Spot{1.0f}.cutoff;

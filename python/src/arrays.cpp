@@ -10,6 +10,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "arguments.hpp"
+
 namespace glint::python {
 
 namespace {
@@ -288,6 +290,37 @@ Vec3Rows vec3_rows_arg(py::handle obj, const char* who, const char* name) {
   return {{p.points.begin(), p.points.end()}, false};
 }
 
+FloatRows float_rows_arg(py::handle obj, const char* who, const char* name, std::initializer_list<py::ssize_t> columns) {
+  const std::string what = std::string(who) + ": " + name;
+  // An empty list or tuple: no rows (numpy would make it shape (0,)).
+  if ((py::isinstance<py::list>(obj) || py::isinstance<py::tuple>(obj)) && py::len(obj) == 0)
+    return {{}, *columns.begin()};
+  py::array a = real_array(obj, what);
+  std::string shapes;
+  bool fits = false;
+  for (py::ssize_t c : columns) {
+    shapes += (shapes.empty() ? "(k, " : " or (k, ") + std::to_string(c) + ")";
+    fits = fits || (a.ndim() == 2 && a.shape(1) == c);
+  }
+  if (!fits) throw py::value_error(what + " must have shape " + shapes + ", not " + shape_of(a));
+  a = require(a, "float32", true);
+  const float* f = static_cast<const float*>(a.data());
+  return {{f, f + a.size()}, a.shape(1)};
+}
+
+Floats floats_arg(py::handle obj, const char* who, const char* name) {
+  const std::string what = std::string(who) + ": " + name;
+  const py::array a = real_array(obj, what);
+  if (a.ndim() > 1) throw py::value_error(what + " must be a number or a 1-D array, not shape " + shape_of(a));
+  // float64 holds every value of the real dtypes real_array() admits but
+  // (u)int64's above 2^53, which it rounds as any conversion to float must.
+  const py::array d = require(a, "float64", true);
+  const double* v = static_cast<const double*>(d.data());
+  Floats out{{}, a.ndim() == 0};
+  for (py::ssize_t i = 0; i < d.size(); ++i) out.values.push_back(float_arg(v[i]));
+  return out;
+}
+
 Indices indices_arg(py::handle obj, const char* who) {
   const std::string what = std::string(who) + ": indices";
   if (obj.is_none()) throw py::type_error(what + " is None, not an array");
@@ -326,6 +359,18 @@ Indices indices_arg(py::handle obj, const char* who) {
 
 py::array bool_array(std::size_t n) { return py::array(py::dtype("bool"), {py::ssize_t(n)}, {}); }
 py::array uint8_array(std::size_t n) { return py::array(py::dtype("uint8"), {py::ssize_t(n)}, {}); }
+py::array uint64_array(std::size_t n) { return py::array(py::dtype("uint64"), {py::ssize_t(n)}, {}); }
+
+py::array read_only_view(const py::dtype& dtype, std::vector<py::ssize_t> shape, std::vector<py::ssize_t> strides,
+                         const void* data, py::handle owner) {
+  py::ssize_t size = 1;
+  for (py::ssize_t extent : shape) size *= extent;
+  // Nothing to view (an empty mesh's spans may have no storage): an empty
+  // array of its own.
+  py::array a = size == 0 ? py::array(dtype, shape, strides) : py::array(dtype, shape, strides, data, owner);
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
 
 Vectors vectors_array(std::size_t n) {
   const py::array rows = empty_float32(py::make_tuple(3, n));

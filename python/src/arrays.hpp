@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <span>
 #include <vector>
 
@@ -88,6 +89,23 @@ struct Points {
 };
 Points points_arg(py::handle obj, const char* who, const char* name);
 
+// Rows of floats, shape (k, c) with c one of `columns` (an empty list or
+// tuple: k = 0, c = columns[0]), copied to float32 in C order: row i is
+// values[i * c .. i * c + c).
+struct FloatRows {
+  std::vector<float> values;
+  py::ssize_t columns;
+};
+FloatRows float_rows_arg(py::handle obj, const char* who, const char* name, std::initializer_list<py::ssize_t> columns);
+
+// One real number (a Python or numpy scalar, a 0-d array: `single`) or a 1-D
+// array of them, each rounded to float32 as float_arg() rounds a double.
+struct Floats {
+  std::vector<float> values;
+  bool single;
+};
+Floats floats_arg(py::handle obj, const char* who, const char* name);
+
 // Triangle vertex indices, shape (t, 3) or flat (3t,), any integer dtype:
 // negative values and values above 2^32 - 1 raise IndexError (they cannot be
 // vertex numbers; read as uint32 they would wrap onto valid ones). Read in
@@ -101,6 +119,7 @@ Indices indices_arg(py::handle obj, const char* who);
 // Outputs, allocated with the GIL held and filled after it is released.
 py::array bool_array(std::size_t n);
 py::array uint8_array(std::size_t n);
+py::array uint64_array(std::size_t n);
 // An (n, 3) float32 array laid out as three rows of n (strides (4, 4n)): what
 // detect() reads in place as per-triangle h. Fill through the row pointers.
 struct Vectors {
@@ -110,6 +129,10 @@ struct Vectors {
 Vectors vectors_array(std::size_t n);
 // Takes the vector's storage: no copy.
 py::array uint32_array(std::vector<std::uint32_t>&& values);
+
+// A read-only array over memory that `owner` keeps alive (no copy).
+py::array read_only_view(const py::dtype& dtype, std::vector<py::ssize_t> shape, std::vector<py::ssize_t> strides,
+                         const void* data, py::handle owner);
 
 // Triangle normals owned by a C++ TriangleNormals, handed to numpy as an
 // (n, 3, 3) array over its nine component arrays (no copy).

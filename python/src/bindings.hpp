@@ -9,5 +9,6 @@ namespace glint::python {
 
 void bind_glint(pybind11::module_& m);  // glint/glint.hpp
 void bind_index(pybind11::module_& m);  // glint/index.hpp
+void bind_mesh(pybind11::module_& m);   // glint/mesh.hpp
 
 }  // namespace glint::python

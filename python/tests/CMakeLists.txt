@@ -3,7 +3,7 @@
 #
 # glint_py_reference answers the same inputs through the C++ API, for the
 # byte-for-byte comparisons of test_agreement.py.
-add_executable(glint_py_reference reference.cpp)
+add_executable(glint_py_reference reference.cpp reference_mesh.cpp)
 target_link_libraries(glint_py_reference PRIVATE glint::glint)
 
 # Under the sanitizers (CI's ASan + UBSan build) the interpreter is not

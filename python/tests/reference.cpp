@@ -21,65 +21,28 @@
 //   place.uJ.sS.u8  place.v.sS.u8  spot_radius.sS.f64
 //   index.M.rR.txt  index.M.rR.qJ.u32  index.M.rR.sS.qJ.u32
 //   halfway_at_centroids.f32 (t x 3)  triangle_normals.f32 (t x 3 x 3)  halfway.f32 (p x 3)
+// and glint::Mesh's, from the mesh_* inputs: reference_mesh.cpp.
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
-#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "glint/glint.hpp"
+#include "reference.hpp"
 
 namespace fs = std::filesystem;
+using glint::py_reference::read;
+using glint::py_reference::record;
+using glint::py_reference::vec3s;
+using glint::py_reference::write;
 
 namespace {
-
-template <class T>
-std::vector<T> read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() % sizeof(T)) throw std::runtime_error(path.string() + ": size is not a multiple of the element");
-  std::vector<T> v(bytes.size() / sizeof(T));
-  if (!v.empty()) std::memcpy(v.data(), bytes.data(), bytes.size());
-  return v;
-}
-
-template <class T>
-void write(const fs::path& path, const std::vector<T>& v) {
-  std::ofstream out(path, std::ios::binary);
-  if (!v.empty()) out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-// Runs `call`, which writes NAME's file; a C++ exception becomes NAME.error.
-void record(const fs::path& name, const std::function<void()>& call) {
-  const auto fail = [&](const char* type, const char* what) {
-    std::ofstream(name.string() + ".error") << type << '\n' << what;
-  };
-  try {
-    call();
-  } catch (const std::invalid_argument& e) {
-    fail("invalid_argument", e.what());
-  } catch (const std::out_of_range& e) {
-    fail("out_of_range", e.what());
-  } catch (const std::length_error& e) {
-    fail("length_error", e.what());
-  }
-}
-
-std::vector<glm::vec3> vec3s(const std::vector<float>& f) {
-  std::vector<glm::vec3> v(f.size() / 3);
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
-  return v;
-}
 
 std::string u(std::size_t j) { return "u" + std::to_string(j); }
 std::string s(std::size_t j) { return "s" + std::to_string(j); }
@@ -201,6 +164,7 @@ void run(const fs::path& dir, const fs::path& out) {
     halfways.insert(halfways.end(), {h.x, h.y, h.z});
   }
   if (!pairs.empty()) write(out / "halfway.f32", halfways);
+  glint::py_reference::run_mesh(dir, out);
 }
 
 }  // namespace
