@@ -30,7 +30,7 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
       GLINT_PY_SANITIZED=1)
 endif()
 
-set(glint_pytest_files test_agreement test_layouts test_hostile test_threads test_api test_example test_install)
+set(glint_pytest_files test_agreement test_mesh test_mesh_hostile test_layouts test_hostile test_threads test_api test_example test_install)
 foreach(t IN LISTS glint_pytest_files)
   # -p no:cacheprovider and PYTHONDONTWRITEBYTECODE: nothing written into the
   # source tree.

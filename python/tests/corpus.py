@@ -130,3 +130,78 @@ def layouts(a):
         out.append(("corners", (a[:, 0], a[:, 1], a[:, 2]), None))
         out.append(("corners_fortran", tuple(np.asfortranarray(a[:, c]) for c in range(3)), None))
     return out
+
+
+# glint.Mesh inputs ---------------------------------------------------------
+
+def grid_mesh(rng, side=40):
+    """A wavy height field: shared vertices, smooth vertex normals (with noise),
+    2 (side - 1)^2 triangles."""
+    u, v = np.meshgrid(np.linspace(-1, 1, side), np.linspace(-1, 1, side))
+    height = 0.2 * np.sin(3 * u) * np.cos(2 * v)
+    positions = np.stack([u, v, height], axis=-1).reshape(-1, 3)
+    gu, gv = 0.6 * np.cos(3 * u) * np.cos(2 * v), -0.4 * np.sin(3 * u) * np.sin(2 * v)
+    normals = unit(np.stack([-gu, -gv, np.ones_like(u)], axis=-1).reshape(-1, 3) + 0.05 * rng.normal(size=(side**2, 3)))
+    k = np.arange(side * side).reshape(side, side)[:-1, :-1].reshape(-1)
+    faces = np.concatenate([np.stack([k, k + 1, k + side], 1), np.stack([k + 1, k + side + 1, k + side], 1)])
+    return positions.astype(F32), normals.astype(F32), faces.astype(np.uint32)
+
+
+def soup_mesh(rng, count=2500):
+    """Independent triangles (no shared vertex) of sizes 1e-4 to 0.3 in a unit
+    box, normals near the face normal or anywhere, then hostile vertices:
+    NaN, +-Inf, beyond 2^60, zero and non-finite normals, repeated corners,
+    a denormal triangle, duplicated positions."""
+    centres = rng.uniform(-1, 1, size=(count, 1, 3))
+    positions = centres + 10 ** rng.uniform(-4, -0.5, size=(count, 1, 1)) * rng.normal(size=(count, 3, 3))
+    face = unit(np.cross(positions[:, 1] - positions[:, 0], positions[:, 2] - positions[:, 0]) + 1e-30)
+    bent = 10 ** rng.uniform(-3, 0.3, size=(count, 1, 1))
+    normals = unit(face[:, None, :] + bent * rng.normal(size=(count, 3, 3)))
+    positions, normals = positions.reshape(-1, 3), normals.reshape(-1, 3)
+    for i, value in enumerate((np.nan, np.inf, -np.inf, 2.0**61, -2.0**62, 1e-40)):
+        positions[30 * i + 1, i % 3] = value
+    for i, value in enumerate((np.nan, np.inf, 0.0)):
+        normals[400 + 30 * i] = value
+    positions[600:603] = positions[600]                            # a triangle that is a point
+    positions[903] = positions[906]                                # two triangles sharing a position
+    with np.errstate(over="ignore"):
+        positions, normals = positions.astype(F32), normals.astype(F32)
+    faces = np.arange(3 * count, dtype=np.uint32).reshape(-1, 3)
+    faces[700] = [2100, 2100, 2101]                                # repeated corner index
+    return positions, normals, faces
+
+
+def mesh_lights(rng, positions, count=64):
+    """count valid lights (x, y, z, w) about the mesh, then one with w = 0.5
+    (refused by C++: only the calls naming it see it). Point lights near and
+    far, at a vertex, inside the mesh's ball; directional ones; hostile ones."""
+    finite = positions[np.isfinite(positions).all(axis=1) & (np.abs(positions) < 1e3).all(axis=1)]
+    centre = finite.mean(axis=0)
+    lights = [np.append(centre + d * random_units(rng, 1)[0], 1.0) for d in (0.05, 0.5, 2, 10, 1e4)]
+    lights += [np.append(finite[7 % len(finite)], 1.0), np.append(centre, 1.0),            # at a vertex, inside
+               [0, 0, 1, 0], [0.3, -0.5, 0.8, 0], [0, 0, 0, 0],               # directional; zero direction
+               [np.nan, 0, 1, 1], [np.inf, 0, 0, 1], [0, 0, -1, 0], [1e30, 0, 0, 1]]
+    while len(lights) < count:
+        far = rng.uniform() < 0.3
+        xyz = random_units(rng, 1)[0] if far else centre + 10 ** rng.uniform(-1.5, 1) * random_units(rng, 1)[0]
+        lights.append(np.append(xyz, 0.0 if far else 1.0))
+    lights.append(np.append(centre + 3, 0.5))
+    return np.array(lights, dtype=np.float64).astype(F32)
+
+
+def mesh_eyes(positions):
+    finite = positions[np.isfinite(positions).all(axis=1) & (np.abs(positions) < 1e3).all(axis=1)]
+    centre = finite.mean(axis=0)
+    return np.array([np.append(centre + [0.2, 0.3, 3], 1), np.append(finite[3 % len(finite)] + [0, 0, 1e-3], 1),
+                     [0, 0, 1, 0], [np.nan, 0, 0, 1], np.append(centre + [0, 0, 2], 2.0)], dtype=F32)
+
+
+# Spots for all lights at once (the last two invalid), per-light spots, and
+# (lights, per-light spots) counts for the masks calls: 0, 1, 7 and 64
+# lights; 7 lights with 3 spots, and 65 lights, refused.
+MESH_SPOTS = [(64.0, 1 / 255), (1.0, 1 / 255), (1e4, 0.5), (0.5, 1e-6), (-1.0, 1 / 255), (64.0, 1.0)]
+MESH_COUNTS = [(0, 0), (1, 1), (7, 7), (7, 3), (64, 64), (65, 65)]
+
+
+def mesh_light_spots(rng, count=65):
+    return np.stack([10 ** rng.uniform(0, 4, size=count), 10 ** rng.uniform(-4, -0.3, size=count)], 1).astype(F32)

@@ -17,20 +17,14 @@ import pytest
 
 import corpus as cp
 import glint
+from agreement import agreement_isas, same_bytes, same_error
 from conftest import env_path
 
-# Every ISA; under the sanitizers (GLINT_PY_SANITIZED, set by CTest there)
-# the widest and scalar: the binding's code is the same for all, and the
-# kernels' own sanitized runs are the C++ suite's.
-# The corpus: 9,000 random triangles (and 536 adversarial ones), 5,000 under
+# Every ISA (under the sanitizers two: agreement.py). The corpus: 9,000 random triangles (and 536 adversarial ones), 5,000 under
 # the sanitizers; either way more than one batch of run_batched() (4096) and
 # a ragged tail.
-ISAS = [isa.name for isa in glint.supported_isas()]
-RANDOM_COUNT = 9000
-if os.environ.get("GLINT_PY_SANITIZED"):
-    ISAS = [ISAS[0], "scalar"] if ISAS[0] != "scalar" else ["scalar"]
-    RANDOM_COUNT = 5000
-ERROR_TYPES = {"invalid_argument": ValueError, "out_of_range": IndexError, "length_error": OverflowError}
+ISAS = agreement_isas()
+RANDOM_COUNT = 5000 if os.environ.get("GLINT_PY_SANITIZED") else 9000
 
 
 @pytest.fixture(scope="module")
@@ -64,26 +58,6 @@ def case(tmp_path_factory):
         subprocess.run([str(reference), isa, str(d)], check=True)
     return dict(dir=d, tris=tris, hs=hs, hv=hv, positions=positions, vertex_normals=vertex_normals,
                 faces=faces, light=light_eye[:3], eye=light_eye[3:], pairs=pairs)
-
-
-def same_bytes(got, path, order=None, what=""):
-    got = np.asarray(got)
-    if order is not None:
-        got = got[order]
-    want = np.fromfile(path, dtype=np.uint8)
-    got_bytes = np.ascontiguousarray(got).view(np.uint8).reshape(-1)
-    assert got_bytes.shape == want.shape, f"{what}: {got_bytes.size} bytes, C++ wrote {want.size} ({path.name})"
-    if not np.array_equal(got_bytes, want):
-        where = np.flatnonzero(got_bytes != want)
-        raise AssertionError(f"{what}: {where.size} bytes differ from C++ ({path.name}), first at {where[:8]}")
-
-
-def same_error(path, call, what=""):
-    """`call` raises what C++ threw (NAME.error: type, message), same message."""
-    kind, message = path.with_name(path.name + ".error").read_text().split("\n", 1)
-    with pytest.raises(ERROR_TYPES[kind]) as raised:
-        call()
-    assert str(raised.value) == message, what
 
 
 def out(case, isa, name):
