@@ -1,5 +1,5 @@
 """Threads: every kernel call releases the GIL, and several Python threads
-calling at once (on shared inputs and shared Prepared / NormalIndex objects,
+calling at once (on shared inputs and shared Prepared / NormalIndex / Mesh objects,
 while another thread switches the ISA) get exactly the single-threaded
 bytes."""
 import sys
@@ -22,7 +22,7 @@ def data():
     positions = rng.normal(size=(N, 3)).astype(np.float32)
     faces = rng.integers(0, N, size=(N, 3)).astype(np.uint32)
     return dict(tris=tris, h=h, positions=positions, faces=faces, prepared=glint.prepare("safe", tris),
-                index=glint.NormalIndex.build("exact", tris))
+                index=glint.NormalIndex.build("exact", tris), mesh=glint.Mesh.build(positions, positions, faces))
 
 
 def calls(d):
@@ -32,6 +32,8 @@ def calls(d):
     the binding's doing."""
     h, up = np.array([0.3, 0.5, 0.8], np.float32), np.array([0, 0, 1], np.float32)
     light, eye = np.array([5, 5, 5], np.float32), np.array([0, 0, 9], np.float32)
+    lights = [glint.Light.point(light), glint.Light.directional(up), glint.Light.point(-light)]
+    at = glint.Eye.at(eye)
     return {
         "detect": lambda: glint.detect("safe", d["tris"], h),
         "detect per-triangle h": lambda: glint.detect("exact", d["tris"], d["h"]),
@@ -45,6 +47,13 @@ def calls(d):
         "halfway_at_centroids": lambda: glint.halfway_at_centroids(d["positions"], d["faces"], light, eye),
         "halfway rows": lambda: glint.halfway(d["positions"], up),
         "triangle_normals": lambda: glint.triangle_normals(d["positions"], d["faces"]),
+        "Mesh.build": lambda: glint.Mesh.build(d["positions"], d["positions"], d["faces"]).cluster_order,
+        "Mesh.place": lambda: d["mesh"].place(lights[0], at, 32.0),
+        "Mesh.specular_masks": lambda: d["mesh"].specular_masks(lights, at, 32.0),
+        "Mesh.specular_masks Threads.all": lambda: d["mesh"].specular_masks(lights, at, 8.0, threads="all"),
+        # 64 lights: the cluster level alone is otherwise too short a call for
+        # the main thread to win the GIL while it is released.
+        "Mesh.cluster_masks": lambda: d["mesh"].cluster_masks(lights * 21 + lights[:1], at, 32.0),
     }
 
 
