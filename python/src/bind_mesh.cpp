@@ -132,27 +132,37 @@ py::array mesh_place(const Mesh& mesh, py::handle light, py::handle eye, double 
   return out;
 }
 
-// specular_masks (per triangle) and cluster_masks (per cluster): one body.
-template <auto Query>
+// specular_masks (one entry per triangle) and cluster_masks (per cluster):
+// one body, with what differs in a descriptor.
+using MasksQuery = void (Mesh::*)(std::span<const Light>, const Eye&, std::span<const Spot>, std::span<std::uint64_t>,
+                                  Threads) const;
+struct SpecularMasks {
+  static constexpr const char* who = "glint.Mesh.specular_masks";
+  static constexpr MasksQuery query = &Mesh::specular_masks;
+  static std::size_t entries(const Mesh& mesh) { return mesh.size(); }
+};
+struct ClusterMasks {
+  static constexpr const char* who = "glint.Mesh.cluster_masks";
+  static constexpr MasksQuery query = &Mesh::cluster_masks;
+  static std::size_t entries(const Mesh& mesh) { return mesh.cluster_count(); }
+};
+
+template <class Q>
 py::array mesh_masks(const Mesh& mesh, py::handle lights, py::handle eye, py::handle shininess, py::handle cutoff,
-                     py::handle threads, const char* who, std::size_t count) {
-  const std::vector<Light> ls = lights_arg(lights, who);
-  const Eye e = eye_arg(eye, who);
-  const std::vector<Spot> spots = spots_arg(shininess, cutoff, who);
-  const Threads t = threads_arg(threads, who);
+                     py::handle threads) {
+  const std::vector<Light> ls = lights_arg(lights, Q::who);
+  const Eye e = eye_arg(eye, Q::who);
+  const std::vector<Spot> spots = spots_arg(shininess, cutoff, Q::who);
+  const Threads t = threads_arg(threads, Q::who);
+  const std::size_t count = Q::entries(mesh);
   py::array out = uint64_array(count);
   const std::span<std::uint64_t> bits(static_cast<std::uint64_t*>(out.mutable_data()), count);
   {
     py::gil_scoped_release nogil;
-    (mesh.*Query)(ls, e, std::span<const Spot>(spots), bits, t);
+    (mesh.*Q::query)(ls, e, std::span<const Spot>(spots), bits, t);
   }
   return out;
 }
-
-using MasksQuery = void (Mesh::*)(std::span<const Light>, const Eye&, std::span<const Spot>, std::span<std::uint64_t>,
-                                  Threads) const;
-constexpr MasksQuery specular_masks_query = &Mesh::specular_masks;
-constexpr MasksQuery cluster_masks_query = &Mesh::cluster_masks;
 
 const char* const masks_args_doc = R"(
 lights    -- a list of glint.Light, or rows: (k, 3) point-light positions,
@@ -166,6 +176,13 @@ shininess, cutoff -- numbers (one spot for every light) or 1-D arrays (one
 threads   -- Threads.calling (default) or Threads.all (oneTBB's workers too);
              the bits do not depend on it.
 Bits at and above k are 0. The GIL is released while the query runs.)";
+
+template <class Q>
+void def_masks(py::class_<Mesh>& mesh, const char* name, const char* doc) {
+  mesh.def(name, &mesh_masks<Q>, py::arg("lights"), py::arg("eye"), py::arg("shininess"),
+           py::arg("cutoff") = default_cutoff, py::kw_only(), py::arg("threads") = threads_object(Threads::calling),
+           (std::string(doc) + masks_args_doc).c_str());
+}
 
 }  // namespace
 
@@ -185,7 +202,7 @@ void bind_mesh(py::module_& m) {
                    "at", "position", "Eye.at(position) -> the eye at `position` (3 numbers).", "distant",
                    "towards_eye", "Eye.distant(towards_eye) -> a distant eye in that direction (any length).");
 
-  py::class_<Mesh>(m, "Mesh", R"(A static mesh clustered for many local lights (mesh.hpp: Mesh).
+  py::class_<Mesh> mesh(m, "Mesh", R"(A static mesh clustered for many local lights (mesh.hpp: Mesh).
 
 Mesh.build(positions, normals, indices) copies what it needs (the arrays may
 change or go away afterwards). For each light and triangle a query says
@@ -196,8 +213,8 @@ its vertex normals is lit, exactly, for the float32 inputs (docs/mesh.md §1).
 Hostile input (non-finite or zero normals, non-finite positions, a light or
 eye inside a triangle's ball, a light opposite the eye) keeps the bit 1 /
 gives Placement.outside_crossing. Every ISA and both Threads give the same
-bytes. Safe to query from many threads at once.)")
-      .def(py::init<>(), "An empty mesh (len 0): every query returns an empty array.")
+bytes. Safe to query from many threads at once.)");
+  mesh.def(py::init<>(), "An empty mesh (len 0): every query returns an empty array.")
       .def_static("build", &build_mesh, py::arg("positions"), py::arg("normals"), py::arg("indices"),
                   R"(build(positions, normals, indices) -> glint.Mesh
 
@@ -244,42 +261,22 @@ lit for every h(p); inside/inside_crossing when h at the centroid is in the
 spherical triangle. eye: a glint.Eye. Raises ValueError for an invalid spot
 or a w other than 0 or 1 (the C++ message), TypeError for a light or eye that
 is not a glint.Light / glint.Eye.)")
-      .def(
-          "specular_masks",
-          [](const Mesh& mesh, py::handle lights, py::handle eye, py::handle shininess, py::handle cutoff,
-             py::handle threads) {
-            return mesh_masks<specular_masks_query>(mesh, lights, eye, shininess, cutoff, threads,
-                                                    "glint.Mesh.specular_masks", mesh.size());
-          },
-          py::arg("lights"), py::arg("eye"), py::arg("shininess"), py::arg("cutoff") = default_cutoff, py::kw_only(),
-          py::arg("threads") = threads_object(Threads::calling),
-          (std::string(R"(specular_masks(lights, eye, shininess, cutoff=1/255, *, threads=Threads.calling) -> uint64 array (len(self),)
+      .def("__repr__", [](const Mesh& mesh) {
+        return "<glint.Mesh " + std::to_string(mesh.size()) + " triangles, " + std::to_string(mesh.cluster_count()) +
+               " clusters>";
+      });
+  def_masks<SpecularMasks>(mesh, "specular_masks", R"(specular_masks(lights, eye, shininess, cutoff=1/255, *, threads=Threads.calling) -> uint64 array (len(self),)
 
 Bit j of entry t is 0 only when light j's spot reaches no point of triangle t
 (mesh.hpp: Mesh::specular_masks), in the caller's triangle order.
-)") + masks_args_doc)
-              .c_str())
-      .def(
-          "cluster_masks",
-          [](const Mesh& mesh, py::handle lights, py::handle eye, py::handle shininess, py::handle cutoff,
-             py::handle threads) {
-            return mesh_masks<cluster_masks_query>(mesh, lights, eye, shininess, cutoff, threads,
-                                                   "glint.Mesh.cluster_masks", mesh.cluster_count());
-          },
-          py::arg("lights"), py::arg("eye"), py::arg("shininess"), py::arg("cutoff") = default_cutoff, py::kw_only(),
-          py::arg("threads") = threads_object(Threads::calling),
-          (std::string(R"(cluster_masks(lights, eye, shininess, cutoff=1/255, *, threads=Threads.calling) -> uint64 array (cluster_count,)
+)");
+  def_masks<ClusterMasks>(mesh, "cluster_masks", R"(cluster_masks(lights, eye, shininess, cutoff=1/255, *, threads=Threads.calling) -> uint64 array (cluster_count,)
 
 The cluster level alone (mesh.hpp: Mesh::cluster_masks): bit j of entry k is
 0 only when light j's spot reaches no triangle of cluster k (self.clusters[k]),
 decided from the cluster's cone and ball; a superset of the OR of its
 triangles' specular_masks bits.
-)") + masks_args_doc)
-              .c_str())
-      .def("__repr__", [](const Mesh& mesh) {
-        return "<glint.Mesh " + std::to_string(mesh.size()) + " triangles, " + std::to_string(mesh.cluster_count()) +
-               " clusters>";
-      });
+)");
 }
 
 }  // namespace glint::python

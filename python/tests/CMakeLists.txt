@@ -39,4 +39,4 @@ foreach(t IN LISTS glint_pytest_files)
   set_tests_properties(python.${t} PROPERTIES LABELS python ENVIRONMENT
     "PYTHONPATH=$<TARGET_FILE_DIR:glint_python>;PYTHONDONTWRITEBYTECODE=1;GLINT_PY_MODULE=$<TARGET_FILE:glint_python>;GLINT_PY_REFERENCE=$<TARGET_FILE:glint_py_reference>;GLINT_VERSION=${glint_VERSION};GLINT_SOURCE_DIR=${PROJECT_SOURCE_DIR};GLINT_BUILD_DIR=${PROJECT_BINARY_DIR};CMAKE_COMMAND=${CMAKE_COMMAND};${glint_pytest_sanitizer_env}")
 endforeach()
-set_tests_properties(python.test_agreement PROPERTIES COST 60)
+set_tests_properties(python.test_agreement python.test_mesh PROPERTIES COST 60)
