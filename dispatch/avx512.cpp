@@ -1,6 +1,7 @@
 // The avx512 path: glint's SIMD kernels instantiated for xsimd::avx512bw, compiled
 // with this ISA's flags (cmake/GlintKernels.cmake) inside its own namespace.
 #define GLINT_ISA_NAMESPACE isa_avx512
+#include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
 #include "kernels/simd/prepared.hpp"
@@ -18,7 +19,8 @@ const Kernels& avx512_kernels() {
                                  &P::projected_uniform, &P::projected_varying, &P::exact_uniform,
                                  &P::exact_varying,     &P::cone_uniform,      &P::cone_varying,
                                  &S::place_uniform,     &S::place_varying,
-                                 &G::cluster_masks,     &G::place,             &G::masks};
+                                 &G::cluster_masks,     &G::place,             &G::masks,
+                                 &isa_avx512::IndexKernel::nonzero_indices};
   return table;
 }
 

@@ -46,6 +46,11 @@ struct Kernels {
                      std::uint8_t* out);
   void (*mesh_masks)(const mesh::Triangles&, std::size_t first, std::size_t count, const mesh::Frame&,
                      std::uint64_t lights, std::uint64_t* out);
+
+  // The index's scan (src/normal_index.cpp): writes first + i, ascending, for
+  // every i < n with bytes[i] != 0 (out has room for n); returns how many.
+  std::size_t (*nonzero_indices)(const std::uint8_t* bytes, std::size_t n, std::uint32_t first,
+                                 std::uint32_t* out);
 };
 
 // Each build has the tables of its target's ISAs only (cmake/GlintKernels.cmake

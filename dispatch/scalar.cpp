@@ -31,7 +31,8 @@ const Kernels& scalar_kernels() {
                                  &r::projected_uniform, &r::projected_varying, &r::exact_uniform,
                                  &r::exact_varying,     &r::cone_uniform,      &r::cone_varying,
                                  &place_uniform,        &place_varying,
-                                 &r::mesh_cluster_masks, &r::mesh_place,       &r::mesh_masks};
+                                 &r::mesh_cluster_masks, &r::mesh_place,       &r::mesh_masks,
+                                 &r::nonzero_indices};
   return table;
 }
 

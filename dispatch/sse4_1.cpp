@@ -1,6 +1,7 @@
 // The sse4_1 path: glint's SIMD kernels instantiated for xsimd::sse4_1, compiled
 // with this ISA's flags (cmake/GlintKernels.cmake) inside its own namespace.
 #define GLINT_ISA_NAMESPACE isa_sse4_1
+#include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
 #include "kernels/simd/prepared.hpp"
@@ -18,7 +19,8 @@ const Kernels& sse4_1_kernels() {
                                  &P::projected_uniform, &P::projected_varying, &P::exact_uniform,
                                  &P::exact_varying,     &P::cone_uniform,      &P::cone_varying,
                                  &S::place_uniform,     &S::place_varying,
-                                 &G::cluster_masks,     &G::place,             &G::masks};
+                                 &G::cluster_masks,     &G::place,             &G::masks,
+                                 &isa_sse4_1::IndexKernel::nonzero_indices};
   return table;
 }
 

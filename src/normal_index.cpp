@@ -14,9 +14,6 @@
 #include <string>
 
 #include <glm/geometric.hpp>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "aligned_floats.hpp"
 #include "checks.hpp"
@@ -26,6 +23,7 @@
 #include "index_filing.hpp"
 #include "kernels/margins.hpp"
 #include "kernels/reference/geometry.hpp"
+#include "prepared_frames.hpp"
 #include "spot_limits.hpp"
 
 namespace glint {
@@ -239,40 +237,27 @@ void scan(const TriangleNormalsView& v, const std::uint32_t* ids, Run&& run, Kee
   }
 }
 
-// A bit mask of the nonzero bytes of out[0..64) (one compare per 16 bytes
-// with SSE2).
-std::uint64_t nonzero_bytes(const std::uint8_t* out) {
-  std::uint64_t nonzero = 0;
-#if defined(__SSE2__)
-  const __m128i zero = _mm_setzero_si128();
-  for (int q = 0; q < 4; ++q) {
-    const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(out + 16 * q));
-    nonzero |= std::uint64_t(~unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, zero))) & 0xffffu) << (16 * q);
-  }
-#else
-  for (int b = 0; b < 64; ++b) nonzero |= std::uint64_t(out[b] != 0) << b;
-#endif
-  return nonzero;
-}
+// The prepared scan of the overflow (or, for IndexStrategy::scan, every)
+// triangle, kScanBlock triangles at a time: the frame writes a block's bytes,
+// and the dispatched kernel turns them into indices while they are still in
+// L1 (one pass; no byte buffer the size of the list, no SSE2 fallback under
+// an AVX-512 frame). docs/index.md §1.
+constexpr std::size_t kScanBlock = 4096;
 
-// Appends i (or ids[i]) for every nonzero byte of out[0..n): the ones are
-// counted first (64 bytes at a time, as bit masks), then written through a
-// pointer, so the cost is a small fraction of the scan that wrote the bytes.
-void append_ones(const std::uint8_t* out, std::size_t n, const std::uint32_t* ids, std::vector<std::uint32_t>& hits) {
-  const std::size_t blocks = n / 64;
-  std::size_t ones = 0;
-  for (std::size_t b = 0; b < blocks; ++b) ones += std::size_t(__builtin_popcountll(nonzero_bytes(out + 64 * b)));
-  for (std::size_t i = 64 * blocks; i < n; ++i) ones += out[i] != 0;
-  const std::size_t first = hits.size();
-  hits.resize(first + ones);
-  std::uint32_t* to = hits.data() + first;
-  for (std::size_t b = 0; b < blocks; ++b)
-    for (std::uint64_t mask = nonzero_bytes(out + 64 * b); mask; mask &= mask - 1) {
-      const std::size_t at = 64 * b + std::size_t(__builtin_ctzll(mask));
-      *to++ = ids ? ids[at] : std::uint32_t(at);
-    }
-  for (std::size_t i = 64 * blocks; i < n; ++i)
-    if (out[i]) *to++ = ids ? ids[i] : std::uint32_t(i);
+void scan_prepared(const NormalIndex::Data& d, const float unit_h[3], std::vector<std::uint32_t>& hits) {
+  const dispatch::Kernels& k = dispatch::active_kernels();
+  const std::size_t n = d.overflow_ids.size();
+  const bool renumber = d.strategy == IndexStrategy::cells;  // block positions -> triangle ids
+  alignas(64) std::uint8_t bytes[kScanBlock];
+  std::uint32_t found[kScanBlock];
+  for (std::size_t first = 0; first < n; first += kScanBlock) {
+    const std::size_t m = std::min(kScanBlock, n - first);
+    detail::PreparedFrames::detect_range(d.overflow_prepared, unit_h, first, m, bytes);
+    const std::size_t kept = k.nonzero_indices(bytes, m, std::uint32_t(first), found);
+    if (renumber)
+      for (std::size_t j = 0; j < kept; ++j) found[j] = d.overflow_ids[found[j]];
+    hits.insert(hits.end(), found, found + kept);
+  }
 }
 
 void every_index(std::size_t n, std::vector<std::uint32_t>& out) {
@@ -456,18 +441,10 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
     every_index(d.count, hits);
     return hits.size();
   }
-  if (!d.overflow_ids.empty()) {
-    // One buffer per thread, kept between queries: a query allocates
-    // nothing once its thread has seen the largest overflow list.
-    thread_local std::vector<std::uint8_t> out;
-    out.resize(std::max(out.size(), d.overflow_ids.size()));
-    detect(d.overflow_prepared, h, std::span<std::uint8_t>(out.data(), d.overflow_ids.size()));
-    append_ones(out.data(), d.overflow_ids.size(),
-                   d.strategy == IndexStrategy::scan ? nullptr : d.overflow_ids.data(), hits);
-  }
+  const float unit_h[3] = {unit.n.x, unit.n.y, unit.n.z};
+  scan_prepared(d, unit_h, hits);
   if (d.strategy == IndexStrategy::scan) return hits.size();
   const dispatch::Kernels& k = dispatch::active_kernels();
-  const float unit_h[3] = {unit.n.x, unit.n.y, unit.n.z};
   auto run = [&](const TriangleNormalsView& v, std::uint8_t* out) { k.detect_uniform(d.method, v, unit_h, out); };
   auto accepted = [](std::uint8_t b) { return b != 0; };
   {

@@ -9,6 +9,7 @@
 #include "checks.hpp"
 #include "dispatch/kernels.hpp"
 #include "kernels/reference/geometry.hpp"
+#include "prepared_frames.hpp"
 
 namespace glint {
 
@@ -147,36 +148,71 @@ struct GatheredH {
   VectorsView view() const { return {x.data(), y.data(), z.data(), x.size()}; }
 };
 
+// The side table entries [begin, end) of one form, evaluated in short runs
+// (a stack buffer, no allocation) and scattered into out, which holds
+// triangles from `first` on.
+template <class Run>
+void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std::size_t count, std::uint8_t* out,
+                Run&& run) {
+  const auto begin = std::lower_bound(index.begin(), index.end(), std::uint32_t(first));
+  const auto end = std::lower_bound(begin, index.end(), std::uint32_t(first + count));
+  constexpr std::size_t run_length = 256;
+  std::uint8_t side[run_length];
+  for (auto at = begin; at < end; at += std::ptrdiff_t(std::min<std::size_t>(run_length, std::size_t(end - at)))) {
+    const std::size_t j = std::size_t(at - index.begin()), m = std::min<std::size_t>(run_length, std::size_t(end - at));
+    run(j, m, side);
+    for (std::size_t e = 0; e < m; ++e) out[index[j + e] - first] = side[e];
+  }
+}
+
 }  // namespace
+
+void detail::PreparedFrames::detect_range(const Prepared& p, const float u[3], std::size_t first, std::size_t count,
+                                          std::uint8_t* out) {
+  const dispatch::Kernels& k = dispatch::active_kernels();
+  const Prepared::Data& d = *p.data_;
+  if (projected(p.method())) {
+    prepared::ProjectedLines lines = lines_of(d.main, const_cast<std::uint16_t*>(d.flags.data()));
+    for (int l = 0; l < 3; ++l) lines.k[l] += first, lines.b[l] += first;
+    lines.flags += first;
+    k.projected_uniform(lines, count, u, out);
+  } else if (p.method() == Method::exact) {
+    prepared::ExactPlanes planes = planes_of(d.main);
+    for (float*& a : planes.normal) a += first;
+    for (float*& a : planes.tolerance) a += first;
+    k.exact_uniform(planes, count, u, out);
+  } else {
+    prepared::ConeCaps caps = caps_of(d.main);
+    for (float*& a : caps.axis) a += first;
+    caps.limit2 += first;
+    k.cone_uniform(caps, count, u, out);
+  }
+  side_range(d.cone_index, first, count, out, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+    prepared::ConeCaps caps = caps_of(d.cone);
+    for (float*& a : caps.axis) a += j;
+    caps.limit2 += j;
+    k.cone_uniform(caps, m, u, side);
+  });
+  side_range(d.exact_index, first, count, out, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+    prepared::ExactPlanes planes = planes_of(d.exact);
+    for (float*& a : planes.normal) a += j;
+    for (float*& a : planes.tolerance) a += j;
+    k.exact_uniform(planes, m, u, side);
+  });
+}
 
 void detect(const Prepared& p, const glm::vec3& h, std::span<std::uint8_t> out) {
   constexpr const char* who = "glint::detect(Prepared)";
   checks::output(out.size(), p.size(), who);
-  const dispatch::Kernels& k = dispatch::active_kernels();
+  dispatch::active_kernels();  // throws for a bad GLINT_ISA, as every entry point
   if (p.size() == 0) return;
-  const Prepared::Data& d = *p.data_;
   const reference::Unit unit = reference::normalize(h);
   if (!unit.ok) {
-    std::memset(out.data(), 1, d.count);
+    std::memset(out.data(), 1, p.size());
     return;
   }
   const float u[3] = {unit.n.x, unit.n.y, unit.n.z};
-  if (projected(p.method()))
-    k.projected_uniform(lines_of(d.main, const_cast<std::uint16_t*>(d.flags.data())), d.count, u, out.data());
-  else if (p.method() == Method::exact)
-    k.exact_uniform(planes_of(d.main), d.count, u, out.data());
-  else
-    k.cone_uniform(caps_of(d.main), d.count, u, out.data());
-  if (!d.cone_index.empty()) {
-    std::vector<std::uint8_t> side(d.cone_index.size());
-    k.cone_uniform(caps_of(d.cone), side.size(), u, side.data());
-    scatter(side, d.cone_index, out.data());
-  }
-  if (!d.exact_index.empty()) {
-    std::vector<std::uint8_t> side(d.exact_index.size());
-    k.exact_uniform(planes_of(d.exact), side.size(), u, side.data());
-    scatter(side, d.exact_index, out.data());
-  }
+  detail::PreparedFrames::detect_range(p, u, 0, p.size(), out.data());
 }
 
 void detect(const Prepared& p, const VectorsView& h, std::span<std::uint8_t> out) {

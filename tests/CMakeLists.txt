@@ -4,7 +4,7 @@ find_package(doctest REQUIRED CONFIG)
 # so a failure names its file.
 set(GLINT_TEST_FILES
   test_formulas test_methods test_contract test_dispatch test_oracle test_guarantees test_bunny
-  test_prepared test_placement test_index test_margins test_mesh test_mesh_contract test_mesh_bounds
+  test_prepared test_placement test_index test_index_scan test_margins test_mesh test_mesh_contract test_mesh_bounds
   test_mesh_threads)
 add_executable(glint_tests main.cpp)
 foreach(t IN LISTS GLINT_TEST_FILES)
@@ -53,7 +53,7 @@ target_compile_options(glint_margin_search PRIVATE ${GLINT_NUMERIC_FLAGS})
 
 # Per-ISA conformance: one test per ISA, labelled with it (ctest -L avx2);
 # exit code 77 = this CPU lacks the ISA = reported as skipped.
-add_executable(glint_conformance conformance.cpp conformance_mesh.cpp)
+add_executable(glint_conformance conformance.cpp conformance_mesh.cpp conformance_indices.cpp)
 target_link_libraries(glint_conformance PRIVATE glint::glint glint_scene doctest::doctest)
 target_compile_definitions(glint_conformance PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(glint_conformance PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

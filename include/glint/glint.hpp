@@ -149,6 +149,10 @@ void detect(Method, const TriangleNormalsView& tris, const VectorsView& h,
 // A Prepared does not refer to the view it was made from. Moving leaves the
 // source empty (size() == 0). Copies are explicit: clone().
 // const member functions and detect() are safe to call from many threads.
+namespace detail {
+struct PreparedFrames;  // internal: the frame over a range (src/prepared_frames.hpp)
+}  // namespace detail
+
 class Prepared {
  public:
   Prepared() noexcept;
@@ -176,6 +180,7 @@ class Prepared {
   friend Prepared prepare(Method, const TriangleNormalsView&);
   friend void detect(const Prepared&, const glm::vec3&, std::span<std::uint8_t>);
   friend void detect(const Prepared&, const VectorsView&, std::span<std::uint8_t>);
+  friend struct detail::PreparedFrames;
   Method method_ = Method::safe;
   std::unique_ptr<Data> data_;
 };

@@ -140,4 +140,11 @@ void cone_varying(const prepared::ConeCaps& d, std::size_t n, const VectorsView&
   frame_cone(d, n, VaryingH{h}, o);
 }
 
+std::size_t nonzero_indices(const std::uint8_t* bytes, std::size_t n, std::uint32_t first, std::uint32_t* out) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (bytes[i] != 0) out[kept++] = first + std::uint32_t(i);
+  return kept;
+}
+
 }  // namespace glint::reference
