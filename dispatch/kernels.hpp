@@ -48,10 +48,13 @@ struct Kernels {
                      std::uint64_t lights, std::uint64_t* out);
 
   // The index's scan (src/normal_index.cpp): writes first + i, ascending, for
-  // every i < n with bytes[i] != 0 (out has room for n); returns how many.
+  // every i < n with bytes[i] != 0; returns how many. out has room for
+  // n + kNonzeroIndicesSlack entries: the SIMD paths write indices eight at a
+  // time, and entries past the returned count are scratch.
   std::size_t (*nonzero_indices)(const std::uint8_t* bytes, std::size_t n, std::uint32_t first,
                                  std::uint32_t* out);
 };
+inline constexpr std::size_t kNonzeroIndicesSlack = 8;
 
 // Each build has the tables of its target's ISAs only (cmake/GlintKernels.cmake
 // compiles their translation units by target processor): asking for another

@@ -249,7 +249,7 @@ void scan_prepared(const NormalIndex::Data& d, const float unit_h[3], std::vecto
   const std::size_t n = d.overflow_ids.size();
   const bool renumber = d.strategy == IndexStrategy::cells;  // block positions -> triangle ids
   alignas(64) std::uint8_t bytes[kScanBlock];
-  std::uint32_t found[kScanBlock];
+  std::uint32_t found[kScanBlock + dispatch::kNonzeroIndicesSlack];
   for (std::size_t first = 0; first < n; first += kScanBlock) {
     const std::size_t m = std::min(kScanBlock, n - first);
     detail::PreparedFrames::detect_range(d.overflow_prepared, unit_h, first, m, bytes);

@@ -4,9 +4,10 @@
 // from 0 to 200 and around 4096, every start offset from alignment, kept
 // patterns empty, full, single, alternating, dense in one 16-lane group,
 // block by block all or nothing, and random, with bytes of every nonzero
-// value; nothing written past the count it returns.
+// value; nothing written past its scratch slack.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -55,7 +56,9 @@ TEST_CASE("nonzero_indices: every count, offset and kept pattern") {
         std::copy(pattern.begin(), pattern.end(), bytes);
         const std::vector<std::uint8_t> exact_size(pattern);
         const std::uint32_t first = offset == 33 ? 0xFFFF0000u : std::uint32_t(offset * 1000);
-        std::vector<std::uint32_t> expect(n + 16, guard), got(n + 16, guard);
+        // Past n + slack, guards: the kernel's scratch ends there.
+        const std::size_t room = n + glint::dispatch::kNonzeroIndicesSlack;
+        std::vector<std::uint32_t> expect(room + 16, guard), got(room + 16, guard);
         const std::size_t e = scalar.nonzero_indices(exact_size.data(), n, first, expect.data());
         const std::size_t g = simd.nonzero_indices(exact_size.data(), n, first, got.data());
         const std::size_t g2 = simd.nonzero_indices(bytes, n, first, got.data());
@@ -66,7 +69,9 @@ TEST_CASE("nonzero_indices: every count, offset and kept pattern") {
         std::size_t ones = 0;
         for (std::uint8_t b : pattern) ones += b != 0;
         REQUIRE(e == ones);  // the reference against the pattern itself
-        REQUIRE(expect == got);  // the same indices, and the same untouched guards after them
+        REQUIRE(std::equal(expect.begin(), expect.begin() + std::ptrdiff_t(e), got.begin()));
+        for (std::size_t i = e; i < room + 16; ++i) REQUIRE(expect[i] == guard);  // the reference writes no scratch
+        for (std::size_t i = room; i < room + 16; ++i) REQUIRE(got[i] == guard);
       }
     }
   }

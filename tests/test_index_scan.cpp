@@ -13,6 +13,8 @@
 #include <random>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "glint/glint.hpp"
 
 using glint::Method;

@@ -61,12 +61,18 @@ struct IndexKernel {
   }
 
   // Writes base + i for every set bit i of `mask`, ascending; returns the end.
+  // Four at a time, the first four unconditionally: a mask with a few bits
+  // (a scanned mesh's hits are spread thin, ~1.4 per nonzero mask on the
+  // dragon) costs no mispredicted loop exit and few instructions. Entries
+  // past the end are scratch: up to 3 more (within out's slack of 8). Past the last bit,
+  // mask | 1 << 63 keeps tzcnt defined (63: a scratch value).
   static std::uint32_t* write_bits(std::uint64_t mask, std::uint32_t base, std::uint32_t* to) {
+    const int count = __builtin_popcountll(mask);
+    std::uint32_t* const end = to + count;
 #if defined(__AVX512F__)
     // A dense mask (many hits, or a hostile all-accepting stretch): 16
-    // indices per compress, stored under a mask of exactly their count, so
-    // nothing is written past the last one.
-    if (__builtin_popcountll(mask) > 16) {
+    // indices per compress, stored under a mask of exactly their count.
+    if (count > 16) {
       const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
       for (int q = 0; q < 4; ++q) {
         const auto group = __mmask16((mask >> (16 * q)) & 0xffffu);
@@ -75,14 +81,22 @@ struct IndexKernel {
         _mm512_mask_storeu_epi32(to, __mmask16((1u << kept) - 1u), _mm512_maskz_compress_epi32(group, index));
         to += kept;
       }
-      return to;
+      return end;
     }
 #endif
-    for (; mask; mask &= mask - 1) *to++ = base + std::uint32_t(__builtin_ctzll(mask));
-    return to;
+    do {
+#pragma GCC unroll 4  // -O2 keeps loops rolled
+      for (int k = 0; k < 4; ++k) {
+        to[k] = base + std::uint32_t(__builtin_ctzll(mask | std::uint64_t{1} << 63));
+        mask &= mask - 1;
+      }
+      to += 4;
+    } while (to < end);
+    return end;
   }
 
-  // kernels/reference: nonzero_indices. out has room for n entries.
+  // kernels/reference: nonzero_indices. out has room for n + 8 entries
+  // (dispatch::kNonzeroIndicesSlack); those past the count are scratch.
   static std::size_t nonzero_indices(const std::uint8_t* bytes, std::size_t n, std::uint32_t first,
                                      std::uint32_t* out) {
     std::uint32_t* to = out;
