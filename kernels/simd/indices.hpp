@@ -101,6 +101,16 @@ struct IndexKernel {
                                      std::uint32_t* out) {
     std::uint32_t* to = out;
     std::size_t i = 0;
+    // 256 bytes per branch: a scanned mesh's hits come in runs (its
+    // triangles are ordered along the surface), so most such stretches are
+    // empty and cost one predictable branch instead of four.
+    for (; i + 256 <= n; i += 256) {
+      std::uint64_t mask[4];
+      for (int q = 0; q < 4; ++q) mask[q] = nonzero_mask64(bytes + i + 64 * q);
+      if (!(mask[0] | mask[1] | mask[2] | mask[3])) continue;
+      for (int q = 0; q < 4; ++q)
+        if (mask[q]) to = write_bits(mask[q], first + std::uint32_t(i + 64 * q), to);
+    }
     for (; i + 64 <= n; i += 64) {
       const std::uint64_t mask = nonzero_mask64(bytes + i);
       if (mask) to = write_bits(mask, first + std::uint32_t(i), to);
