@@ -148,15 +148,17 @@ struct GatheredH {
   VectorsView view() const { return {x.data(), y.data(), z.data(), x.size()}; }
 };
 
-// The side table entries [begin, end) of one form, evaluated in short runs
-// (a stack buffer, no allocation) and scattered into out, which holds
+// The side table entries of triangles [first, first + count) of one form,
+// evaluated in runs of up to 4096 (a stack buffer, no allocation; one run
+// per block of the index's scan, as a kernel call's partial last block
+// costs a copy of each array) and scattered into out, which holds
 // triangles from `first` on.
 template <class Run>
 void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std::size_t count, std::uint8_t* out,
                 Run&& run) {
   const auto begin = std::lower_bound(index.begin(), index.end(), std::uint32_t(first));
   const auto end = std::lower_bound(begin, index.end(), std::uint32_t(first + count));
-  constexpr std::size_t run_length = 256;
+  constexpr std::size_t run_length = 4096;
   std::uint8_t side[run_length];
   for (auto at = begin; at < end; at += std::ptrdiff_t(std::min<std::size_t>(run_length, std::size_t(end - at)))) {
     const std::size_t j = std::size_t(at - index.begin()), m = std::min<std::size_t>(run_length, std::size_t(end - at));
