@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "glint/glint.hpp"
+#include "support/index_soup.hpp"
 #include "support/generators.hpp"
 #include "support/obj_mesh.hpp"
 #include "support/soa.hpp"
@@ -21,6 +22,8 @@
 
 using glint::Method;
 using glint::NormalIndex;
+using glint::test::detect_scan;
+using glint::test::Soup;
 
 namespace {
 
@@ -36,21 +39,6 @@ bool small() {
   return is_small;
 }
 int scaled(int count) { return small() ? std::max(count / 16, 8) : count; }
-
-// Owns nine SoA arrays.
-struct Soup {
-  std::vector<float> c[9];
-  void push(glm::vec3 a, glm::vec3 b, glm::vec3 cc) {
-    const float v[9] = {a.x, a.y, a.z, b.x, b.y, b.z, cc.x, cc.y, cc.z};
-    for (int i = 0; i < 9; ++i) c[i].push_back(v[i]);
-  }
-  std::size_t size() const { return c[0].size(); }
-  glint::TriangleNormalsView view() const {
-    return {c[0].data(), c[1].data(), c[2].data(), c[3].data(), c[4].data(),
-            c[5].data(), c[6].data(), c[7].data(), c[8].data(), size()};
-  }
-  glm::vec3 corner(std::size_t i, int k) const { return {c[3 * k][i], c[3 * k + 1][i], c[3 * k + 2][i]}; }
-};
 
 Soup from_mesh(const std::vector<glm::vec3>& normals, const std::vector<std::uint32_t>& indices) {
   Soup s;
@@ -153,15 +141,6 @@ std::vector<glm::vec3> probe_directions(const Soup& s, std::uint32_t resolution,
                       glm::vec3(1e-40f, 1e-40f, 0), glm::vec3(3e38f, 3e38f, 3e38f), glm::vec3(-0.0f, 0.0f, -1.0f)})
     h.push_back(p);
   return h;
-}
-
-std::vector<std::uint32_t> detect_scan(Method m, const glint::TriangleNormalsView& v, glm::vec3 h) {
-  std::vector<std::uint8_t> out(v.count);
-  glint::detect(m, v, h, out);
-  std::vector<std::uint32_t> ids;
-  for (std::size_t i = 0; i < v.count; ++i)
-    if (out[i]) ids.push_back(std::uint32_t(i));
-  return ids;
 }
 
 std::vector<std::uint32_t> place_scan(const glint::TriangleNormalsView& v, glm::vec3 h, glint::Spot spot) {

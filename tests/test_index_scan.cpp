@@ -16,27 +16,17 @@
 #include <glm/geometric.hpp>
 
 #include "glint/glint.hpp"
+#include "support/index_soup.hpp"
 
 using glint::Method;
 using glint::NormalIndex;
+using glint::test::detect_scan;
+using glint::test::Soup;
 
 namespace {
 
 struct IsaGuard {
   ~IsaGuard() { glint::reset_isa(); }
-};
-
-struct Soup {
-  std::vector<float> c[9];
-  void push(glm::vec3 a, glm::vec3 b, glm::vec3 cc) {
-    const float v[9] = {a.x, a.y, a.z, b.x, b.y, b.z, cc.x, cc.y, cc.z};
-    for (int i = 0; i < 9; ++i) c[i].push_back(v[i]);
-  }
-  std::size_t size() const { return c[0].size(); }
-  glint::TriangleNormalsView view() const {
-    return {c[0].data(), c[1].data(), c[2].data(), c[3].data(), c[4].data(),
-            c[5].data(), c[6].data(), c[7].data(), c[8].data(), size()};
-  }
 };
 
 // Corners `polar` radians from axis at azimuths 0, 120 and 240 degrees: a
@@ -95,15 +85,6 @@ std::vector<std::uint32_t> kept_indices(const std::vector<bool>& kept) {
   std::vector<std::uint32_t> ids;
   for (std::size_t i = 0; i < kept.size(); ++i)
     if (kept[i]) ids.push_back(std::uint32_t(i));
-  return ids;
-}
-
-std::vector<std::uint32_t> detect_scan(Method m, const glint::TriangleNormalsView& v, glm::vec3 h) {
-  std::vector<std::uint8_t> out(v.count);
-  glint::detect(m, v, h, out);
-  std::vector<std::uint32_t> ids;
-  for (std::size_t i = 0; i < v.count; ++i)
-    if (out[i]) ids.push_back(std::uint32_t(i));
   return ids;
 }
 
