@@ -20,7 +20,18 @@ if(GLINT_BUILD_TOOLS)
   find_package(nlohmann_json REQUIRED CONFIG)
   find_package(PNG REQUIRED)
   set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
-  add_executable(glint_tool main.cpp commands.cpp cmd_render.cpp render.cpp culling.cpp font.cpp png.cpp
+  # The render demo (docs/render.md): Embree 3 for visibility (Debian's
+  # libembree-dev), oneTBB for threads (libtbb-dev; Embree's tasking system).
+  find_package(embree 3 REQUIRED CONFIG)
+  find_package(TBB REQUIRED CONFIG)
+  set_target_properties(embree TBB::tbb PROPERTIES IMPORTED_GLOBAL TRUE)
+  add_library(glint_render STATIC visibility.cpp lighting.cpp render.cpp render_images.cpp font.cpp
+              mesh_standin.cpp culling.cpp)
+  target_link_libraries(glint_render PUBLIC glint::glint glint_scene embree TBB::tbb PRIVATE xsimd)
+  # Both shading passes must round alike (docs/render.md §3): no contraction
+  # into FMA, on any target.
+  set_source_files_properties(render.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+  add_executable(glint_tool main.cpp commands.cpp cmd_render.cpp render_report.cpp png.cpp
                  truth.cpp cmd_figure.cpp svg.cpp raster.cpp figures/plane.cpp figures/construction.cpp
                  figures/projection.cpp figures/miss.cpp figures/placements.cpp figures/accuracy.cpp)
   # The figures evaluate the reference's inline formulas (kernels/reference)
@@ -29,6 +40,6 @@ if(GLINT_BUILD_TOOLS)
                               figures/miss.cpp figures/placements.cpp figures/accuracy.cpp
                               PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   set_target_properties(glint_tool PROPERTIES OUTPUT_NAME glint)
-  target_link_libraries(glint_tool PRIVATE glint::glint glint_mesh_io CLI11::CLI11 nlohmann_json::nlohmann_json PNG::PNG)
+  target_link_libraries(glint_tool PRIVATE glint::glint glint_render glint_mesh_io CLI11::CLI11 nlohmann_json::nlohmann_json PNG::PNG)
   target_compile_definitions(glint_tool PRIVATE GLINT_TOOL_BUILD_TYPE="$<IF:$<CONFIG:>,unspecified,$<CONFIG>>")
 endif()

@@ -1,6 +1,11 @@
-// glint render: the scene with and without glint's culling, side by side.
+// glint render: the whole frame of a many-light renderer, with and without
+// glint (docs/render.md): Embree visibility, glint::Mesh classification,
+// per-pixel Blinn-Phong over N lights, each stage timed over several frames.
+#include <tbb/global_control.h>
+#include <tbb/info.h>
 #include <unistd.h>
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,14 +13,17 @@
 #include <fstream>
 
 #include <glm/geometric.hpp>
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "culling.hpp"
 #include "glint/glint.hpp"
+#include "lighting.hpp"
 #include "mesh_io.hpp"
+#include "mesh_standin.hpp"
 #include "render.hpp"
+#include "render_images.hpp"
+#include "render_report.hpp"
 #include "scene_defaults.hpp"
+#include "visibility.hpp"
 
 namespace glint::tools {
 namespace {
@@ -30,8 +38,25 @@ void parse_size(const std::string& text, int& w, int& h) {
   w = a, h = b;
 }
 
-// Step names on stderr while a terminal is watching (the whole render of a
-// large mesh takes seconds).
+// A whole number in [lo, hi]; `text` empty: `fallback`.
+int parse_count(const std::string& text, const char* what, int lo, int hi, int fallback) {
+  if (text.empty()) return fallback;
+  std::size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw UsageError(std::string(what) + ": '" + text + "' is not a whole number");
+  if (v < lo || v > hi)
+    throw UsageError(std::string(what) + ": " + text + " is out of range (" + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ")");
+  return int(v);
+}
+
+// Step names on stderr while a terminal is watching.
 struct Progress {
   bool on = isatty(2);
   void step(const char* what) const {
@@ -52,15 +77,20 @@ double timed(F&& f) {
 }  // namespace
 
 int run_render(const RenderArgs& args) {
+  // Every argument is checked before anything is loaded or written.
   int width = 0, height = 0;
   parse_size(args.size, width, height);
   if (!std::isfinite(args.shininess) || !(args.shininess > 0)) throw UsageError("--shininess must be finite and > 0");
-  const Spot spot{float(args.shininess)};
-  spot_radius(spot);
+  spot_radius(Spot{float(args.shininess)});  // also finite as a float
+  if (!std::isfinite(float(args.shininess))) throw UsageError("--shininess is too large");
   const std::optional<glm::vec3> eye_arg =
       args.eye.empty() ? std::nullopt : std::optional(parse_vector(args.eye, "--eye"));
   const std::optional<glm::vec3> light_arg =
       args.light.empty() ? std::nullopt : std::optional(parse_vector(args.light, "--light"));
+  const int light_count = parse_count(args.lights, "--lights", 1, int(max_lights), light_arg ? 1 : 8);
+  if (light_arg && light_count != 1) throw UsageError("--light places one light: give --lights 1 or no --lights");
+  const int threads = parse_count(args.threads, "--threads", 1, 1024, int(tbb::info::default_concurrency()));
+  const int frame_count = parse_count(args.frames, "--frames", 2, 1000, 9);
 
   Progress progress;
   progress.step("loading the mesh");
@@ -83,84 +113,110 @@ int run_render(const RenderArgs& args) {
   float radius = 0.0f;
   for (const auto& p : mesh.positions) radius = std::max(radius, glm::length(p - centre));
   if (!std::isfinite(radius) || !(radius > 0.0f)) throw UsageError("the mesh has no extent (all vertices equal or not finite)");
-  const Camera camera{eye_arg.value_or(centre + default_view_offset() * radius), centre};
+  const Camera camera{eye_arg.value_or(centre + default_view_direction() * (default_render_eye_distance() * radius)), centre};
   if (glm::length(camera.eye - centre) <= 1e-6f * radius) throw UsageError("--eye is at the mesh's centre");
-  Lighting lighting;
-  lighting.light_position = light_arg.value_or(centre + default_light_offset() * radius);
-  lighting.eye = camera.eye;
-  lighting.shininess = float(args.shininess);
+  Lighting lighting = light_arg ? single_light(*light_arg, centre, radius) : default_lighting(light_count, centre, radius);
+  lighting.material.shininess = float(args.shininess);
 
   std::error_code ec;
   std::filesystem::create_directories(args.out_dir, ec);
   if (ec) throw UsageError(args.out_dir + ": cannot create folder: " + ec.message());
 
-  const TriangleNormals tris = TriangleNormals::gather(mesh.normals, mesh.indices);
-  progress.step("rasterizing");
+  // oneTBB runs visibility, classification and both shading passes alike.
+  const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+
+  RenderSummary summary;
+  summary.mesh = args.mesh.empty() ? "(embedded default scene)" : args.mesh;
+  summary.width = width, summary.height = height, summary.threads = threads;
+  progress.step("building glint::Mesh");
+  glint::Mesh classifier;
+  summary.mesh_build_seconds = timed([&] { classifier = glint::Mesh::build(mesh.positions, mesh.normals, mesh.indices); });
+  summary.triangles = classifier.size();
+  summary.clusters = classifier.cluster_count();
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> groups;
+  for (const auto& c : classifier.clusters()) groups.emplace_back(c.first, c.count);
+  const BoundingSpheres spheres = BoundingSpheres::build(mesh, classifier.cluster_order(), groups);
+  progress.step("building the Embree scene");
+  const RayScene rays(mesh);
+  summary.ray_scene_build_seconds = rays.build_seconds();
+  summary.packet_width = rays.packet_width();
+  const Shader shader(mesh, lighting, camera.eye);
+  std::vector<glint::Light> lights;
+  for (const PointLight& l : lighting.lights) lights.push_back(glint::Light::point(l.position));
+  const glint::Eye eye = glint::Eye::at(camera.eye);
+
+  // The frames: the same view each time, every buffer reused as a renderer's
+  // would be. The two shading passes alternate which goes first.
   VisibilityBuffer vb;
-  const double raster_s = timed([&] { vb = rasterize(mesh, camera, width, height); });
-  progress.step("classifying (glint::place)");
-  // Twice: the second, timed run has its buffers, as a renderer's every frame would.
-  Culling culling;
-  classify(mesh, tris, lighting.light_position, camera.eye, spot, culling);
-  classify(mesh, tris, lighting.light_position, camera.eye, spot, culling);
-  std::vector<std::uint8_t> skip(tris.size());
-  std::size_t skipped = 0;
-  for (std::size_t t = 0; t < tris.size(); ++t) skipped += skip[t] = culling.classes[t] == Placement::outside;
-  progress.step("shading the reference");
-  // Each shading pass twice, the second timed (same reason).
-  Image reference = shade(vb, mesh, lighting, nullptr), culled = shade(vb, mesh, lighting, skip.data());
-  const double reference_s = timed([&] { reference = shade(vb, mesh, lighting, nullptr); });
-  progress.step("shading with glint's culling");
-  const double glint_s = timed([&] { culled = shade(vb, mesh, lighting, skip.data()); });
-  const Image classes = classes_image(vb, mesh, lighting, reinterpret_cast<const std::uint8_t*>(culling.classes.data()));
-  std::size_t covered = 0, skipped_pixels = 0;
-  for (std::uint32_t t : vb.triangle)
-    if (t != kNoTriangle) ++covered, skipped_pixels += skip[t];
-  const int difference = max_channel_difference(reference, culled);
+  std::vector<std::uint64_t> masks(classifier.size());
+  std::vector<Spot> spots;
+  std::uint64_t always = 0;
+  Image reference, culled;
+  for (int f = 0; f < frame_count; ++f) {
+    progress.step(("frame " + std::to_string(f + 1) + " of " + std::to_string(frame_count)).c_str());
+    StageTimes t;
+    t.visibility = timed([&] { rays.trace(camera, width, height, vb); });
+    t.classification = timed([&] {
+      // Cutoffs from where the lights are (docs/render.md §3), then the masks.
+      summary.cutoffs = choose_cutoffs(lighting, spheres, spheres.nearest_distance(glm::dvec3(camera.eye)), camera.eye);
+      spots.clear();
+      always = 0;
+      for (std::size_t j = 0; j < summary.cutoffs.size(); ++j) {
+        spots.push_back(summary.cutoffs[j].spot);
+        always |= std::uint64_t(summary.cutoffs[j].always_evaluated) << j;
+      }
+      classifier.specular_masks(lights, eye, spots, masks, glint::Threads::all);
+    });
+    const auto shade_reference = [&] { t.reference_shading = timed([&] { shader.shade(vb, nullptr, 0, reference); }); };
+    const auto shade_glint = [&] { t.glint_shading = timed([&] { shader.shade(vb, masks.data(), always, culled); }); };
+    if (f % 2 == 0)
+      shade_reference(), shade_glint();
+    else
+      shade_glint(), shade_reference();
+    summary.frames.push_back(t);
+  }
+
+  progress.step("counting and drawing");
+  const std::size_t pixels = vb.triangle.size();
+  std::vector<std::uint8_t> evaluated_reference(pixels), evaluated_glint(pixels);
+  Image scratch;
+  shader.shade(vb, nullptr, 0, scratch, evaluated_reference.data());
+  shader.shade(vb, masks.data(), always, scratch, evaluated_glint.data());
+  for (std::size_t i = 0; i < pixels; ++i) {
+    summary.covered_pixels += vb.triangle[i] != kNoTriangle;
+    summary.reference_evaluations += evaluated_reference[i];
+    summary.glint_evaluations += evaluated_glint[i];
+  }
+  std::uint64_t bits = 0;
+  for (std::uint64_t m : masks) bits += std::uint64_t(std::popcount(m | always));
+  summary.skipped_bits_share = 1.0 - double(bits) / (double(masks.size()) * double(lights.size()));
+  summary.max_pixel_difference = max_channel_difference(reference, culled);
+  std::vector<Placement> classes(classifier.size());
+  classifier.place(lights[0], eye, spots[0], classes, glint::Threads::all);
+  for (Placement c : classes) ++summary.classes[std::size_t(c)];
+  summary.lighting = lighting;
 
   progress.step("writing");
   const std::filesystem::path dir(args.out_dir);
   write_png((dir / "reference.png").string(), reference);
   write_png((dir / "glint.png").string(), culled);
-  write_png((dir / "classes.png").string(), classes);
-  nlohmann::json j = {{"mesh", args.mesh.empty() ? "(embedded default scene)" : args.mesh},
-                      {"triangles", tris.size()},
-                      {"size", {width, height}},
-                      {"shininess", args.shininess},
-                      {"spot_radius_degrees", spot_radius(spot) * 180.0 / M_PI},
-                      {"isa", std::string(to_string(active_isa()))},
-                      {"skipped_triangle_share", double(skipped) / double(tris.size())},
-                      {"skipped_pixel_share", covered ? double(skipped_pixels) / double(covered) : 0.0},
-                      {"classification_ms", culling.seconds * 1e3},
-                      {"raster_ms", raster_s * 1e3},
-                      {"shading_reference_ms", reference_s * 1e3},
-                      {"shading_glint_ms", glint_s * 1e3},
-                      {"shading_speedup", reference_s / glint_s},
-                      {"speedup_including_classification", reference_s / (glint_s + culling.seconds)},
-                      {"max_pixel_difference", difference}};
-  for (int k = 0; k < 5; ++k) {
-    std::size_t n = 0;
-    for (Placement c : culling.classes) n += c == Placement(k);
-    j["classes"][std::string(to_string(Placement(k)))] = n;
-  }
+  char caption[96];
+  std::snprintf(caption, sizeof caption, "light 1 of %zu, cutoff %.2g", lights.size(), double(spots[0].cutoff));
+  write_png((dir / "classes.png").string(),
+            classes_image(vb, mesh, lighting.lights[0].position, reinterpret_cast<const std::uint8_t*>(classes.data()), caption));
+  const double covered = double(std::max<std::size_t>(summary.covered_pixels, 1));
+  write_png((dir / "lights.png").string(),
+            lights_image(vb, evaluated_glint.data(), int(lights.size()), double(summary.glint_evaluations) / covered,
+                         double(summary.reference_evaluations) / covered));
+  const nlohmann::json j = report_json(summary);
   std::ofstream((dir / "render.json").string()) << j.dump(2) << "\n";
   progress.step("");
-  if (args.json) {
+  if (args.json)
     std::printf("%s\n", j.dump().c_str());
-  } else {
-    std::printf("glint render: %s, %zu triangles, %dx%d, shininess %g (spot radius %.2f°), ISA %s\n",
-                args.mesh.empty() ? "embedded default scene" : args.mesh.c_str(), tris.size(), width, height,
-                args.shininess, spot_radius(spot) * 180.0 / M_PI, std::string(to_string(active_isa())).c_str());
-    std::printf("  specular skipped on %.2f%% of triangles, %.2f%% of covered pixels\n",
-                100.0 * double(skipped) / double(tris.size()), covered ? 100.0 * double(skipped_pixels) / double(covered) : 0.0);
-    std::printf("  classification %.2f ms; shading: reference %.2f ms, glint %.2f ms: %.2fx (%.2fx with classification)\n",
-                culling.seconds * 1e3, reference_s * 1e3, glint_s * 1e3, reference_s / glint_s,
-                reference_s / (glint_s + culling.seconds));
-    std::printf("  rasterization (shared) %.2f ms; largest pixel difference %d/255\n", raster_s * 1e3, difference);
-    std::printf("  wrote %s/{reference,glint,classes}.png and render.json\n", args.out_dir.c_str());
-  }
-  if (difference > 1) {
-    std::fprintf(stderr, "glint: pixel difference %d exceeds the 1/255 bound: a bug\n", difference);
+  else
+    print_report(summary, j, args.out_dir);
+  if (summary.max_pixel_difference > 1) {
+    std::fprintf(stderr, "glint: pixel difference %d exceeds the 1/255 bound: a bug\n", summary.max_pixel_difference);
     return 1;
   }
   return 0;

@@ -51,6 +51,7 @@ struct FigureArgs {
 };
 struct RenderArgs {
   std::string mesh, out_dir, size, light, eye;
+  std::string lights, threads, frames;  // whole numbers, checked by run_render; empty: the default
   double shininess = 128;
   bool json = false;
 };

@@ -4,7 +4,8 @@
 //   glint detect MESH [--method safe] [--index] [--h X,Y,Z | --light X,Y,Z --view X,Y,Z] [--isa ISA] [--out FILE] [--json]
 //                [--truth-samples N [--seed S]]
 //   glint place  MESH --shininess N [--cutoff C] [--h ... | --light ... --view ...] [--isa ISA] [--out FILE] [--json]
-//   glint render [MESH] [--out DIR] [--size WxH] [--shininess N] [--light X,Y,Z] [--eye X,Y,Z] [--json]
+//   glint render [MESH] [--out DIR] [--size WxH] [--lights N | --light X,Y,Z] [--shininess N] [--eye X,Y,Z]
+//                [--threads N] [--frames N] [--json]
 //   glint figure projection|miss|placements|accuracy --out FILE.svg|png [options]
 //   glint info
 //
@@ -41,13 +42,17 @@ int main(int argc, char** argv) {
   add_common_options(*p, place.common);
 
   RenderArgs render;
-  auto* r = app.add_subcommand("render", "render reference.png, glint.png and classes.png");
+  auto* r = app.add_subcommand("render", "render and time a frame with and without glint: reference.png, glint.png, "
+                                          "classes.png, lights.png, render.json");
   r->add_option("mesh", render.mesh, "mesh file (default: the embedded scene)");
   r->add_option("--out", render.out_dir, "output folder")->default_val("out");
-  r->add_option("--size", render.size, "image size WxH")->default_val("960x540");
+  r->add_option("--size", render.size, "image size WxH")->default_val("1280x720");
+  r->add_option("--lights", render.lights, "number of coloured point lights, 1 to 64 (default 8)");
+  r->add_option("--light", render.light, "one white point light at X,Y,Z (instead of --lights)");
   r->add_option("--shininess", render.shininess, "Blinn-Phong exponent n (> 0)")->default_val(128.0);
-  r->add_option("--light", render.light, "point light position X,Y,Z (default: above left of the eye)");
   r->add_option("--eye", render.eye, "eye position X,Y,Z (default: in front of the mesh)");
+  r->add_option("--threads", render.threads, "oneTBB threads for every stage (default: all cores)");
+  r->add_option("--frames", render.frames, "frames rendered and timed, 2 to 1000; the first is reported apart (default 9)");
   r->add_flag("--json", render.json, "print the numbers as one JSON object");
 
   FigureArgs figure;

@@ -1,164 +1,167 @@
 #include "render.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec4.hpp>
-
-#include "font.hpp"
+#include <xsimd/xsimd.hpp>
 
 namespace glint::tools {
-
-VisibilityBuffer rasterize(const Mesh& mesh, const Camera& camera, int width, int height) {
-  VisibilityBuffer vb;
-  vb.width = width, vb.height = height;
-  const std::size_t pixels = std::size_t(width) * std::size_t(height);
-  vb.triangle.assign(pixels, kNoTriangle);
-  vb.b1.assign(pixels, 0.0f);
-  vb.b2.assign(pixels, 0.0f);
-  std::vector<float> depth(pixels, 1.0f);
-
-  // Near and far planes from the scene's extent around the eye.
-  float far_distance = 0.0f;
-  for (const auto& p : mesh.positions) far_distance = std::max(far_distance, glm::length(p - camera.eye));
-  const float near_distance = std::max(far_distance * 1e-3f, 1e-4f);
-  const glm::mat4 view = glm::lookAt(camera.eye, camera.target, camera.up);
-  const glm::mat4 projection = glm::perspective(glm::radians(camera.fov_y_degrees), float(width) / float(height),
-                                                near_distance, far_distance * 1.01f + near_distance);
-  const glm::mat4 clip = projection * view;
-
-  std::vector<glm::vec4> screen(mesh.positions.size());  // x, y in pixels, z in [-1, 1], w = 1/clip.w
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    const glm::vec4 c = clip * glm::vec4(mesh.positions[v], 1.0f);
-    if (!(c.w > near_distance * 0.5f)) {
-      screen[v] = glm::vec4(NAN);
-      continue;
-    }
-    const float inv_w = 1.0f / c.w;
-    screen[v] = glm::vec4((c.x * inv_w * 0.5f + 0.5f) * float(width), (0.5f - c.y * inv_w * 0.5f) * float(height),
-                          c.z * inv_w, inv_w);
-  }
-
-  for (std::size_t t = 0; t * 3 < mesh.indices.size(); ++t) {
-    const glm::vec4 s0 = screen[mesh.indices[3 * t]], s1 = screen[mesh.indices[3 * t + 1]],
-                    s2 = screen[mesh.indices[3 * t + 2]];
-    if (std::isnan(s0.x) || std::isnan(s1.x) || std::isnan(s2.x)) continue;
-    const float area = (s1.x - s0.x) * (s2.y - s0.y) - (s2.x - s0.x) * (s1.y - s0.y);
-    if (!(std::fabs(area) > 1e-12f)) continue;
-    const int x0 = std::max(0, int(std::floor(std::min({s0.x, s1.x, s2.x}))));
-    const int x1 = std::min(width - 1, int(std::ceil(std::max({s0.x, s1.x, s2.x}))));
-    const int y0 = std::max(0, int(std::floor(std::min({s0.y, s1.y, s2.y}))));
-    const int y1 = std::min(height - 1, int(std::ceil(std::max({s0.y, s1.y, s2.y}))));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const float px = float(x) + 0.5f, py = float(y) + 0.5f;
-        // Screen-space barycentrics (edge functions), inclusive.
-        const float e0 = ((s1.x - px) * (s2.y - py) - (s2.x - px) * (s1.y - py)) / area;
-        const float e1 = ((s2.x - px) * (s0.y - py) - (s0.x - px) * (s2.y - py)) / area;
-        const float e2 = 1.0f - e0 - e1;
-        if (e0 < 0.0f || e1 < 0.0f || e2 < 0.0f) continue;
-        const float z = e0 * s0.z + e1 * s1.z + e2 * s2.z;
-        const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
-        if (!(z < depth[i]) || z < -1.0f) continue;
-        depth[i] = z;
-        // Perspective-correct: weights over 1/w.
-        const float w0 = e0 * s0.w, w1 = e1 * s1.w, w2 = e2 * s2.w, sum = w0 + w1 + w2;
-        vb.triangle[i] = std::uint32_t(t);
-        vb.b1[i] = w1 / sum;
-        vb.b2[i] = w2 / sum;
-      }
-  }
-  return vb;
-}
-
 namespace {
 
-std::uint8_t to_byte(float c) { return std::uint8_t(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f)); }
+// The SIMD batch of the per-pixel set-up and the diffuse loop: the build's
+// baseline (SSE2 on x86-64: 4 pixels), one pixel per lane.
+using Batch = xsimd::batch<float>;
+using Bits = xsimd::batch<std::uint32_t>;
+constexpr int kLanes = int(Batch::size);
+constexpr int kTile = 16;  // pixels per tile side
+static_assert(kTile % kLanes == 0);
 
-struct Surface {
-  glm::vec3 position, normal;
-};
-
-Surface surface_at(const VisibilityBuffer& vb, const Mesh& mesh, std::size_t i) {
-  const std::uint32_t t = vb.triangle[i];
-  const float b1 = vb.b1[i], b2 = vb.b2[i], b0 = 1.0f - b1 - b2;
-  const std::uint32_t v0 = mesh.indices[3 * t], v1 = mesh.indices[3 * t + 1], v2 = mesh.indices[3 * t + 2];
-  // The blended normal: a positive combination of the vertex normals, so it
-  // lies in the spherical triangle glint classified.
-  return {b0 * mesh.positions[v0] + b1 * mesh.positions[v1] + b2 * mesh.positions[v2],
-          glm::normalize(b0 * mesh.normals[v0] + b1 * mesh.normals[v1] + b2 * mesh.normals[v2])};
+// Round to the nearest byte (halves up); NaN gives 0. Equal inputs give equal
+// bytes, inputs closer than 1 - 2^-15 steps give bytes within 1 (docs/render.md §3).
+std::uint8_t to_byte(float c) {
+  c = c >= 0.0f ? c : 0.0f;
+  c = c <= 1.0f ? c : 1.0f;
+  return std::uint8_t(c * 255.0f + 0.5f);
 }
 
-// Background where nothing is drawn; colour(surface, triangle, out) elsewhere.
-template <class Colour>
-Image paint(const VisibilityBuffer& vb, const Mesh& mesh, Colour&& colour) {
-  Image image(vb.width, vb.height);
-  for (std::size_t i = 0; i < vb.triangle.size(); ++i) {
-    std::uint8_t* out = image.rgb.data() + 3 * i;
-    if (vb.triangle[i] == kNoTriangle)
-      out[0] = 18, out[1] = 18, out[2] = 24;
-    else
-      colour(surface_at(vb, mesh, i), vb.triangle[i], out);
-  }
-  return image;
-}
+Batch normalize_length(const Batch& x, const Batch& y, const Batch& z) { return Batch(1.0f) / xsimd::sqrt(x * x + y * y + z * z); }
 
 }  // namespace
 
-Image shade(const VisibilityBuffer& vb, const Mesh& mesh, const Lighting& light, const std::uint8_t* skip_specular) {
-  return paint(vb, mesh, [&](const Surface& s, std::uint32_t triangle, std::uint8_t* out) {
-    const glm::vec3 l = glm::normalize(light.light_position - s.position);
-    const float n_dot_l = glm::dot(s.normal, l);
-    const float diffuse = light.diffuse * std::max(n_dot_l, 0.0f);
-    float specular = 0.0f;
-    if (n_dot_l > 0.0f && !(skip_specular && skip_specular[triangle])) {
-      const glm::vec3 h = glm::normalize(l + glm::normalize(light.eye - s.position));
-      specular = light.specular * std::pow(std::max(glm::dot(s.normal, h), 0.0f), light.shininess);
-      if (!(specular >= 0.0f)) specular = 0.0f;  // light exactly opposite the eye: h undefined
-    }
-    const glm::vec3 c = light.albedo * (light.ambient + diffuse) + glm::vec3(specular);
-    out[0] = to_byte(c.r), out[1] = to_byte(c.g), out[2] = to_byte(c.b);
-  });
+Shader::Shader(const Mesh& mesh, const Lighting& lighting, const glm::vec3& eye)
+    : indices_(mesh.indices), eye_(eye), material_(lighting.material),
+      inv_falloff2_(1.0f / (lighting.falloff * lighting.falloff)) {
+  if (lighting.lights.size() > 64) throw std::invalid_argument("at most 64 lights");
+  vertices_.reserve(mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) vertices_.push_back({mesh.positions[v], mesh.normals[v]});
+  for (const PointLight& l : lighting.lights) {
+    position_.push_back(l.position);
+    diffuse_.push_back(material_.diffuse * l.intensity * l.colour);
+    specular_.push_back(material_.specular * l.intensity * l.colour);
+  }
 }
 
-Image classes_image(const VisibilityBuffer& vb, const Mesh& mesh, const Lighting& light, const std::uint8_t* classes) {
-  static const unsigned char kColour[5][3] = {
-      {70, 90, 130},    // outside: specular skipped
-      {240, 150, 40},   // outside_crossing
-      {60, 200, 90},    // inside
-      {240, 230, 60},   // inside_crossing
-      {230, 60, 60},    // covering
-  };
-  static const char* kName[5] = {"outside", "outside_crossing", "inside", "inside_crossing", "covering"};
-  Image image = paint(vb, mesh, [&](const Surface& s, std::uint32_t triangle, std::uint8_t* out) {
-    const float shape = 0.45f + 0.55f * std::max(glm::dot(s.normal, glm::normalize(light.light_position - s.position)), 0.0f);
-    const unsigned char* c = kColour[std::min<unsigned>(classes[triangle], 4)];
-    for (int k = 0; k < 3; ++k) out[k] = std::uint8_t(float(c[k]) * shape);
-  });
-  // Legend: a swatch and the class name per line, top-left.
-  const int scale = std::max(1, vb.height / 300);
-  for (int k = 0; k < 5; ++k) {
-    const int y = 8 * scale + k * 10 * scale;
-    for (int dy = 0; dy < 7 * scale; ++dy)
-      for (int dx = 0; dx < 7 * scale; ++dx)
-        if (8 * scale + dx < image.width && y + dy < image.height) {
-          std::uint8_t* p = image.at(8 * scale + dx, y + dy);
-          p[0] = kColour[k][0], p[1] = kColour[k][1], p[2] = kColour[k][2];
+void Shader::shade(const VisibilityBuffer& vb, const std::uint64_t* masks, std::uint64_t always, Image& out,
+                   std::uint8_t* evaluated) const {
+  out.width = vb.width, out.height = vb.height;
+  out.rgb.resize(std::size_t(vb.width) * std::size_t(vb.height) * 3);
+  const int lights = int(position_.size());
+  const float shininess = material_.shininess;
+  const glm::vec3 ambient = material_.ambient * material_.albedo, albedo = material_.albedo;
+  const int tiles_x = (vb.width + kTile - 1) / kTile, tiles_y = (vb.height + kTile - 1) / kTile;
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& tiles) {
+    // One batch of pixels: its corners gathered lane by lane; per light and
+    // lane, what the specular terms reuse from the diffuse loop.
+    alignas(64) float corner[18][kLanes], b1[kLanes], b2[kLanes];
+    alignas(64) float nx[kLanes], ny[kLanes], nz[kLanes], vx[kLanes], vy[kLanes], vz[kLanes];
+    alignas(64) float red[kLanes], green[kLanes], blue[kLanes];
+    alignas(64) float lx[64][kLanes], ly[64][kLanes], lz[64][kLanes], falloff[64][kLanes];
+    alignas(64) std::uint32_t lit_low[kLanes], lit_high[kLanes];
+    std::uint32_t triangle[kLanes];
+    for (int tile = tiles.begin(); tile < tiles.end(); ++tile) {
+      const int x0 = tile % tiles_x * kTile, y0 = tile / tiles_x * kTile;
+      const int x1 = std::min(x0 + kTile, vb.width), y1 = std::min(y0 + kTile, vb.height);
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; x += kLanes) {
+          const std::size_t first = std::size_t(y) * std::size_t(vb.width) + std::size_t(x);
+          const int lanes = std::min(kLanes, x1 - x);
+          int some = -1;  // a covered lane: the uncovered ones compute its pixel, then drop it
+          for (int k = 0; k < kLanes; ++k) {
+            triangle[k] = k < lanes ? vb.triangle[first + std::size_t(k)] : kNoTriangle;
+            if (some < 0 && triangle[k] != kNoTriangle) some = k;
+          }
+          if (some < 0) {
+            for (int k = 0; k < lanes; ++k) {
+              std::copy(kBackground, kBackground + 3, out.rgb.data() + 3 * (first + std::size_t(k)));
+              if (evaluated) evaluated[first + std::size_t(k)] = 0;
+            }
+            continue;
+          }
+          for (int k = 0; k < kLanes; ++k) {
+            const int from = triangle[k] != kNoTriangle ? k : some;
+            const std::uint32_t* v = indices_.data() + 3 * std::size_t(triangle[from]);
+            for (int c = 0; c < 3; ++c) {
+              const ShadingVertex& sv = vertices_[v[c]];
+              for (int a = 0; a < 3; ++a) corner[3 * c + a][k] = sv.position[a], corner[9 + 3 * c + a][k] = sv.normal[a];
+            }
+            b1[k] = vb.b1[first + std::size_t(from)], b2[k] = vb.b2[first + std::size_t(from)];
+          }
+          // The hit point and the blended normal (surface_at, lane-wise).
+          const auto load = [](const float* f) { return Batch::load_aligned(f); };
+          const Batch w1 = load(b1), w2 = load(b2), w0 = Batch(1.0f) - w1 - w2;
+          const auto blend = [&](int row) { return w0 * load(corner[row]) + w1 * load(corner[row + 3]) + w2 * load(corner[row + 6]); };
+          const Batch px = blend(0), py = blend(1), pz = blend(2);
+          Batch mx = blend(9), my = blend(10), mz = blend(11);
+          const Batch inv_m = normalize_length(mx, my, mz);
+          mx *= inv_m, my *= inv_m, mz *= inv_m;
+          Batch ex = Batch(eye_.x) - px, ey = Batch(eye_.y) - py, ez = Batch(eye_.z) - pz;
+          const Batch inv_e = normalize_length(ex, ey, ez);
+          ex *= inv_e, ey *= inv_e, ez *= inv_e;
+
+          // Diffuse: every light, for the whole batch.
+          const Batch zero(0.0f), one(1.0f), k(inv_falloff2_);
+          Batch r(0.0f), g(0.0f), b(0.0f), low(0.0f), high(0.0f);
+          for (int j = 0; j < lights; ++j) {
+            const Batch dx = Batch(position_[j].x) - px, dy = Batch(position_[j].y) - py, dz = Batch(position_[j].z) - pz;
+            const Batch d2 = dx * dx + dy * dy + dz * dz;
+            const Batch inv_d = one / xsimd::sqrt(d2);
+            const Batch cosine = (mx * dx + my * dy + mz * dz) * inv_d;
+            const Batch a = one / (one + d2 * k);
+            const auto in_front = cosine > zero;
+            const Batch w = xsimd::select(in_front, a * cosine, zero);
+            r += w * Batch(diffuse_[j].r), g += w * Batch(diffuse_[j].g), b += w * Batch(diffuse_[j].b);
+            (dx * inv_d).store_aligned(lx[j]), (dy * inv_d).store_aligned(ly[j]), (dz * inv_d).store_aligned(lz[j]);
+            a.store_aligned(falloff[j]);
+            // Bit j of the lit mask, lane-wise (bit patterns moved, not computed).
+            const Batch bit = xsimd::bitwise_cast<Batch>(Bits(std::uint32_t(1) << (j & 31)));
+            (j < 32 ? low : high) |= xsimd::select(in_front, bit, zero);
+          }
+          r.store_aligned(red), g.store_aligned(green), b.store_aligned(blue);
+          mx.store_aligned(nx), my.store_aligned(ny), mz.store_aligned(nz);
+          ex.store_aligned(vx), ey.store_aligned(vy), ez.store_aligned(vz);
+          xsimd::bitwise_cast<Bits>(low).store_aligned(lit_low), xsimd::bitwise_cast<Bits>(high).store_aligned(lit_high);
+
+          // Specular, pixel by pixel: the lit lights whose bit is set, one by
+          // one; all of them for the reference, glint's survivors for glint.
+          for (int q = 0; q < lanes; ++q) {
+            const std::size_t i = first + std::size_t(q);
+            std::uint8_t* rgb = out.rgb.data() + 3 * i;
+            const std::uint32_t t = triangle[q];
+            if (t == kNoTriangle) {
+              std::copy(kBackground, kBackground + 3, rgb);
+              if (evaluated) evaluated[i] = 0;
+              continue;
+            }
+            const std::uint64_t lit = std::uint64_t(lit_low[q]) | std::uint64_t(lit_high[q]) << 32;
+            std::uint64_t todo = masks ? lit & (masks[t] | always) : lit;
+            if (evaluated) evaluated[i] = std::uint8_t(std::popcount(todo));
+            glm::vec3 specular(0.0f);
+            for (; todo; todo &= todo - 1) {
+              const int j = std::countr_zero(todo);
+              const float hx = lx[j][q] + vx[q], hy = ly[j][q] + vy[q], hz = lz[j][q] + vz[q];
+              const float n_dot_h = (nx[q] * hx + ny[q] * hy + nz[q] * hz) / std::sqrt(hx * hx + hy * hy + hz * hz);
+              if (n_dot_h > 0.0f) specular += specular_[std::size_t(j)] * (falloff[j][q] * std::pow(n_dot_h, shininess));
+            }
+            const glm::vec3 c = ambient + albedo * glm::vec3(red[q], green[q], blue[q]) + specular;
+            rgb[0] = to_byte(c.r), rgb[1] = to_byte(c.g), rgb[2] = to_byte(c.b);
+          }
         }
-    static const unsigned char white[3] = {235, 235, 235};
-    draw_text(image, 18 * scale, y, kName[k], white, scale);
-  }
-  return image;
+    }
+  });
 }
 
 int max_channel_difference(const Image& a, const Image& b) {
+  if (a.rgb.size() != b.rgb.size()) return 255;
   int worst = 0;
-  for (std::size_t i = 0; i < std::min(a.rgb.size(), b.rgb.size()); ++i)
-    worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
-  return a.rgb.size() == b.rgb.size() ? worst : 255;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+  return worst;
 }
 
 }  // namespace glint::tools

@@ -1,53 +1,75 @@
-// A small software renderer for the tool: rasterize once into a visibility
-// buffer (triangle id and perspective-correct barycentrics per pixel), then
-// shade that buffer with per-pixel Blinn-Phong, with or without the specular
-// term on chosen triangles. Shading is what glint's culling changes, so the
-// two shading passes are timed against each other on identical visibility.
+// The render demo's shading: per-pixel Blinn-Phong summed over N point lights
+// (docs/render.md §1), over a visibility buffer. One function shades both
+// images; the glint image differs from the reference only in that light j's
+// specular term is evaluated just where the pixel's triangle has bit j set.
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "default_scene.hpp"
+#include "lighting.hpp"
 #include "png.hpp"
+#include "visibility.hpp"
 
 namespace glint::tools {
 
-struct Camera {
-  glm::vec3 eye, target, up{0.0f, 1.0f, 0.0f};
-  float fov_y_degrees = 40.0f;
+inline constexpr unsigned char kBackground[3] = {18, 18, 24};
+
+// A vertex as the shading pass reads it: position and normal side by side
+// (one cache line for both, where separate arrays would cost two).
+struct ShadingVertex {
+  glm::vec3 position, normal;
 };
 
-inline constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>::max();
+// The hit point of a covered pixel, b0 P0 + b1 P1 + b2 P2 with b0 = 1 - b1 - b2,
+// and its shading normal: the vertex normals blended alike (a positive
+// combination, which glint's guarantee is about), normalized. (The shading
+// pass computes the same, 4 or 8 pixels at a time.)
+struct SurfacePoint {
+  glm::vec3 position, normal;
+};
+inline SurfacePoint surface_at(const VisibilityBuffer& vb, const Mesh& mesh, std::size_t pixel) {
+  const std::uint32_t* v = mesh.indices.data() + 3 * std::size_t(vb.triangle[pixel]);
+  const float b1 = vb.b1[pixel], b2 = vb.b2[pixel], b0 = 1.0f - b1 - b2;
+  const auto blend = [&](const std::vector<glm::vec3>& a) { return b0 * a[v[0]] + b1 * a[v[1]] + b2 * a[v[2]]; };
+  return {blend(mesh.positions), glm::normalize(blend(mesh.normals))};
+}
 
-struct VisibilityBuffer {
-  int width = 0, height = 0;
-  std::vector<std::uint32_t> triangle;  // kNoTriangle where nothing is drawn
-  std::vector<float> b1, b2;            // barycentrics of corners 1 and 2 (corner 0: 1 - b1 - b2)
+class Shader {
+ public:
+  // At most 64 lights (one mask bit each); throws std::invalid_argument.
+  Shader(const Mesh&, const Lighting&, const glm::vec3& eye);
+
+  // Shades every pixel of `vb` into `out` (resized), tiles of 16 x 16 pixels
+  // spread over oneTBB's threads. Per pixel (docs/render.md §1): the hit
+  // point, normal, view direction and the diffuse sum over every light are
+  // computed for a SIMD batch of neighbouring pixels at once; then each
+  // pixel's specular terms one by one, light by light, for the lights whose
+  // bit is set. masks == nullptr: the reference, every light's
+  // specular term wherever the light is in front of the shading normal.
+  // Otherwise one word per triangle: light j's specular term only where bit j
+  // of (masks[t] | always) is set. `evaluated`, if not null, gets per pixel
+  // the number of lights whose specular term was evaluated.
+  void shade(const VisibilityBuffer& vb, const std::uint64_t* masks, std::uint64_t always, Image& out,
+             std::uint8_t* evaluated = nullptr) const;
+
+  std::size_t light_count() const { return position_.size(); }
+
+ private:
+  std::vector<ShadingVertex> vertices_;
+  std::vector<std::uint32_t> indices_;
+  glm::vec3 eye_;
+  Material material_;
+  float inv_falloff2_;
+  // Per light: position, k_d I c, k_s I c.
+  std::vector<glm::vec3> position_, diffuse_, specular_;
 };
 
-// Triangles with a corner behind the camera's near plane are not drawn.
-VisibilityBuffer rasterize(const Mesh&, const Camera&, int width, int height);
-
-struct Lighting {
-  glm::vec3 light_position;  // point light, white, intensity 1
-  glm::vec3 eye;
-  float shininess = 64.0f;
-  float ambient = 0.06f, diffuse = 0.7f, specular = 0.6f;  // specular * intensity <= 1
-  glm::vec3 albedo{0.55f, 0.62f, 0.78f};
-};
-
-// skip_specular: null, or one byte per triangle (1: skip the specular term).
-Image shade(const VisibilityBuffer&, const Mesh&, const Lighting&, const std::uint8_t* skip_specular);
-
-// Mesh coloured by a per-triangle class (0..4, see glint::Placement), lightly
-// shaded by the diffuse term for shape, with a legend.
-Image classes_image(const VisibilityBuffer&, const Mesh&, const Lighting&, const std::uint8_t* classes);
-
-// Largest per-channel difference between two images of the same size.
+// Largest per-channel difference between two images (255 if their sizes differ).
 int max_channel_difference(const Image&, const Image&);
 
 }  // namespace glint::tools

@@ -1,0 +1,135 @@
+#include "lighting.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include <glm/geometric.hpp>
+
+#include "scene_defaults.hpp"
+
+namespace glint::tools {
+namespace {
+
+float attenuation(double distance, double falloff) { return float(1.0 / (1.0 + (distance / falloff) * (distance / falloff))); }
+
+// Fully saturated hue h in [0, 1) mixed with white: largest channel 1.
+glm::vec3 pastel(double hue) {
+  const double k[3] = {5.0, 3.0, 1.0};
+  glm::vec3 c;
+  for (int i = 0; i < 3; ++i) {
+    const double x = std::fmod(k[i] + hue * 6.0, 6.0);
+    c[i] = float(1.0 - std::max(0.0, std::min({x, 4.0 - x, 1.0})));  // HSV, s = 1, v = 1
+  }
+  return 0.45f * c + glm::vec3(0.55f);
+}
+
+}  // namespace
+
+Lighting single_light(const glm::vec3& position, const glm::vec3& centre, float radius) {
+  Lighting l;
+  l.falloff = radius;
+  l.lights.push_back({position, glm::vec3(1.0f), 1.0f / attenuation(glm::length(position - centre), radius)});
+  return l;
+}
+
+Lighting default_lighting(int count, const glm::vec3& centre, float radius) {
+  if (count == 1) return single_light(centre + default_light_offset() * radius, centre, radius);
+  Lighting l;
+  l.falloff = radius;
+  // A frame about the default light direction.
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(default_light_direction()));
+  const glm::dvec3 side = glm::normalize(glm::cross(axis, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 up = glm::cross(side, axis);
+  const double cap = 70.0 * std::numbers::pi / 180.0, golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int j = 0; j < count; ++j) {
+    // Fibonacci spiral over the cap: even spacing for any count.
+    const double z = 1.0 - (1.0 - std::cos(cap)) * (j + 0.5) / count, r = std::sqrt(1.0 - z * z);
+    const double phi = golden * j;
+    const glm::dvec3 dir = z * axis + r * std::cos(phi) * side + r * std::sin(phi) * up;
+    // Distances spread by the golden ratio's fractions: near and far mixed.
+    const double distance = 1.3 + 3.7 * std::fmod(0.5 + j * 0.6180339887498949, 1.0);
+    const glm::vec3 position = centre + glm::vec3(dir * distance) * radius;
+    const float equal_irradiance = 1.2f / float(count) / attenuation(distance * radius, radius);
+    l.lights.push_back({position, pastel(double(j) / count), equal_irradiance});
+  }
+  return l;
+}
+
+BoundingSpheres BoundingSpheres::build(const Mesh& mesh, std::span<const std::uint32_t> order,
+                                       std::span<const std::pair<std::uint32_t, std::uint32_t>> groups) {
+  BoundingSpheres s;
+  for (const glm::vec3& p : mesh.positions)
+    for (int k = 0; k < 3; ++k) s.max_coordinate = std::max(s.max_coordinate, double(std::fabs(p[k])));
+  s.centre.reserve(groups.size());
+  s.radius.reserve(groups.size());
+  for (const auto& [first, count] : groups) {
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (std::uint32_t i = first; i < first + count; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const glm::dvec3 p(mesh.positions[mesh.indices[3 * std::size_t(order[i]) + k]]);
+        lo = glm::min(lo, p), hi = glm::max(hi, p);
+      }
+    const glm::dvec3 c = (lo + hi) * 0.5;
+    double r = 0;
+    for (std::uint32_t i = first; i < first + count; ++i)
+      for (int k = 0; k < 3; ++k)
+        r = std::max(r, glm::length(glm::dvec3(mesh.positions[mesh.indices[3 * std::size_t(order[i]) + k]]) - c));
+    s.centre.push_back(c);
+    s.radius.push_back(r * (1.0 + 1e-12));  // over the double rounding of the lengths
+  }
+  return s;
+}
+
+double BoundingSpheres::nearest_distance(const glm::dvec3& p) const {
+  double d = INFINITY;
+  for (std::size_t k = 0; k < centre.size(); ++k) d = std::min(d, glm::length(p - centre[k]) - radius[k]);
+  // NaN (a non-finite point, a non-finite vertex) or inside a sphere: 0.
+  return d > 0 ? d * (1.0 - 1e-12) : 0.0;
+}
+
+std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const BoundingSpheres& spheres, double eye_distance,
+                                        const glm::vec3& eye) {
+  const Material& m = lighting.material;
+  const double s = m.shininess, u = std::ldexp(1.0, -24);
+  const std::size_t count = lighting.lights.size();
+  double R = spheres.max_coordinate;  // docs/render.md §4: the magnitude that sets the position rounding
+  for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(eye[k])));
+  for (const PointLight& l : lighting.lights)
+    for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(l.position[k])));
+
+  std::vector<LightCutoff> out;
+  for (const PointLight& light : lighting.lights) {
+    LightCutoff c{};
+    c.nearest_distance = spheres.nearest_distance(glm::dvec3(light.position));
+    const double brightest = std::max({light.colour.r, light.colour.g, light.colour.b});
+    c.weight = double(m.specular) * double(light.intensity) * brightest *
+               (1.0 / (1.0 + std::pow(c.nearest_distance / double(lighting.falloff), 2)));
+    c.share = kSkippedBudget / double(count);  // §3: equal shares
+    // §4: the angle the renderer's float n and h may be off the exact ones
+    // glint's guarantee is about; infinite when the light or eye may touch
+    // the mesh.
+    constexpr double kConditioning = 64;  // |l + v| >= 1/64, |blend| >= sum b_i |N_i| / 64
+    c.rounding_turn = kConditioning * (13 * u * R / c.nearest_distance + 13 * u * R / eye_distance + 10 * u) +
+                      kConditioning * 6 * u;
+    // §3: term <= weight * (1 + 2^-20) * (cos(rho - turn) + 8u)^s <= share.
+    const double x = std::pow(c.share / (c.weight * (1.0 + std::ldexp(1.0, -20))), 1.0 / s) - 8 * u;
+    const double rho = (x >= 1.0 ? 0.0 : std::acos(std::max(x, 0.0))) + c.rounding_turn;
+    double cutoff = rho < std::numbers::pi / 2 ? std::pow(std::cos(rho), s) : 0.0;
+    // The float Spot must not be narrower than the double one.
+    float f = float(std::min(cutoff, 1.0));
+    if (double(f) > cutoff) f = std::nextafter(f, 0.0f);
+    f = std::min(f, std::nextafter(1.0f, 0.0f));
+    // No valid Spot is this wide: the light's specular term is evaluated
+    // everywhere (its bits forced to 1; glint::Mesh still gets a valid Spot).
+    c.always_evaluated = !(f >= std::numeric_limits<float>::min());
+    c.spot = Spot{m.shininess, c.always_evaluated ? std::numeric_limits<float>::min() : f};
+    if (!std::isfinite(c.weight)) throw std::invalid_argument("a light has no finite brightness bound");
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace glint::tools

@@ -1,0 +1,85 @@
+// The render demo's lights, material, and each light's spot cutoff: chosen so
+// that the specular terms glint lets the renderer skip add up, at any pixel,
+// to less than what rounds away in an 8-bit image (docs/render.md §3-§4).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "default_scene.hpp"
+#include "glint/glint.hpp"
+
+namespace glint::tools {
+
+// A coloured point light. Its radiance at distance d is
+// intensity * colour * attenuation(d), attenuation(d) = 1 / (1 + (d / falloff)^2):
+// inverse-square far away, bounded (<= 1) near the light.
+struct PointLight {
+  glm::vec3 position;
+  glm::vec3 colour{1.0f};  // largest channel 1
+  float intensity = 1.0f;
+};
+
+// Blinn-Phong, one material for the whole mesh (docs/render.md §1).
+struct Material {
+  float ambient = 0.06f, diffuse = 0.7f, specular = 0.6f;  // k_a, k_d, k_s
+  glm::vec3 albedo{0.55f, 0.62f, 0.78f};
+  float shininess = 128.0f;
+};
+
+struct Lighting {
+  std::vector<PointLight> lights;
+  float falloff = 1.0f;  // the distance at which attenuation is 1/2
+  Material material;
+};
+
+// `count` coloured lights (1..64) around a mesh of bounding sphere (centre,
+// radius), on the eye's side: directions on a spiral over a 70-degree cap
+// about the tool's default light direction, distances from 1.3 to 5 radii
+// (the nearest a few tenths of a radius from the surface of a round mesh),
+// hues around the colour wheel. One light: white, at the tool's default
+// position. Intensities make every light give the same irradiance at the
+// centre, the sum 1 (one light) or 1.2. The falloff distance is the radius.
+Lighting default_lighting(int count, const glm::vec3& centre, float radius);
+// One white light at `position`, its irradiance at `centre` 1.
+Lighting single_light(const glm::vec3& position, const glm::vec3& centre, float radius);
+
+// The spheres of groups of triangles (e.g. glint::Mesh's clusters), for a
+// lower bound of the distance from a point to the mesh.
+struct BoundingSpheres {
+  std::vector<glm::dvec3> centre;
+  std::vector<double> radius;
+  double max_coordinate = 0;  // largest |coordinate| of any vertex
+  // Groups: triangles order[first .. first + count) (cluster order).
+  static BoundingSpheres build(const Mesh&, std::span<const std::uint32_t> order,
+                               std::span<const std::pair<std::uint32_t, std::uint32_t>> groups);
+  // <= the distance from p to every triangle (0 if p may be on or in one).
+  double nearest_distance(const glm::dvec3& p) const;
+};
+
+// Light j's share of the error budget and the cutoff that keeps every
+// specular term skipped under it (docs/render.md §3).
+struct LightCutoff {
+  double nearest_distance;  // lower bound of the light's distance to the mesh
+  double weight;            // k_s * intensity * largest colour channel * attenuation(nearest_distance)
+  double share;             // the budget's share: skipped terms of this light stay <= share
+  double rounding_turn;     // radians the renderer's float directions may be off (§4)
+  Spot spot;                // shininess and cutoff handed to glint::Mesh
+  bool always_evaluated;    // no cutoff is small enough (the light or eye may touch the mesh)
+};
+
+// The budget for all skipped specular terms of a pixel, per channel: 0.95 of
+// one 8-bit step; the other 0.05 covers the float sums (docs/render.md §3).
+inline constexpr double kSkippedBudget = 0.95 / 255.0;
+
+// Equal shares of kSkippedBudget (the split that skips the most, §3), one
+// cutoff per light. `eye_distance` is a lower bound of the eye's distance to
+// the mesh. Throws std::invalid_argument when a light has no valid spot
+// (e.g. a non-finite position).
+std::vector<LightCutoff> choose_cutoffs(const Lighting&, const BoundingSpheres&, double eye_distance,
+                                        const glm::vec3& eye);
+
+}  // namespace glint::tools
