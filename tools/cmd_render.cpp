@@ -16,14 +16,11 @@
 
 #include "commands.hpp"
 #include "glint/glint.hpp"
-#include "lighting.hpp"
 #include "mesh_io.hpp"
-#include "mesh_standin.hpp"
-#include "render.hpp"
+#include "render_frame.hpp"
 #include "render_images.hpp"
 #include "render_report.hpp"
 #include "scene_defaults.hpp"
-#include "visibility.hpp"
 
 namespace glint::tools {
 namespace {
@@ -113,7 +110,9 @@ int run_render(const RenderArgs& args) {
   float radius = 0.0f;
   for (const auto& p : mesh.positions) radius = std::max(radius, glm::length(p - centre));
   if (!std::isfinite(radius) || !(radius > 0.0f)) throw UsageError("the mesh has no extent (all vertices equal or not finite)");
-  const Camera camera{eye_arg.value_or(centre + default_view_direction() * (default_render_eye_distance() * radius)), centre};
+  // The default eye: along the tool's view direction, as near as keeps the
+  // mesh's box in 90% of the frame.
+  const Camera camera = eye_arg ? Camera{*eye_arg, centre} : framing_camera(lo, hi, centre, default_view_direction(), width, height);
   if (glm::length(camera.eye - centre) <= 1e-6f * radius) throw UsageError("--eye is at the mesh's centre");
   Lighting lighting = light_arg ? single_light(*light_arg, centre, radius) : default_lighting(light_count, centre, radius);
   lighting.material.shininess = float(args.shininess);
@@ -128,47 +127,24 @@ int run_render(const RenderArgs& args) {
   RenderSummary summary;
   summary.mesh = args.mesh.empty() ? "(embedded default scene)" : args.mesh;
   summary.width = width, summary.height = height, summary.threads = threads;
-  progress.step("building glint::Mesh");
-  glint::Mesh classifier;
-  summary.mesh_build_seconds = timed([&] { classifier = glint::Mesh::build(mesh.positions, mesh.normals, mesh.indices); });
-  summary.triangles = classifier.size();
-  summary.clusters = classifier.cluster_count();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> groups;
-  for (const auto& c : classifier.clusters()) groups.emplace_back(c.first, c.count);
-  const BoundingSpheres spheres = BoundingSpheres::build(mesh, classifier.cluster_order(), groups);
-  progress.step("building the Embree scene");
-  const RayScene rays(mesh);
-  summary.ray_scene_build_seconds = rays.build_seconds();
-  summary.packet_width = rays.packet_width();
-  const Shader shader(mesh, lighting, camera.eye);
-  std::vector<glint::Light> lights;
-  for (const PointLight& l : lighting.lights) lights.push_back(glint::Light::point(l.position));
-  const glint::Eye eye = glint::Eye::at(camera.eye);
+  progress.step("building glint::Mesh and the Embree scene");
+  RenderFrame frame(mesh, lighting, camera, width, height);
+  summary.triangles = frame.classifier().size();
+  summary.clusters = frame.classifier().cluster_count();
+  summary.mesh_build_seconds = frame.mesh_build_seconds();
+  summary.ray_scene_build_seconds = frame.ray_scene().build_seconds();
+  summary.packet_width = frame.ray_scene().packet_width();
 
   // The frames: the same view each time, every buffer reused as a renderer's
   // would be. The two shading passes alternate which goes first.
-  VisibilityBuffer vb;
-  std::vector<std::uint64_t> masks(classifier.size());
-  std::vector<Spot> spots;
-  std::uint64_t always = 0;
   Image reference, culled;
   for (int f = 0; f < frame_count; ++f) {
     progress.step(("frame " + std::to_string(f + 1) + " of " + std::to_string(frame_count)).c_str());
     StageTimes t;
-    t.visibility = timed([&] { rays.trace(camera, width, height, vb); });
-    t.classification = timed([&] {
-      // Cutoffs from where the lights are (docs/render.md §3), then the masks.
-      summary.cutoffs = choose_cutoffs(lighting, spheres, spheres.nearest_distance(glm::dvec3(camera.eye)), camera.eye);
-      spots.clear();
-      always = 0;
-      for (std::size_t j = 0; j < summary.cutoffs.size(); ++j) {
-        spots.push_back(summary.cutoffs[j].spot);
-        always |= std::uint64_t(summary.cutoffs[j].always_evaluated) << j;
-      }
-      classifier.specular_masks(lights, eye, spots, masks, glint::Threads::all);
-    });
-    const auto shade_reference = [&] { t.reference_shading = timed([&] { shader.shade(vb, nullptr, 0, reference); }); };
-    const auto shade_glint = [&] { t.glint_shading = timed([&] { shader.shade(vb, masks.data(), always, culled); }); };
+    t.visibility = timed([&] { frame.visibility(); });
+    t.classification = timed([&] { frame.classification(); });
+    const auto shade_reference = [&] { t.reference_shading = timed([&] { frame.reference_shading(reference); }); };
+    const auto shade_glint = [&] { t.glint_shading = timed([&] { frame.glint_shading(culled); }); };
     if (f % 2 == 0)
       shade_reference(), shade_glint();
     else
@@ -176,23 +152,27 @@ int run_render(const RenderArgs& args) {
     summary.frames.push_back(t);
   }
 
+  // Untimed: what each pass evaluated, the difference, light 1's classes.
   progress.step("counting and drawing");
+  const VisibilityBuffer& vb = frame.visibility_buffer();
   const std::size_t pixels = vb.triangle.size();
   std::vector<std::uint8_t> evaluated_reference(pixels), evaluated_glint(pixels);
   Image scratch;
-  shader.shade(vb, nullptr, 0, scratch, evaluated_reference.data());
-  shader.shade(vb, masks.data(), always, scratch, evaluated_glint.data());
+  frame.reference_shading(scratch, evaluated_reference.data());
+  frame.glint_shading(scratch, evaluated_glint.data());
   for (std::size_t i = 0; i < pixels; ++i) {
     summary.covered_pixels += vb.triangle[i] != kNoTriangle;
     summary.reference_evaluations += evaluated_reference[i];
     summary.glint_evaluations += evaluated_glint[i];
   }
   std::uint64_t bits = 0;
-  for (std::uint64_t m : masks) bits += std::uint64_t(std::popcount(m | always));
-  summary.skipped_bits_share = 1.0 - double(bits) / (double(masks.size()) * double(lights.size()));
+  for (std::uint64_t m : frame.masks()) bits += std::uint64_t(std::popcount(m | frame.always_evaluated()));
+  summary.skipped_bits_share = 1.0 - double(bits) / (double(frame.masks().size()) * double(lighting.lights.size()));
   summary.max_pixel_difference = max_channel_difference(reference, culled);
-  std::vector<Placement> classes(classifier.size());
-  classifier.place(lights[0], eye, spots[0], classes, glint::Threads::all);
+  summary.cutoffs = frame.cutoffs();
+  const Spot first_spot = frame.cutoffs()[0].spot;
+  std::vector<Placement> classes(frame.classifier().size());
+  frame.classifier().place(frame.lights()[0], frame.eye(), first_spot, classes, glint::Threads::all);
   for (Placement c : classes) ++summary.classes[std::size_t(c)];
   summary.lighting = lighting;
 
@@ -201,12 +181,12 @@ int run_render(const RenderArgs& args) {
   write_png((dir / "reference.png").string(), reference);
   write_png((dir / "glint.png").string(), culled);
   char caption[96];
-  std::snprintf(caption, sizeof caption, "light 1 of %zu, cutoff %.2g", lights.size(), double(spots[0].cutoff));
+  std::snprintf(caption, sizeof caption, "light 1 of %zu, cutoff %.2g", lighting.lights.size(), double(first_spot.cutoff));
   write_png((dir / "classes.png").string(),
             classes_image(vb, mesh, lighting.lights[0].position, reinterpret_cast<const std::uint8_t*>(classes.data()), caption));
   const double covered = double(std::max<std::size_t>(summary.covered_pixels, 1));
   write_png((dir / "lights.png").string(),
-            lights_image(vb, evaluated_glint.data(), int(lights.size()), double(summary.glint_evaluations) / covered,
+            lights_image(vb, evaluated_glint.data(), int(lighting.lights.size()), double(summary.glint_evaluations) / covered,
                          double(summary.reference_evaluations) / covered));
   const nlohmann::json j = report_json(summary);
   std::ofstream((dir / "render.json").string()) << j.dump(2) << "\n";

@@ -23,7 +23,7 @@ glm::vec3 pastel(double hue) {
     const double x = std::fmod(k[i] + hue * 6.0, 6.0);
     c[i] = float(1.0 - std::max(0.0, std::min({x, 4.0 - x, 1.0})));  // HSV, s = 1, v = 1
   }
-  return 0.45f * c + glm::vec3(0.55f);
+  return 0.65f * c + glm::vec3(0.35f);
 }
 
 }  // namespace
@@ -52,31 +52,37 @@ Lighting default_lighting(int count, const glm::vec3& centre, float radius) {
     // Distances spread by the golden ratio's fractions: near and far mixed.
     const double distance = 1.3 + 3.7 * std::fmod(0.5 + j * 0.6180339887498949, 1.0);
     const glm::vec3 position = centre + glm::vec3(dir * distance) * radius;
-    const float equal_irradiance = 1.2f / float(count) / attenuation(distance * radius, radius);
+    const float equal_irradiance = 2.0f / float(count) / attenuation(distance * radius, radius);
     l.lights.push_back({position, pastel(double(j) / count), equal_irradiance});
   }
   return l;
 }
 
+namespace {
+bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+}  // namespace
+
 BoundingSpheres BoundingSpheres::build(const Mesh& mesh, std::span<const std::uint32_t> order,
                                        std::span<const std::pair<std::uint32_t, std::uint32_t>> groups) {
+  // Only finite vertices: a triangle with another is never hit (Embree skips it).
   BoundingSpheres s;
   for (const glm::vec3& p : mesh.positions)
-    for (int k = 0; k < 3; ++k) s.max_coordinate = std::max(s.max_coordinate, double(std::fabs(p[k])));
+    if (finite(p))
+      for (int k = 0; k < 3; ++k) s.max_coordinate = std::max(s.max_coordinate, double(std::fabs(p[k])));
   s.centre.reserve(groups.size());
   s.radius.reserve(groups.size());
   for (const auto& [first, count] : groups) {
+    const auto corners = [&](auto&& f) {
+      for (std::uint32_t i = first; i < first + count; ++i)
+        for (int k = 0; k < 3; ++k)
+          if (const glm::vec3& p = mesh.positions[mesh.indices[3 * std::size_t(order[i]) + k]]; finite(p)) f(glm::dvec3(p));
+    };
     glm::dvec3 lo(INFINITY), hi(-INFINITY);
-    for (std::uint32_t i = first; i < first + count; ++i)
-      for (int k = 0; k < 3; ++k) {
-        const glm::dvec3 p(mesh.positions[mesh.indices[3 * std::size_t(order[i]) + k]]);
-        lo = glm::min(lo, p), hi = glm::max(hi, p);
-      }
+    corners([&](const glm::dvec3& p) { lo = glm::min(lo, p), hi = glm::max(hi, p); });
+    if (!(lo.x <= hi.x)) continue;  // no finite vertex
     const glm::dvec3 c = (lo + hi) * 0.5;
     double r = 0;
-    for (std::uint32_t i = first; i < first + count; ++i)
-      for (int k = 0; k < 3; ++k)
-        r = std::max(r, glm::length(glm::dvec3(mesh.positions[mesh.indices[3 * std::size_t(order[i]) + k]]) - c));
+    corners([&](const glm::dvec3& p) { r = std::max(r, glm::length(p - c)); });
     s.centre.push_back(c);
     s.radius.push_back(r * (1.0 + 1e-12));  // over the double rounding of the lengths
   }
@@ -84,9 +90,10 @@ BoundingSpheres BoundingSpheres::build(const Mesh& mesh, std::span<const std::ui
 }
 
 double BoundingSpheres::nearest_distance(const glm::dvec3& p) const {
+  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return 0.0;
   double d = INFINITY;
   for (std::size_t k = 0; k < centre.size(); ++k) d = std::min(d, glm::length(p - centre[k]) - radius[k]);
-  // NaN (a non-finite point, a non-finite vertex) or inside a sphere: 0.
+  // Inside a sphere: 0.
   return d > 0 ? d * (1.0 - 1e-12) : 0.0;
 }
 
@@ -95,38 +102,40 @@ std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const Bounding
   const Material& m = lighting.material;
   const double s = m.shininess, u = std::ldexp(1.0, -24);
   const std::size_t count = lighting.lights.size();
-  double R = spheres.max_coordinate;  // docs/render.md §4: the magnitude that sets the position rounding
+  // §4: the coordinate magnitude that sets the renderer's position rounding.
+  double R = spheres.max_coordinate;
   for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(eye[k])));
   for (const PointLight& l : lighting.lights)
     for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(l.position[k])));
+  const double position_error = 20 * u * R;  // |computed d - exact d|, for the light and the eye alike
+  constexpr double kConditioning = 64;        // assumed: |l + v| >= 1/64, sum b_i |N_i| <= 64 |sum b_i N_i|
+  const double turn_of_normal = std::numbers::pi / 2 * kConditioning * 9 * u + 2 * u;
+  const double turn_of_eye = eye_distance > 2 * position_error ? position_error / eye_distance : INFINITY;
 
   std::vector<LightCutoff> out;
   for (const PointLight& light : lighting.lights) {
     LightCutoff c{};
     c.nearest_distance = spheres.nearest_distance(glm::dvec3(light.position));
     const double brightest = std::max({light.colour.r, light.colour.g, light.colour.b});
-    c.weight = double(m.specular) * double(light.intensity) * brightest *
-               (1.0 / (1.0 + std::pow(c.nearest_distance / double(lighting.falloff), 2)));
+    const double near = std::max(0.0, c.nearest_distance - position_error) / double(lighting.falloff);
+    c.weight = double(m.specular) * double(light.intensity) * brightest / (1.0 + near * near);
     c.share = kSkippedBudget / double(count);  // §3: equal shares
-    // §4: the angle the renderer's float n and h may be off the exact ones
-    // glint's guarantee is about; infinite when the light or eye may touch
-    // the mesh.
-    constexpr double kConditioning = 64;  // |l + v| >= 1/64, |blend| >= sum b_i |N_i| / 64
-    c.rounding_turn = kConditioning * (13 * u * R / c.nearest_distance + 13 * u * R / eye_distance + 10 * u) +
-                      kConditioning * 6 * u;
-    // §3: term <= weight * (1 + 2^-20) * (cos(rho - turn) + 8u)^s <= share.
-    const double x = std::pow(c.share / (c.weight * (1.0 + std::ldexp(1.0, -20))), 1.0 / s) - 8 * u;
-    const double rho = (x >= 1.0 ? 0.0 : std::acos(std::max(x, 0.0))) + c.rounding_turn;
-    double cutoff = rho < std::numbers::pi / 2 ? std::pow(std::cos(rho), s) : 0.0;
-    // The float Spot must not be narrower than the double one.
+    const double turn_of_light =
+        c.nearest_distance > 2 * position_error ? position_error / c.nearest_distance : INFINITY;
+    c.rounding_turn = turn_of_normal + std::numbers::pi / 2 * kConditioning * (turn_of_light + turn_of_eye + 10 * u);
+    // §4: every computed term <= weight (1 + 2^-20) (cos(rho - turn) + 10u)^s <= share.
+    const double x = std::pow(c.share / (c.weight * (1.0 + std::ldexp(1.0, -20))), 1.0 / s) - 10 * u;
+    const double rho = (x >= 1.0 ? 0.0 : std::acos(std::max(x, -1.0))) + c.rounding_turn;
+    const double cutoff = rho < std::numbers::pi / 2 ? std::pow(std::cos(rho), s) * (1.0 - std::ldexp(1.0, -30)) : 0.0;
+    // The float Spot must be no narrower than the double one.
     float f = float(std::min(cutoff, 1.0));
     if (double(f) > cutoff) f = std::nextafter(f, 0.0f);
     f = std::min(f, std::nextafter(1.0f, 0.0f));
-    // No valid Spot is this wide: the light's specular term is evaluated
-    // everywhere (its bits forced to 1; glint::Mesh still gets a valid Spot).
+    // No valid Spot is this wide (the light or eye may touch the mesh, or a
+    // non-finite input): the light's specular term is evaluated everywhere
+    // (its bits forced to 1; glint::Mesh still gets a valid Spot).
     c.always_evaluated = !(f >= std::numeric_limits<float>::min());
     c.spot = Spot{m.shininess, c.always_evaluated ? std::numeric_limits<float>::min() : f};
-    if (!std::isfinite(c.weight)) throw std::invalid_argument("a light has no finite brightness bound");
     out.push_back(c);
   }
   return out;

@@ -42,7 +42,7 @@ struct Lighting {
 // (the nearest a few tenths of a radius from the surface of a round mesh),
 // hues around the colour wheel. One light: white, at the tool's default
 // position. Intensities make every light give the same irradiance at the
-// centre, the sum 1 (one light) or 1.2. The falloff distance is the radius.
+// centre, the sum 1 (one light) or 2. The falloff distance is the radius.
 Lighting default_lighting(int count, const glm::vec3& centre, float radius);
 // One white light at `position`, its irradiance at `centre` 1.
 Lighting single_light(const glm::vec3& position, const glm::vec3& centre, float radius);
@@ -61,24 +61,24 @@ struct BoundingSpheres {
 };
 
 // Light j's share of the error budget and the cutoff that keeps every
-// specular term skipped under it (docs/render.md §3).
+// specular term skipped under it (docs/render.md §3, §4).
 struct LightCutoff {
   double nearest_distance;  // lower bound of the light's distance to the mesh
-  double weight;            // k_s * intensity * largest colour channel * attenuation(nearest_distance)
-  double share;             // the budget's share: skipped terms of this light stay <= share
-  double rounding_turn;     // radians the renderer's float directions may be off (§4)
+  double weight;            // k_s * intensity * largest colour channel * attenuation at that distance
+  double share;             // this light's skipped terms stay <= share at every pixel
+  double rounding_turn;     // radians the renderer's float n and h may be off the exact ones (§4)
   Spot spot;                // shininess and cutoff handed to glint::Mesh
   bool always_evaluated;    // no cutoff is small enough (the light or eye may touch the mesh)
 };
 
 // The budget for all skipped specular terms of a pixel, per channel: 0.95 of
-// one 8-bit step; the other 0.05 covers the float sums (docs/render.md §3).
+// one 8-bit step; the rest covers the float sums and the rounding to bytes
+// (docs/render.md §3).
 inline constexpr double kSkippedBudget = 0.95 / 255.0;
 
 // Equal shares of kSkippedBudget (the split that skips the most, §3), one
 // cutoff per light. `eye_distance` is a lower bound of the eye's distance to
-// the mesh. Throws std::invalid_argument when a light has no valid spot
-// (e.g. a non-finite position).
+// the mesh.
 std::vector<LightCutoff> choose_cutoffs(const Lighting&, const BoundingSpheres&, double eye_distance,
                                         const glm::vec3& eye);
 

@@ -11,9 +11,6 @@ namespace glint::tools {
 inline glm::vec3 default_view_offset() { return {0.0f, 0.35f, 3.0f}; }   // in units of the mesh's radius
 inline glm::vec3 default_light_offset() { return {-2.0f, 2.5f, 3.0f}; }
 inline glm::vec3 default_view_direction() { return glm::normalize(default_view_offset()); }
-// `glint render`'s eye: along the view direction, this many radii from the
-// centre of the mesh's bounding sphere (the sphere nearly fills the height).
-inline float default_render_eye_distance() { return 2.7f; }
 inline glm::vec3 default_light_direction() { return glm::normalize(default_light_offset()); }
 
 }  // namespace glint::tools

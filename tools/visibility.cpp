@@ -41,6 +41,29 @@ bool RayDirections::pixel_of(const glm::vec3& q, float& px, float& py) const {
   return std::isfinite(px) && std::isfinite(py);
 }
 
+Camera framing_camera(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& target, const glm::vec3& direction,
+                      int width, int height, float fill) {
+  const glm::vec3 towards_eye = glm::normalize(direction);
+  const auto fits = [&](float distance) {
+    const Camera camera{target + towards_eye * distance, target};
+    const RayDirections rays(camera, width, height);
+    for (int k = 0; k < 8; ++k) {
+      float px = 0, py = 0;
+      if (!rays.pixel_of(glm::vec3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z), px, py)) return false;
+      if (std::fabs(px / float(width) - 0.5f) > 0.5f * fill || std::fabs(py / float(height) - 0.5f) > 0.5f * fill) return false;
+    }
+    return true;
+  };
+  // The box shrinks on screen as the eye backs away: bisect the distance.
+  float near = 0.0f, far = std::max(glm::length(hi - lo), 1e-30f);
+  for (int k = 0; k < 64 && !fits(far); ++k) far *= 2.0f;
+  for (int k = 0; k < 40; ++k) {
+    const float mid = 0.5f * (near + far);
+    (fits(mid) ? far : near) = mid;
+  }
+  return {target + towards_eye * far, target};
+}
+
 void VisibilityBuffer::resize(int w, int h) {
   width = w, height = h;
   const std::size_t pixels = std::size_t(w) * std::size_t(h);

@@ -42,6 +42,12 @@ struct RayDirections {
   int width_, height_;
 };
 
+// The camera looking at `target` from along `direction` (from the target
+// towards the eye), as close as it can be with the box [lo, hi] wholly in
+// front of it and inside the middle `fill` of the image's width and height.
+Camera framing_camera(const glm::vec3& lo, const glm::vec3& hi, const glm::vec3& target, const glm::vec3& direction,
+                      int width, int height, float fill = 0.9f);
+
 inline constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>::max();
 
 // Per pixel, row-major: the nearest triangle on the pixel's primary ray and
