@@ -102,6 +102,13 @@ if(GLINT_BUILD_TOOLS)
                              GLINT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(glint_tool_tests glint_tool)
   add_test(NAME tool COMMAND glint_tool_tests)
+
+  # The render demo's parts against double-precision oracles (docs/render.md).
+  add_executable(glint_render_tests test_render.cpp)
+  target_link_libraries(glint_render_tests PRIVATE glint_render doctest::doctest)
+  target_include_directories(glint_render_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(glint_render_tests PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME render COMMAND glint_render_tests)
 endif()
 
 # `glint figure`: every kind in both formats, the accuracy chart against

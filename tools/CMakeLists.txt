@@ -25,7 +25,7 @@ if(GLINT_BUILD_TOOLS)
   find_package(embree 3 REQUIRED CONFIG)
   find_package(TBB REQUIRED CONFIG)
   set_target_properties(embree TBB::tbb PROPERTIES IMPORTED_GLOBAL TRUE)
-  add_library(glint_render STATIC visibility.cpp lighting.cpp render.cpp render_frame.cpp render_images.cpp font.cpp
+  add_library(glint_render STATIC visibility.cpp lighting.cpp mesh_distance.cpp render.cpp render_frame.cpp render_images.cpp font.cpp
               mesh_standin.cpp culling.cpp)
   target_link_libraries(glint_render PUBLIC glint::glint glint_scene embree TBB::tbb PRIVATE xsimd)
   # Both shading passes must round alike (docs/render.md §3): no contraction

@@ -58,52 +58,13 @@ Lighting default_lighting(int count, const glm::vec3& centre, float radius) {
   return l;
 }
 
-namespace {
-bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
-}  // namespace
-
-BoundingSpheres BoundingSpheres::build(const Mesh& mesh, std::span<const std::uint32_t> order,
-                                       std::span<const std::pair<std::uint32_t, std::uint32_t>> groups) {
-  // Only finite vertices: a triangle with another is never hit (Embree skips it).
-  BoundingSpheres s;
-  for (const glm::vec3& p : mesh.positions)
-    if (finite(p))
-      for (int k = 0; k < 3; ++k) s.max_coordinate = std::max(s.max_coordinate, double(std::fabs(p[k])));
-  s.centre.reserve(groups.size());
-  s.radius.reserve(groups.size());
-  for (const auto& [first, count] : groups) {
-    const auto corners = [&](auto&& f) {
-      for (std::uint32_t i = first; i < first + count; ++i)
-        for (int k = 0; k < 3; ++k)
-          if (const glm::vec3& p = mesh.positions[mesh.indices[3 * std::size_t(order[i]) + k]]; finite(p)) f(glm::dvec3(p));
-    };
-    glm::dvec3 lo(INFINITY), hi(-INFINITY);
-    corners([&](const glm::dvec3& p) { lo = glm::min(lo, p), hi = glm::max(hi, p); });
-    if (!(lo.x <= hi.x)) continue;  // no finite vertex
-    const glm::dvec3 c = (lo + hi) * 0.5;
-    double r = 0;
-    corners([&](const glm::dvec3& p) { r = std::max(r, glm::length(p - c)); });
-    s.centre.push_back(c);
-    s.radius.push_back(r * (1.0 + 1e-12));  // over the double rounding of the lengths
-  }
-  return s;
-}
-
-double BoundingSpheres::nearest_distance(const glm::dvec3& p) const {
-  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return 0.0;
-  double d = INFINITY;
-  for (std::size_t k = 0; k < centre.size(); ++k) d = std::min(d, glm::length(p - centre[k]) - radius[k]);
-  // Inside a sphere: 0.
-  return d > 0 ? d * (1.0 - 1e-12) : 0.0;
-}
-
-std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const BoundingSpheres& spheres, double eye_distance,
-                                        const glm::vec3& eye) {
+std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const MeshDistance& distance, const glm::vec3& eye) {
   const Material& m = lighting.material;
   const double s = m.shininess, u = std::ldexp(1.0, -24);
   const std::size_t count = lighting.lights.size();
   // §4: the coordinate magnitude that sets the renderer's position rounding.
-  double R = spheres.max_coordinate;
+  double R = distance.max_coordinate();
+  const double eye_distance = distance.to(glm::dvec3(eye));
   for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(eye[k])));
   for (const PointLight& l : lighting.lights)
     for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(l.position[k])));
@@ -115,7 +76,7 @@ std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const Bounding
   std::vector<LightCutoff> out;
   for (const PointLight& light : lighting.lights) {
     LightCutoff c{};
-    c.nearest_distance = spheres.nearest_distance(glm::dvec3(light.position));
+    c.nearest_distance = distance.to(glm::dvec3(light.position));
     const double brightest = std::max({light.colour.r, light.colour.g, light.colour.b});
     const double near = std::max(0.0, c.nearest_distance - position_error) / double(lighting.falloff);
     c.weight = double(m.specular) * double(light.intensity) * brightest / (1.0 + near * near);

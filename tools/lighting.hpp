@@ -11,6 +11,7 @@
 
 #include "default_scene.hpp"
 #include "glint/glint.hpp"
+#include "mesh_distance.hpp"
 
 namespace glint::tools {
 
@@ -47,19 +48,6 @@ Lighting default_lighting(int count, const glm::vec3& centre, float radius);
 // One white light at `position`, its irradiance at `centre` 1.
 Lighting single_light(const glm::vec3& position, const glm::vec3& centre, float radius);
 
-// The spheres of groups of triangles (e.g. glint::Mesh's clusters), for a
-// lower bound of the distance from a point to the mesh.
-struct BoundingSpheres {
-  std::vector<glm::dvec3> centre;
-  std::vector<double> radius;
-  double max_coordinate = 0;  // largest |coordinate| of any vertex
-  // Groups: triangles order[first .. first + count) (cluster order).
-  static BoundingSpheres build(const Mesh&, std::span<const std::uint32_t> order,
-                               std::span<const std::pair<std::uint32_t, std::uint32_t>> groups);
-  // <= the distance from p to every triangle (0 if p may be on or in one).
-  double nearest_distance(const glm::dvec3& p) const;
-};
-
 // Light j's share of the error budget and the cutoff that keeps every
 // specular term skipped under it (docs/render.md §3, §4).
 struct LightCutoff {
@@ -76,10 +64,9 @@ struct LightCutoff {
 // (docs/render.md §3).
 inline constexpr double kSkippedBudget = 0.95 / 255.0;
 
-// Equal shares of kSkippedBudget (the split that skips the most, §3), one
-// cutoff per light. `eye_distance` is a lower bound of the eye's distance to
-// the mesh.
-std::vector<LightCutoff> choose_cutoffs(const Lighting&, const BoundingSpheres&, double eye_distance,
-                                        const glm::vec3& eye);
+// Equal shares of kSkippedBudget (docs/render.md §3: the split that skips
+// the most), one cutoff per light, from the lights' and the eye's distances
+// to the mesh.
+std::vector<LightCutoff> choose_cutoffs(const Lighting&, const MeshDistance&, const glm::vec3& eye);
 
 }  // namespace glint::tools

@@ -7,10 +7,10 @@
 namespace glint::tools {
 namespace {
 
-BoundingSpheres cluster_spheres(const Mesh& mesh, const glint::Mesh& classifier) {
+MeshDistance cluster_distance(const Mesh& mesh, const glint::Mesh& classifier) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> groups;
   for (const auto& c : classifier.clusters()) groups.emplace_back(c.first, c.count);
-  return BoundingSpheres::build(mesh, classifier.cluster_order(), groups);
+  return MeshDistance(mesh, classifier.cluster_order(), groups);
 }
 
 glint::Mesh build_timed(const Mesh& mesh, double& seconds) {
@@ -29,7 +29,7 @@ RenderFrame::RenderFrame(const Mesh& mesh, const Lighting& lighting, const Camer
       width_(width),
       height_(height),
       classifier_(build_timed(mesh, mesh_build_seconds_)),
-      spheres_(cluster_spheres(mesh, classifier_)),
+      distance_(cluster_distance(mesh, classifier_)),
       rays_(mesh),
       shader_(mesh, lighting, camera.eye),
       masks_(classifier_.size()) {
@@ -42,7 +42,7 @@ void RenderFrame::visibility() { rays_.trace(camera_, width_, height_, vb_); }
 void RenderFrame::classification() {
   // Cutoffs from where the lights and the eye are (docs/render.md §3), then
   // every light's bit of every triangle.
-  cutoffs_ = choose_cutoffs(lighting_, spheres_, spheres_.nearest_distance(glm::dvec3(camera_.eye)), camera_.eye);
+  cutoffs_ = choose_cutoffs(lighting_, distance_, camera_.eye);
   spots_.clear();
   always_ = 0;
   for (std::size_t j = 0; j < cutoffs_.size(); ++j) {
