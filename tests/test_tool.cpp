@@ -172,6 +172,19 @@ TEST_CASE("bad input: exit 2, one line naming the problem, nothing written") {
       {"render --size 20000x100", "out of range"},
       {"render --size 100", "malformed size"},
       {"render --shininess nan", "shininess"},
+      {"render --lights 65", "--lights: 65 is out of range (1 to 64)"},
+      {"render --lights 0", "--lights: 0 is out of range"},
+      {"render --lights eight", "--lights: 'eight' is not a whole number"},
+      {"render --lights 3.5", "not a whole number"},
+      {"render --lights ''", "not a whole number"},
+      {"render --threads 0", "--threads: 0 is out of range"},
+      {"render --threads two", "--threads: 'two' is not a whole number"},
+      {"render --threads -1", "out of range"},
+      {"render --frames 1", "--frames: 1 is out of range"},
+      {"render --light 1,2,3 --lights 3", "--light places one light"},
+      {"render --light 1,2", "malformed vector"},
+      {"render --eye 0,0,x", "malformed vector"},
+      {"render " + (scratch() / "garbage.obj").string(), "garbage.obj"},
       {"frobnicate", ""},
   };
   for (const auto& c : cases) {
@@ -189,23 +202,82 @@ TEST_CASE("bad input: exit 2, one line naming the problem, nothing written") {
   }
 }
 
-TEST_CASE("render writes three valid PNGs and a JSON whose pixel difference is <= 1") {
+TEST_CASE("render: 1, 3 and 64 lights, near and far: four valid PNGs, the numbers in JSON, difference <= 1") {
   const std::string bunny = std::string(GLINT_TEST_DATA) + "/bunny.obj";
-  for (const std::string mesh : {bunny, std::string()}) {
-    const fs::path dir = scratch() / (mesh.empty() ? "render_default" : "render_bunny");
-    const Run r = run("render " + mesh + " --out " + dir.string() + " --size 320x200 --shininess 96");
+  const std::string teapot = std::string(GLINT_TEST_DATA) + "/teapot.obj";
+  const struct {
+    std::string name, args;
+    int lights;
+  } cases[] = {
+      {"default_1", "--lights 1", 1},
+      {"default_64", "--lights 64 --shininess 40", 64},
+      {"bunny_3", bunny + " --lights 3 --threads 1", 3},
+      {"bunny_8", bunny, 8},
+      {"teapot_3", teapot + " --lights 3 --shininess 500", 3},
+      // One light 0.05 above the bunny's chest (it is 9.7 tall), one far away.
+      {"bunny_close", bunny + " --light -2.3744,3.6632,3.0031", 1},
+      {"bunny_far", bunny + " --light 50,80,100", 1},
+  };
+  for (const auto& c : cases) {
+    const fs::path dir = scratch() / ("render_" + c.name);
+    const Run r = run("render " + c.args + " --out " + dir.string() + " --size 160x90 --frames 3 --json");
+    CAPTURE(c.name);
     CAPTURE(r.err);
     REQUIRE(r.code == 0);
-    for (const char* name : {"reference.png", "glint.png", "classes.png"}) {
+    for (const char* name : {"reference.png", "glint.png", "classes.png", "lights.png"}) {
       const auto image = glint::tools::read_png((dir / name).string());
-      CHECK(image.width == 320);
-      CHECK(image.height == 200);
+      CHECK(image.width == 160);
+      CHECK(image.height == 90);
     }
+    // stdout (--json) and render.json hold the same object.
     const auto j = nlohmann::json::parse(slurp(dir / "render.json"));
+    CHECK(nlohmann::json::parse(r.out) == j);
+    CHECK(j["light_count"] == c.lights);
+    CHECK(j["lights"].size() == std::size_t(c.lights));
+    for (const auto& l : j["lights"]) {
+      CHECK(l["share"].get<double>() == doctest::Approx(0.95 / 255 / c.lights));
+      if (!l["always_evaluated"].get<bool>()) {
+        CHECK(l["cutoff"].get<double>() > 0);
+        CHECK(l["cutoff"].get<double>() < 1);
+      }
+    }
+    CHECK(j["error_bound"]["sum_of_light_shares"].get<double>() <= 0.95 / 255 + 1e-12);
     CHECK(j["max_pixel_difference"].get<int>() <= 1);
-    CHECK(j["skipped_triangle_share"].get<double>() > 0.5);
-    MESSAGE(std::string(mesh.empty() ? "default scene" : "bunny") << ": skipped " << j["skipped_triangle_share"]
-                                                       << " of triangles, shading speed-up " << j["shading_speedup"]
-                                                       << ", max pixel difference " << j["max_pixel_difference"]);
+    CHECK(j["error_bound"]["holds"] == true);
+    CHECK(j["frames"] == 3);
+    for (const char* stage : {"visibility", "classification", "reference_shading", "glint_shading"}) {
+      CHECK(j["frames_ms"][stage].size() == 3);
+      CHECK(j["median_ms"][stage].get<double>() > 0);
+      CHECK(j["first_frame_ms"][stage].get<double>() > 0);
+    }
+    CHECK(j["median_ms"]["reference_frame"].get<double>() > j["median_ms"]["reference_shading"].get<double>());
+    for (const char* ratio : {"shading", "classification_and_shading", "frame"}) CHECK(j["speedup"][ratio].get<double>() > 0);
+    const auto& e = j["specular_evaluations"];
+    CHECK(e["glint"].get<double>() <= e["reference"].get<double>());
+    CHECK(e["skipped_share"].get<double>() >= 0);
+    CHECK(e["skipped_share"].get<double>() <= 1);
+    CHECK(j["covered_pixels"].get<int>() > 0);
+    MESSAGE(c.name << ": " << 100 * e["skipped_share"].get<double>() << "% of specular terms skipped, max difference "
+                   << j["max_pixel_difference"] << ", speed-ups (noisy, small) " << j["speedup"].dump());
   }
+  // Most specular terms are skipped (the demo's point); --threads is honoured.
+  for (const char* name : {"default_1", "default_64", "bunny_8"})
+    CHECK(nlohmann::json::parse(slurp(scratch() / ("render_" + std::string(name)) / "render.json"))["specular_evaluations"]
+                                                                                                      ["skipped_share"]
+              .get<double>() > 0.5);
+  CHECK(nlohmann::json::parse(slurp(scratch() / "render_bunny_3" / "render.json"))["threads"] == 1);
+  // The close light is close, the far one far.
+  const auto near = nlohmann::json::parse(slurp(scratch() / "render_bunny_close" / "render.json"))["lights"][0];
+  CHECK(near["nearest_distance"].get<double>() < 0.06);
+  CHECK(near["always_evaluated"] == false);
+}
+
+TEST_CASE("render: without --json, the stages, the speed-ups and the bound on stdout") {
+  const fs::path dir = scratch() / "render_text";
+  const Run r = run("render --out " + dir.string() + " --size 96x64 --frames 2");
+  CAPTURE(r.err);
+  REQUIRE(r.code == 0);
+  for (const char* text : {"visibility", "classification", "shading", "speed-up", "whole frame", "skipped",
+                           "largest pixel difference", "lights.png", "render.json"})
+    CHECK(r.out.find(text) != std::string::npos);
 }

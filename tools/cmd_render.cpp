@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <bit>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,17 +36,21 @@ void parse_size(const std::string& text, int& w, int& h) {
   w = a, h = b;
 }
 
-// A whole number in [lo, hi]; `text` empty: `fallback`.
-int parse_count(const std::string& text, const char* what, int lo, int hi, int fallback) {
-  if (text.empty()) return fallback;
+// A whole number in [lo, hi]; not given: `fallback`.
+int parse_count(const RenderArgs::Count& arg, const char* what, int lo, int hi, int fallback) {
+  if (!arg.given) return fallback;
+  const std::string& text = arg.text;
   std::size_t used = 0;
   long v = 0;
   try {
     v = std::stol(text, &used);
+  } catch (const std::out_of_range&) {
+    throw UsageError(std::string(what) + ": " + text + " is out of range (" + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ")");
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size())
+  if (used == 0 || used != text.size() || std::isspace(static_cast<unsigned char>(text[0])))
     throw UsageError(std::string(what) + ": '" + text + "' is not a whole number");
   if (v < lo || v > hi)
     throw UsageError(std::string(what) + ": " + text + " is out of range (" + std::to_string(lo) + " to " +

@@ -51,7 +51,12 @@ struct FigureArgs {
 };
 struct RenderArgs {
   std::string mesh, out_dir, size, light, eye;
-  std::string lights, threads, frames;  // whole numbers, checked by run_render; empty: the default
+  // Whole numbers as typed, checked by run_render; not given: the default.
+  struct Count {
+    std::string text;
+    bool given = false;
+  };
+  Count lights, threads, frames;
   double shininess = 128;
   bool json = false;
 };

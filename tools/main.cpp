@@ -47,12 +47,13 @@ int main(int argc, char** argv) {
   r->add_option("mesh", render.mesh, "mesh file (default: the embedded scene)");
   r->add_option("--out", render.out_dir, "output folder")->default_val("out");
   r->add_option("--size", render.size, "image size WxH")->default_val("1280x720");
-  r->add_option("--lights", render.lights, "number of coloured point lights, 1 to 64 (default 8)");
+  auto* lights = r->add_option("--lights", render.lights.text, "number of coloured point lights, 1 to 64 (default 8)");
   r->add_option("--light", render.light, "one white point light at X,Y,Z (instead of --lights)");
   r->add_option("--shininess", render.shininess, "Blinn-Phong exponent n (> 0)")->default_val(128.0);
   r->add_option("--eye", render.eye, "eye position X,Y,Z (default: in front of the mesh)");
-  r->add_option("--threads", render.threads, "oneTBB threads for every stage (default: all cores)");
-  r->add_option("--frames", render.frames, "frames rendered and timed, 2 to 1000; the first is reported apart (default 9)");
+  auto* threads = r->add_option("--threads", render.threads.text, "oneTBB threads for every stage (default: all cores)");
+  auto* frames = r->add_option("--frames", render.frames.text,
+                               "frames rendered and timed, 2 to 1000; the first is reported apart (default 9)");
   r->add_flag("--json", render.json, "print the numbers as one JSON object");
 
   FigureArgs figure;
@@ -78,6 +79,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "glint: %s\n", e.what());
     return 2;
   }
+  render.lights.given = lights->count() > 0;
+  render.threads.given = threads->count() > 0;
+  render.frames.given = frames->count() > 0;
   try {
     if (*d) return run_detect(detect);
     if (*p) return run_place(place);

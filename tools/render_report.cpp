@@ -144,7 +144,7 @@ void print_report(const RenderSummary& s, const nlohmann::json& j, const std::st
               e["reference_per_covered_pixel"].get<double>());
   std::printf("  set-up (once per mesh): glint::Mesh %.1f ms, Embree scene %.1f ms; largest pixel difference %d/255\n",
               s.mesh_build_seconds * 1e3, s.ray_scene_build_seconds * 1e3, s.max_pixel_difference);
-  std::printf("  wrote %s/{reference,glint,classes,lights}.png and render.json\n", out_dir.c_str());
+  std::printf("  wrote reference.png, glint.png, classes.png, lights.png and render.json in %s\n", out_dir.c_str());
 }
 
 }  // namespace glint::tools
