@@ -62,7 +62,7 @@ std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const MeshDist
   const Material& m = lighting.material;
   const double s = m.shininess, u = std::ldexp(1.0, -24);
   const std::size_t count = lighting.lights.size();
-  // §4: the coordinate magnitude that sets the renderer's position rounding.
+  // docs/render.md §4: the coordinate magnitude that sets the renderer's position rounding.
   double R = distance.max_coordinate();
   const double eye_distance = distance.to(glm::dvec3(eye));
   for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(eye[k])));
@@ -80,11 +80,11 @@ std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const MeshDist
     const double brightest = std::max({light.colour.r, light.colour.g, light.colour.b});
     const double near = std::max(0.0, c.nearest_distance - position_error) / double(lighting.falloff);
     c.weight = double(m.specular) * double(light.intensity) * brightest / (1.0 + near * near);
-    c.share = kSkippedBudget / double(count);  // §3: equal shares
+    c.share = kSkippedBudget / double(count);  // docs/render.md §3: equal shares
     const double turn_of_light =
         c.nearest_distance > 2 * position_error ? position_error / c.nearest_distance : INFINITY;
     c.rounding_turn = turn_of_normal + std::numbers::pi / 2 * kConditioning * (turn_of_light + turn_of_eye + 10 * u);
-    // §4: every computed term <= weight (1 + 2^-20) (cos(rho - turn) + 10u)^s <= share.
+    // docs/render.md §4: every computed term <= weight (1 + 2^-20) (cos(rho - turn) + 10u)^s <= share.
     const double x = std::pow(c.share / (c.weight * (1.0 + std::ldexp(1.0, -20))), 1.0 / s) - 10 * u;
     const double rho = (x >= 1.0 ? 0.0 : std::acos(std::max(x, -1.0))) + c.rounding_turn;
     const double cutoff = rho < std::numbers::pi / 2 ? std::pow(std::cos(rho), s) * (1.0 - std::ldexp(1.0, -30)) : 0.0;

@@ -1,6 +1,6 @@
 // The render demo's lights, material, and each light's spot cutoff: chosen so
 // that the specular terms glint lets the renderer skip add up, at any pixel,
-// to less than what rounds away in an 8-bit image (docs/render.md §3-§4).
+// to less than what rounds away in an 8-bit image (docs/render.md §3 and §4).
 #pragma once
 
 #include <cstdint>
@@ -54,7 +54,7 @@ struct LightCutoff {
   double nearest_distance;  // lower bound of the light's distance to the mesh
   double weight;            // k_s * intensity * largest colour channel * attenuation at that distance
   double share;             // this light's skipped terms stay <= share at every pixel
-  double rounding_turn;     // radians the renderer's float n and h may be off the exact ones (§4)
+  double rounding_turn;     // radians the renderer's float n and h may be off the exact ones (docs/render.md §4)
   Spot spot;                // shininess and cutoff handed to glint::Mesh
   bool always_evaluated;    // no cutoff is small enough (the light or eye may touch the mesh)
 };
