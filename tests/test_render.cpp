@@ -8,6 +8,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -294,7 +295,7 @@ TEST_CASE("skipped specular terms stay within each light's share, the images wit
         CAPTURE(c.name);
         CAPTURE(shininess);
         c.lighting.material.shininess = shininess;
-        RenderFrame frame(mesh, c.lighting, camera, width, height);
+        RenderFrame frame(in_locality_order(mesh), c.lighting, camera, width, height);
         frame.visibility();
         frame.classification();
         Image reference, culled;
@@ -311,7 +312,7 @@ TEST_CASE("skipped specular terms stay within each light's share, the images wit
           CHECK(cut.nearest_distance >= exact * (1 - 1e-9));
         }
         Tally tally;
-        check_skipped_terms(mesh, c.lighting, frame, camera.eye, tally);
+        check_skipped_terms(frame.mesh(), c.lighting, frame, camera.eye, tally);
         MESSAGE((mesh.indices.size() / 3) << " triangles, " << c.name << ", shininess " << shininess << ": skipped "
                                         << tally.skipped << " of " << tally.skipped + tally.evaluated
                                         << " (pixel, light) pairs, largest skipped term " << tally.worst_ratio
@@ -348,4 +349,32 @@ TEST_CASE("cutoffs: a light or eye touching the mesh is always evaluated; a dimm
   // The eye on the mesh: nothing can be skipped.
   const auto touching = choose_cutoffs(l, distance, mesh.positions[0]);
   for (const auto& c : touching) CHECK(c.always_evaluated);
+}
+
+TEST_CASE("in_locality_order keeps every triangle, reorders them, and leaves a mesh with a non-finite vertex alone") {
+  const Mesh mesh = bumpy_sphere(3);
+  const Mesh ordered = in_locality_order(mesh);
+  const auto corners = [](const Mesh& m) {
+    std::vector<std::array<float, 9>> out;
+    for (std::size_t t = 0; t < m.indices.size() / 3; ++t) {
+      std::array<float, 9> c{};
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a) c[3 * k + a] = m.positions[m.indices[3 * t + k]][a];
+      out.push_back(c);
+    }
+    return out;
+  };
+  auto before = corners(mesh), after = corners(ordered);
+  CHECK(before != after);  // reordered
+  std::sort(before.begin(), before.end()), std::sort(after.begin(), after.end());
+  CHECK(before == after);  // the same triangles, corners in the same order
+  for (std::size_t v = 0; v < ordered.indices.size(); ++v) {
+    // Each corner keeps its normal.
+    const auto it = std::find(mesh.positions.begin(), mesh.positions.end(), ordered.positions[ordered.indices[v]]);
+    REQUIRE(it != mesh.positions.end());
+    CHECK(mesh.normals[std::size_t(it - mesh.positions.begin())] == ordered.normals[ordered.indices[v]]);
+  }
+  Mesh hostile = mesh;
+  hostile.positions[5].x = NAN;
+  CHECK(in_locality_order(hostile).indices == hostile.indices);
 }

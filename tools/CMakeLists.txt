@@ -24,10 +24,11 @@ if(GLINT_BUILD_TOOLS)
   # libembree-dev), oneTBB for threads (libtbb-dev; Embree's tasking system).
   find_package(embree 3 REQUIRED CONFIG)
   find_package(TBB REQUIRED CONFIG)
+  find_package(meshoptimizer REQUIRED CONFIG)  # libmeshoptimizer-dev: the mesh in locality order
   set_target_properties(embree TBB::tbb PROPERTIES IMPORTED_GLOBAL TRUE)
   add_library(glint_render STATIC visibility.cpp lighting.cpp mesh_distance.cpp render.cpp render_frame.cpp render_images.cpp font.cpp
               mesh_standin.cpp culling.cpp)
-  target_link_libraries(glint_render PUBLIC glint::glint glint_scene embree TBB::tbb PRIVATE xsimd)
+  target_link_libraries(glint_render PUBLIC glint::glint glint_scene embree TBB::tbb PRIVATE xsimd meshoptimizer::meshoptimizer)
   # Both shading passes must round alike (docs/render.md §3): no contraction
   # into FMA, on any target.
   set_source_files_properties(render.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

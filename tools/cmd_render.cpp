@@ -133,7 +133,10 @@ int run_render(const RenderArgs& args) {
   summary.mesh = args.mesh.empty() ? "(embedded default scene)" : args.mesh;
   summary.width = width, summary.height = height, summary.threads = threads;
   progress.step("building glint::Mesh and the Embree scene");
-  RenderFrame frame(mesh, lighting, camera, width, height);
+  Mesh ordered;
+  const double order_seconds = timed([&] { ordered = in_locality_order(mesh); });
+  RenderFrame frame(std::move(ordered), lighting, camera, width, height);
+  summary.locality_order_seconds = order_seconds;
   summary.triangles = frame.classifier().size();
   summary.clusters = frame.classifier().cluster_count();
   summary.mesh_build_seconds = frame.mesh_build_seconds();
@@ -188,7 +191,7 @@ int run_render(const RenderArgs& args) {
   char caption[96];
   std::snprintf(caption, sizeof caption, "light 1 of %zu, cutoff %.2g", lighting.lights.size(), double(first_spot.cutoff));
   write_png((dir / "classes.png").string(),
-            classes_image(vb, mesh, lighting.lights[0].position, reinterpret_cast<const std::uint8_t*>(classes.data()), caption));
+            classes_image(vb, frame.mesh(), lighting.lights[0].position, reinterpret_cast<const std::uint8_t*>(classes.data()), caption));
   const double covered = double(std::max<std::size_t>(summary.covered_pixels, 1));
   write_png((dir / "lights.png").string(),
             lights_image(vb, evaluated_glint.data(), int(lighting.lights.size()), double(summary.glint_evaluations) / covered,

@@ -1,6 +1,9 @@
 #include "render_frame.hpp"
 
+#include <meshoptimizer.h>
+
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -22,16 +25,34 @@ glint::Mesh build_timed(const Mesh& mesh, double& seconds) {
 
 }  // namespace
 
-RenderFrame::RenderFrame(const Mesh& mesh, const Lighting& lighting, const Camera& camera, int width, int height)
-    : mesh_(mesh),
+Mesh in_locality_order(const Mesh& mesh) {
+  for (const glm::vec3& p : mesh.positions)
+    if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return mesh;
+  Mesh out;
+  out.indices.resize(mesh.indices.size());
+  meshopt_spatialSortTriangles(out.indices.data(), mesh.indices.data(), mesh.indices.size(), &mesh.positions[0].x,
+                               mesh.positions.size(), sizeof(glm::vec3));
+  std::vector<unsigned> remap(mesh.positions.size());
+  const std::size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), out.indices.data(), out.indices.size(),
+                                                            mesh.positions.size());
+  out.positions.resize(used);
+  out.normals.resize(used);
+  for (std::size_t v = 0; v < remap.size(); ++v)
+    if (remap[v] != ~0u) out.positions[remap[v]] = mesh.positions[v], out.normals[remap[v]] = mesh.normals[v];
+  meshopt_remapIndexBuffer(out.indices.data(), out.indices.data(), out.indices.size(), remap.data());
+  return out;
+}
+
+RenderFrame::RenderFrame(Mesh mesh, const Lighting& lighting, const Camera& camera, int width, int height)
+    : mesh_(std::move(mesh)),
       lighting_(lighting),
       camera_(camera),
       width_(width),
       height_(height),
-      classifier_(build_timed(mesh, mesh_build_seconds_)),
-      distance_(cluster_distance(mesh, classifier_)),
-      rays_(mesh),
-      shader_(mesh, lighting, camera.eye),
+      classifier_(build_timed(mesh_, mesh_build_seconds_)),
+      distance_(cluster_distance(mesh_, classifier_)),
+      rays_(mesh_),
+      shader_(mesh_, lighting, camera.eye),
       masks_(classifier_.size()) {
   if (lighting.lights.empty()) throw std::invalid_argument("no lights");
   for (const PointLight& l : lighting.lights) lights_.push_back(glint::Light::point(l.position));

@@ -17,17 +17,25 @@
 
 namespace glint::tools {
 
+// The mesh as a renderer prepares a static one: triangles sorted along a
+// space-filling curve, vertices in the order the triangles first use them
+// (meshoptimizer), so neighbouring pixels read neighbouring memory. The same
+// triangles; a mesh with a non-finite position keeps its triangle order.
+Mesh in_locality_order(const Mesh&);
+
 class RenderFrame {
  public:
-  // `mesh` must outlive the frame. Throws std::invalid_argument for more than
-  // 64 lights, std::runtime_error if Embree fails.
-  RenderFrame(const Mesh& mesh, const Lighting& lighting, const Camera& camera, int width, int height);
+  // Renders `mesh` as given (in_locality_order is the caller's choice).
+  // Throws std::invalid_argument for no or more than 64 lights,
+  // std::runtime_error if Embree fails.
+  RenderFrame(Mesh mesh, const Lighting& lighting, const Camera& camera, int width, int height);
 
   void visibility();      // fills visibility_buffer()
   void classification();  // fills cutoffs(), masks(), always_evaluated()
   void reference_shading(Image& out, std::uint8_t* evaluated = nullptr) const;
   void glint_shading(Image& out, std::uint8_t* evaluated = nullptr) const;  // after classification()
 
+  const Mesh& mesh() const { return mesh_; }
   const VisibilityBuffer& visibility_buffer() const { return vb_; }
   const std::vector<LightCutoff>& cutoffs() const { return cutoffs_; }
   const std::vector<std::uint64_t>& masks() const { return masks_; }  // per triangle, bit j: light j
@@ -39,7 +47,7 @@ class RenderFrame {
   double mesh_build_seconds() const { return mesh_build_seconds_; }
 
  private:
-  const Mesh& mesh_;
+  Mesh mesh_;
   Lighting lighting_;
   Camera camera_;
   int width_, height_;

@@ -86,7 +86,10 @@ nlohmann::json report_json(const RenderSummary& s) {
             {"max_pixel_difference", s.max_pixel_difference},
             {"holds", s.max_pixel_difference <= 1}}},
           {"frames", s.frames.size()},
-          {"setup_ms", {{"mesh_build", s.mesh_build_seconds * 1e3}, {"ray_scene_build", s.ray_scene_build_seconds * 1e3}}},
+          {"setup_ms",
+           {{"locality_order", s.locality_order_seconds * 1e3},
+            {"mesh_build", s.mesh_build_seconds * 1e3},
+            {"ray_scene_build", s.ray_scene_build_seconds * 1e3}}},
           {"first_frame_ms", stages_ms({s.frames.begin(), s.frames.begin() + std::min<std::ptrdiff_t>(1, std::ssize(s.frames))}, 0)},
           {"median_ms", median_ms},
           {"frames_ms", per_frame},
@@ -142,8 +145,9 @@ void print_report(const RenderSummary& s, const nlohmann::json& j, const std::st
   std::printf("  specular terms skipped: %.2f%% of (pixel, light) pairs (per covered pixel: glint %.2f, reference %.2f)\n",
               100.0 * e["skipped_share"].get<double>(), e["glint_per_covered_pixel"].get<double>(),
               e["reference_per_covered_pixel"].get<double>());
-  std::printf("  set-up (once per mesh): glint::Mesh %.1f ms, Embree scene %.1f ms; largest pixel difference %d/255\n",
-              s.mesh_build_seconds * 1e3, s.ray_scene_build_seconds * 1e3, s.max_pixel_difference);
+  std::printf("  set-up (once per mesh): locality order %.1f ms, glint::Mesh %.1f ms, Embree scene %.1f ms\n",
+              s.locality_order_seconds * 1e3, s.mesh_build_seconds * 1e3, s.ray_scene_build_seconds * 1e3);
+  std::printf("  largest pixel difference %d/255\n", s.max_pixel_difference);
   std::printf("  wrote reference.png, glint.png, classes.png, lights.png and render.json in %s\n", out_dir.c_str());
 }
 

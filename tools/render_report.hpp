@@ -27,7 +27,7 @@ struct RenderSummary {
   int width = 0, height = 0, threads = 0, packet_width = 0;
   Lighting lighting;
   std::vector<LightCutoff> cutoffs;
-  double mesh_build_seconds = 0, ray_scene_build_seconds = 0;
+  double locality_order_seconds = 0, mesh_build_seconds = 0, ray_scene_build_seconds = 0;
   std::vector<StageTimes> frames;  // frames[0] is the first frame
   std::uint64_t reference_evaluations = 0, glint_evaluations = 0;  // (pixel, light) specular terms
   std::size_t covered_pixels = 0;
