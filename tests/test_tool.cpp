@@ -209,10 +209,10 @@ TEST_CASE("render: 1, 3 and 64 lights, near and far: four valid PNGs, the number
     std::string name, args;
     int lights;
   } cases[] = {
-      {"default_1", "--lights 1", 1},
-      {"default_64", "--lights 64 --shininess 40", 64},
+      {"bunny_1", bunny + " --lights 1", 1},
       {"bunny_3", bunny + " --lights 3 --threads 1", 3},
       {"bunny_8", bunny, 8},
+      {"teapot_64", teapot + " --lights 64 --shininess 40", 64},
       {"teapot_3", teapot + " --lights 3 --shininess 500", 3},
       // One light 0.05 above the bunny's chest (it is 9.7 tall), one far away.
       {"bunny_close", bunny + " --light -2.3744,3.6632,3.0031", 1},
@@ -261,10 +261,13 @@ TEST_CASE("render: 1, 3 and 64 lights, near and far: four valid PNGs, the number
                    << j["max_pixel_difference"] << ", speed-ups (noisy, small) " << j["speedup"].dump());
   }
   // Most specular terms are skipped (the demo's point); --threads is honoured.
-  for (const char* name : {"default_1", "default_64", "bunny_8"})
-    CHECK(nlohmann::json::parse(slurp(scratch() / ("render_" + std::string(name)) / "render.json"))["specular_evaluations"]
-                                                                                                      ["skipped_share"]
-              .get<double>() > 0.5);
+  const auto skipped = [&](const char* name) {
+    const auto j = nlohmann::json::parse(slurp(scratch() / ("render_" + std::string(name)) / "render.json"));
+    return j["specular_evaluations"]["skipped_share"].get<double>();
+  };
+  CHECK(skipped("bunny_1") > 0.5);
+  CHECK(skipped("bunny_8") > 0.5);
+  CHECK(skipped("teapot_64") > 0.25);  // shininess 40: wide spots
   CHECK(nlohmann::json::parse(slurp(scratch() / "render_bunny_3" / "render.json"))["threads"] == 1);
   // The close light is close, the far one far.
   const auto near = nlohmann::json::parse(slurp(scratch() / "render_bunny_close" / "render.json"))["lights"][0];
@@ -272,11 +275,15 @@ TEST_CASE("render: 1, 3 and 64 lights, near and far: four valid PNGs, the number
   CHECK(near["always_evaluated"] == false);
 }
 
-TEST_CASE("render: without --json, the stages, the speed-ups and the bound on stdout") {
+TEST_CASE("render: the embedded scene; without --json, the stages, the speed-ups and the bound on stdout") {
   const fs::path dir = scratch() / "render_text";
   const Run r = run("render --out " + dir.string() + " --size 96x64 --frames 2");
   CAPTURE(r.err);
   REQUIRE(r.code == 0);
+  const auto j = nlohmann::json::parse(slurp(dir / "render.json"));
+  CHECK(j["triangles"] == 245760);
+  CHECK(j["light_count"] == 8);
+  CHECK(j["max_pixel_difference"].get<int>() <= 1);
   for (const char* text : {"visibility", "classification", "shading", "speed-up", "whole frame", "skipped",
                            "largest pixel difference", "lights.png", "render.json"})
     CHECK(r.out.find(text) != std::string::npos);
