@@ -22,10 +22,19 @@ if(GLINT_BUILD_TOOLS)
   set_target_properties(PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
   # The render demo (docs/render.md): Embree 3 for visibility (Debian's
   # libembree-dev), oneTBB for threads (libtbb-dev; Embree's tasking system).
+  # meshoptimizer (libmeshoptimizer-dev) puts the mesh in locality order. The
+  # tests link glint_render from another folder: the imported targets must
+  # be global (unless a parent folder found them already).
   find_package(embree 3 REQUIRED CONFIG)
-  find_package(TBB REQUIRED CONFIG)
-  find_package(meshoptimizer REQUIRED CONFIG)  # libmeshoptimizer-dev: the mesh in locality order
-  set_target_properties(embree TBB::tbb PROPERTIES IMPORTED_GLOBAL TRUE)
+  set_target_properties(embree PROPERTIES IMPORTED_GLOBAL TRUE)
+  if(NOT TARGET TBB::tbb)
+    find_package(TBB REQUIRED CONFIG)
+    set_target_properties(TBB::tbb PROPERTIES IMPORTED_GLOBAL TRUE)
+  endif()
+  if(NOT TARGET meshoptimizer::meshoptimizer)
+    find_package(meshoptimizer REQUIRED CONFIG)
+    set_target_properties(meshoptimizer::meshoptimizer PROPERTIES IMPORTED_GLOBAL TRUE)
+  endif()
   add_library(glint_render STATIC visibility.cpp lighting.cpp mesh_distance.cpp render.cpp render_frame.cpp render_images.cpp font.cpp
               mesh_standin.cpp culling.cpp)
   target_link_libraries(glint_render PUBLIC glint::glint glint_scene embree TBB::tbb PRIVATE xsimd meshoptimizer::meshoptimizer)
