@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <glm/geometric.hpp>
 
@@ -144,19 +145,19 @@ int run_render(const RenderArgs& args) {
   summary.packet_width = frame.ray_scene().packet_width();
 
   // The frames: the same view each time, every buffer reused as a renderer's
-  // would be. The two shading passes alternate which goes first.
-  Image reference, culled;
+  // would be.
+  Image reference, culled, floor;
   for (int f = 0; f < frame_count; ++f) {
     progress.step(("frame " + std::to_string(f + 1) + " of " + std::to_string(frame_count)).c_str());
     StageTimes t;
     t.visibility = timed([&] { frame.visibility(); });
     t.classification = timed([&] { frame.classification(); });
-    const auto shade_reference = [&] { t.reference_shading = timed([&] { frame.reference_shading(reference); }); };
-    const auto shade_glint = [&] { t.glint_shading = timed([&] { frame.glint_shading(culled); }); };
-    if (f % 2 == 0)
-      shade_reference(), shade_glint();
-    else
-      shade_glint(), shade_reference();
+    // The shading passes take turns at going first.
+    const std::function<void()> passes[3] = {
+        [&] { t.reference_shading = timed([&] { frame.reference_shading(reference); }); },
+        [&] { t.glint_shading = timed([&] { frame.glint_shading(culled); }); },
+        [&] { t.no_specular_shading = timed([&] { frame.no_specular_shading(floor); }); }};
+    for (int k = 0; k < 3; ++k) passes[(f + k) % 3]();
     summary.frames.push_back(t);
   }
 

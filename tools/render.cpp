@@ -22,14 +22,6 @@ constexpr int kLanes = int(Batch::size);
 constexpr int kTile = 16;  // pixels per tile side
 static_assert(kTile % kLanes == 0);
 
-// Round to the nearest byte (halves up); NaN gives 0. Equal inputs give equal
-// bytes, inputs closer than 1 - 2^-15 steps give bytes within 1 (docs/render.md §3).
-std::uint8_t to_byte(float c) {
-  c = c >= 0.0f ? c : 0.0f;
-  c = c <= 1.0f ? c : 1.0f;
-  return std::uint8_t(c * 255.0f + 0.5f);
-}
-
 Batch normalize_length(const Batch& x, const Batch& y, const Batch& z) { return Batch(1.0f) / xsimd::sqrt(x * x + y * y + z * z); }
 
 }  // namespace
@@ -61,7 +53,8 @@ void Shader::shade(const VisibilityBuffer& vb, const std::uint64_t* masks, std::
     // lane, what the specular terms reuse from the diffuse loop.
     alignas(64) float corner[18][kLanes], b1[kLanes], b2[kLanes];
     alignas(64) float nx[kLanes], ny[kLanes], nz[kLanes], vx[kLanes], vy[kLanes], vz[kLanes];
-    alignas(64) float red[kLanes], green[kLanes], blue[kLanes];
+    alignas(64) float spec_r[kLanes], spec_g[kLanes], spec_b[kLanes];
+    alignas(64) std::int32_t byte_r[kLanes], byte_g[kLanes], byte_b[kLanes];
     alignas(64) float lx[64][kLanes], ly[64][kLanes], lz[64][kLanes], falloff[64][kLanes];
     alignas(64) std::uint32_t lit_low[kLanes], lit_high[kLanes];
     std::uint32_t triangle[kLanes];
@@ -123,25 +116,19 @@ void Shader::shade(const VisibilityBuffer& vb, const std::uint64_t* masks, std::
             const Batch bit = xsimd::bitwise_cast<Batch>(Bits(std::uint32_t(1) << (j & 31)));
             (j < 32 ? low : high) |= xsimd::select(in_front, bit, zero);
           }
-          r.store_aligned(red), g.store_aligned(green), b.store_aligned(blue);
           mx.store_aligned(nx), my.store_aligned(ny), mz.store_aligned(nz);
           ex.store_aligned(vx), ey.store_aligned(vy), ez.store_aligned(vz);
           xsimd::bitwise_cast<Bits>(low).store_aligned(lit_low), xsimd::bitwise_cast<Bits>(high).store_aligned(lit_high);
 
           // Specular, pixel by pixel: the lit lights whose bit is set, one by
           // one; all of them for the reference, glint's survivors for glint.
-          for (int q = 0; q < lanes; ++q) {
-            const std::size_t i = first + std::size_t(q);
-            std::uint8_t* rgb = out.rgb.data() + 3 * i;
+          for (int q = 0; q < kLanes; ++q) {
+            spec_r[q] = spec_g[q] = spec_b[q] = 0.0f;
             const std::uint32_t t = triangle[q];
-            if (t == kNoTriangle) {
-              std::copy(kBackground, kBackground + 3, rgb);
-              if (evaluated) evaluated[i] = 0;
-              continue;
-            }
+            if (t == kNoTriangle) continue;
             const std::uint64_t lit = std::uint64_t(lit_low[q]) | std::uint64_t(lit_high[q]) << 32;
             std::uint64_t todo = masks ? lit & (masks[t] | always) : lit;
-            if (evaluated) evaluated[i] = std::uint8_t(std::popcount(todo));
+            if (evaluated) evaluated[first + std::size_t(q)] = std::uint8_t(std::popcount(todo));
             glm::vec3 specular(0.0f);
             for (; todo; todo &= todo - 1) {
               const int j = std::countr_zero(todo);
@@ -149,8 +136,25 @@ void Shader::shade(const VisibilityBuffer& vb, const std::uint64_t* masks, std::
               const float n_dot_h = (nx[q] * hx + ny[q] * hy + nz[q] * hz) / std::sqrt(hx * hx + hy * hy + hz * hz);
               if (n_dot_h > 0.0f) specular += specular_[std::size_t(j)] * (falloff[j][q] * std::pow(n_dot_h, shininess));
             }
-            const glm::vec3 c = ambient + albedo * glm::vec3(red[q], green[q], blue[q]) + specular;
-            rgb[0] = to_byte(c.r), rgb[1] = to_byte(c.g), rgb[2] = to_byte(c.b);
+            spec_r[q] = specular.r, spec_g[q] = specular.g, spec_b[q] = specular.b;
+          }
+          // The colour, lane-wise: clamped to [0, 1] (max first: NaN gives 0)
+          // and rounded to the nearest byte, halves up (docs/render.md §3).
+          const auto to_bytes = [&](float ambient_c, float albedo_c, const Batch& diffuse, const float* spec, std::int32_t* out_c) {
+            Batch c = (Batch(ambient_c) + Batch(albedo_c) * diffuse) + load(spec);
+            c = xsimd::min(xsimd::max(c, zero), one);
+            xsimd::batch_cast<std::int32_t>(c * Batch(255.0f) + Batch(0.5f)).store_aligned(out_c);
+          };
+          to_bytes(ambient.r, albedo.r, r, spec_r, byte_r), to_bytes(ambient.g, albedo.g, g, spec_g, byte_g);
+          to_bytes(ambient.b, albedo.b, b, spec_b, byte_b);
+          for (int q = 0; q < lanes; ++q) {
+            std::uint8_t* rgb = out.rgb.data() + 3 * (first + std::size_t(q));
+            if (triangle[q] == kNoTriangle) {
+              std::copy(kBackground, kBackground + 3, rgb);
+              if (evaluated) evaluated[first + std::size_t(q)] = 0;
+            } else {
+              rgb[0] = std::uint8_t(byte_r[q]), rgb[1] = std::uint8_t(byte_g[q]), rgb[2] = std::uint8_t(byte_b[q]);
+            }
           }
         }
     }

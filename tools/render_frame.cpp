@@ -53,7 +53,8 @@ RenderFrame::RenderFrame(Mesh mesh, const Lighting& lighting, const Camera& came
       distance_(cluster_distance(mesh_, classifier_)),
       rays_(mesh_),
       shader_(mesh_, lighting, camera.eye),
-      masks_(classifier_.size()) {
+      masks_(classifier_.size()),
+      no_masks_(classifier_.size(), 0) {
   if (lighting.lights.empty()) throw std::invalid_argument("no lights");
   for (const PointLight& l : lighting.lights) lights_.push_back(glint::Light::point(l.position));
 }
@@ -81,4 +82,8 @@ void RenderFrame::glint_shading(Image& out, std::uint8_t* evaluated) const {
   shader_.shade(vb_, masks_.data(), always_, out, evaluated);
 }
 
+}  // namespace glint::tools
+
+namespace glint::tools {
+void RenderFrame::no_specular_shading(Image& out) const { shader_.shade(vb_, no_masks_.data(), 0, out); }
 }  // namespace glint::tools

@@ -34,6 +34,9 @@ class RenderFrame {
   void classification();  // fills cutoffs(), masks(), always_evaluated()
   void reference_shading(Image& out, std::uint8_t* evaluated = nullptr) const;
   void glint_shading(Image& out, std::uint8_t* evaluated = nullptr) const;  // after classification()
+  // Not part of either frame: the glint pass with every bit 0 (no specular
+  // term at all), the least shading that skipping specular terms can leave.
+  void no_specular_shading(Image& out) const;
 
   const Mesh& mesh() const { return mesh_; }
   const VisibilityBuffer& visibility_buffer() const { return vb_; }
@@ -60,7 +63,7 @@ class RenderFrame {
   VisibilityBuffer vb_;
   std::vector<LightCutoff> cutoffs_;
   std::vector<Spot> spots_;
-  std::vector<std::uint64_t> masks_;
+  std::vector<std::uint64_t> masks_, no_masks_;
   std::uint64_t always_ = 0;
 };
 

@@ -29,9 +29,11 @@ nlohmann::json stages_ms(const std::vector<StageTimes>& frames, std::size_t from
           {"classification", pick([](const StageTimes& s) { return s.classification; })},
           {"reference_shading", pick([](const StageTimes& s) { return s.reference_shading; })},
           {"glint_shading", pick([](const StageTimes& s) { return s.glint_shading; })},
+          {"no_specular_shading", pick([](const StageTimes& s) { return s.no_specular_shading; })},
           {"classification_and_glint_shading", pick([](const StageTimes& s) { return s.classification + s.glint_shading; })},
           {"reference_frame", pick([](const StageTimes& s) { return s.reference_frame(); })},
-          {"glint_frame", pick([](const StageTimes& s) { return s.glint_frame(); })}};
+          {"glint_frame", pick([](const StageTimes& s) { return s.glint_frame(); })},
+          {"no_specular_frame", pick([](const StageTimes& s) { return s.visibility + s.no_specular_shading; })}};
 }
 
 nlohmann::json vec(const glm::vec3& v) { return {v.x, v.y, v.z}; }
@@ -59,12 +61,14 @@ nlohmann::json report_json(const RenderSummary& s) {
   const nlohmann::json median_ms = stages_ms(s.frames, s.frames.size() > 1 ? 1 : 0);
   const auto ratio = [&](const char* a, const char* b) { return median_ms[a].get<double>() / median_ms[b].get<double>(); };
   nlohmann::json per_frame;
-  for (const char* k : {"visibility", "classification", "reference_shading", "glint_shading"}) per_frame[k] = nlohmann::json::array();
+  for (const char* k : {"visibility", "classification", "reference_shading", "glint_shading", "no_specular_shading"})
+    per_frame[k] = nlohmann::json::array();
   for (const StageTimes& f : s.frames) {
     per_frame["visibility"].push_back(f.visibility * 1e3);
     per_frame["classification"].push_back(f.classification * 1e3);
     per_frame["reference_shading"].push_back(f.reference_shading * 1e3);
     per_frame["glint_shading"].push_back(f.glint_shading * 1e3);
+    per_frame["no_specular_shading"].push_back(f.no_specular_shading * 1e3);
   }
   nlohmann::json classes;
   for (int k = 0; k < 5; ++k) classes[std::string(to_string(Placement(k)))] = s.classes[std::size_t(k)];
@@ -96,7 +100,10 @@ nlohmann::json report_json(const RenderSummary& s) {
           {"speedup",
            {{"shading", ratio("reference_shading", "glint_shading")},
             {"classification_and_shading", ratio("reference_shading", "classification_and_glint_shading")},
-            {"frame", ratio("reference_frame", "glint_frame")}}},
+            {"frame", ratio("reference_frame", "glint_frame")},
+            // What skipping every specular term for free would give: the limits.
+            {"shading_limit", ratio("reference_shading", "no_specular_shading")},
+            {"frame_limit", ratio("reference_frame", "no_specular_frame")}}},
           {"covered_pixels", s.covered_pixels},
           {"specular_evaluations",
            {{"reference", s.reference_evaluations},
@@ -141,6 +148,8 @@ void print_report(const RenderSummary& s, const nlohmann::json& j, const std::st
   const auto& x = j["speedup"];
   std::printf("  speed-up: shading %.2fx, classification + shading %.2fx, whole frame %.2fx\n", x["shading"].get<double>(),
               x["classification_and_shading"].get<double>(), x["frame"].get<double>());
+  std::printf("  limits (no specular term at all, %.2f ms of shading): shading %.2fx, whole frame %.2fx\n",
+              m["no_specular_shading"].get<double>(), x["shading_limit"].get<double>(), x["frame_limit"].get<double>());
   const auto& e = j["specular_evaluations"];
   std::printf("  specular terms skipped: %.2f%% of (pixel, light) pairs (per covered pixel: glint %.2f, reference %.2f)\n",
               100.0 * e["skipped_share"].get<double>(), e["glint_per_covered_pixel"].get<double>(),

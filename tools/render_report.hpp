@@ -17,6 +17,7 @@ namespace glint::tools {
 // Seconds per stage of one frame.
 struct StageTimes {
   double visibility = 0, classification = 0, reference_shading = 0, glint_shading = 0;
+  double no_specular_shading = 0;  // not a stage: the limit of what skipping specular terms can save
   double reference_frame() const { return visibility + reference_shading; }
   double glint_frame() const { return visibility + classification + glint_shading; }
 };
