@@ -137,11 +137,12 @@ void print_report(const RenderSummary& s, const nlohmann::json& j, const std::st
                 always ? " (some lights always evaluated: touching the mesh)" : "");
   const auto& m = j["median_ms"];
   const auto& f = j["first_frame_ms"];
-  std::printf("  median of %zu frames (first frame apart), ms:  visibility  classification  shading   frame\n",
-              s.frames.size() > 1 ? s.frames.size() - 1 : 1);
-  std::printf("    reference %38.2f %15s %9.2f %8.2f\n", m["visibility"].get<double>(), "-",
+  char label[64];
+  std::snprintf(label, sizeof label, "ms, median of %zu frames (first apart)", s.frames.size() > 1 ? s.frames.size() - 1 : 1);
+  std::printf("  %-38s  visibility  classification   shading     frame\n", label);
+  std::printf("    %-36s %11.2f %15s %9.2f %9.2f\n", "reference", m["visibility"].get<double>(), "-",
               m["reference_shading"].get<double>(), m["reference_frame"].get<double>());
-  std::printf("    glint     %38.2f %15.2f %9.2f %8.2f\n", m["visibility"].get<double>(),
+  std::printf("    %-36s %11.2f %15.2f %9.2f %9.2f\n", "glint", m["visibility"].get<double>(),
               m["classification"].get<double>(), m["glint_shading"].get<double>(), m["glint_frame"].get<double>());
   std::printf("    first frame: reference %.2f, glint %.2f (classification %.2f)\n", f["reference_frame"].get<double>(),
               f["glint_frame"].get<double>(), f["classification"].get<double>());
