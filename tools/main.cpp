@@ -1,5 +1,5 @@
 // glint: the command-line tool. Classifies real meshes with glint's kernels
-// and renders the highlight picture with and without glint's culling.
+// and renders and times a many-light frame with and without glint (render).
 //
 //   glint detect MESH [--method safe] [--index] [--h X,Y,Z | --light X,Y,Z --view X,Y,Z] [--isa ISA] [--out FILE] [--json]
 //                [--truth-samples N [--seed S]]

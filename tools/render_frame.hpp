@@ -10,7 +10,7 @@
 
 #include "default_scene.hpp"
 #include "lighting.hpp"
-#include "mesh_standin.hpp"
+#include "glint/mesh.hpp"
 #include "png.hpp"
 #include "render.hpp"
 #include "visibility.hpp"

@@ -1,15 +1,18 @@
-#include "culling.hpp"
+#include "flat_culling.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <span>
 
 #include <glm/geometric.hpp>
 
-namespace glint::tools {
+namespace glint::bench {
+namespace {
 
-double halfway_spread(const Mesh& mesh, std::size_t t, const glm::vec3& light, const glm::vec3& eye) {
+// An upper bound of the angle between h at the centroid and h at any point
+// of triangle t: R (1/(dL - R) + 1/(dV - R)) / (|l_c + v_c| - R (1/(dL - R) +
+// 1/(dV - R))), R the centroid's farthest corner; pi when it does not exist.
+double halfway_spread(const tools::Mesh& mesh, std::size_t t, const glm::vec3& light, const glm::vec3& eye) {
   const glm::dvec3 p0(mesh.positions[mesh.indices[3 * t]]), p1(mesh.positions[mesh.indices[3 * t + 1]]),
       p2(mesh.positions[mesh.indices[3 * t + 2]]);
   const glm::dvec3 c = (p0 + p1 + p2) / 3.0;
@@ -22,9 +25,10 @@ double halfway_spread(const Mesh& mesh, std::size_t t, const glm::vec3& light, c
   return turn / (w - turn);
 }
 
-void classify(const Mesh& mesh, const TriangleNormals& tris, const glm::vec3& light, const glm::vec3& eye,
-              Spot spot, Culling& out) {
-  const auto start = std::chrono::steady_clock::now();
+}  // namespace
+
+void flat_classify(const tools::Mesh& mesh, const TriangleNormals& tris, const glm::vec3& light, const glm::vec3& eye,
+                   Spot spot, FlatCulling& out) {
   const std::size_t n = tris.size();
   auto& h = out.h;
   for (auto& c : h) c.resize(n);
@@ -38,7 +42,7 @@ void classify(const Mesh& mesh, const TriangleNormals& tris, const glm::vec3& li
   group.resize(n);
   std::size_t start_of[kGroups + 1] = {};
   for (std::size_t t = 0; t < n; ++t) {
-    const double spread = halfway_spread(mesh, t, light, eye) + 1e-6;  // + rounding of the widened shininess
+    const double spread = halfway_spread(mesh, t, light, eye) + 1e-6;
     int g = spread <= 1e-5 ? 0 : std::min(kGroups - 1, int(std::ceil(std::log2(spread / 1e-5))));
     if (rho + 1e-5 * std::ldexp(1.0, g) >= M_PI / 2) g = kGroups - 1;
     group[t] = std::uint8_t(g);
@@ -46,8 +50,6 @@ void classify(const Mesh& mesh, const TriangleNormals& tris, const glm::vec3& li
   }
   for (int g = 0; g < kGroups; ++g) start_of[g + 1] += start_of[g];
 
-  // One SoA copy of normals and h in group order, so each group is one
-  // contiguous place() call.
   const TriangleNormalsView all = tris.view();
   const float* src[12] = {all.ax, all.ay, all.az, all.bx, all.by, all.bz, all.cx, all.cy, all.cz,
                           h[0].data(), h[1].data(), h[2].data()};
@@ -68,14 +70,12 @@ void classify(const Mesh& mesh, const TriangleNormals& tris, const glm::vec3& li
     const std::size_t first = start_of[g], count = start_of[g + 1] - first;
     if (count == 0) continue;
     const double widened = rho + 1e-5 * std::ldexp(1.0, g);
-    // The spot of the same cutoff with radius `widened`.
     const Spot wide{float(std::log(double(spot.cutoff)) / std::log(std::cos(widened))), spot.cutoff};
     const auto at = [&](int c) { return sorted[c].data() + first; };
     const TriangleNormalsView v{at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7), at(8), count};
     place(v, VectorsView{at(9), at(10), at(11), count}, wide, std::span(classes.data() + first, count));
   }
   for (std::size_t j = 0; j < n; ++j) out.classes[order[j]] = classes[j];
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-}  // namespace glint::tools
+}  // namespace glint::bench
