@@ -245,13 +245,14 @@ TEST_CASE("render: 1, 3 and 64 lights, near and far: four valid PNGs, the number
     CHECK(j["max_pixel_difference"].get<int>() <= 1);
     CHECK(j["error_bound"]["holds"] == true);
     CHECK(j["frames"] == 3);
-    for (const char* stage : {"visibility", "classification", "reference_shading", "glint_shading"}) {
+    for (const char* stage : {"visibility", "classification", "reference_shading", "glint_shading", "no_specular_shading"}) {
       CHECK(j["frames_ms"][stage].size() == 3);
       CHECK(j["median_ms"][stage].get<double>() > 0);
       CHECK(j["first_frame_ms"][stage].get<double>() > 0);
     }
     CHECK(j["median_ms"]["reference_frame"].get<double>() > j["median_ms"]["reference_shading"].get<double>());
-    for (const char* ratio : {"shading", "classification_and_shading", "frame"}) CHECK(j["speedup"][ratio].get<double>() > 0);
+    for (const char* ratio : {"shading", "classification_and_shading", "frame", "shading_limit", "frame_limit"})
+      CHECK(j["speedup"][ratio].get<double>() > 0);
     const auto& e = j["specular_evaluations"];
     CHECK(e["glint"].get<double>() <= e["reference"].get<double>());
     CHECK(e["skipped_share"].get<double>() >= 0);
@@ -284,7 +285,7 @@ TEST_CASE("render: the embedded scene; without --json, the stages, the speed-ups
   CHECK(j["triangles"] == 245760);
   CHECK(j["light_count"] == 8);
   CHECK(j["max_pixel_difference"].get<int>() <= 1);
-  for (const char* text : {"visibility", "classification", "shading", "speed-up", "whole frame", "skipped",
+  for (const char* text : {"visibility", "classification", "shading", "speed-up", "whole frame", "limits", "skipped",
                            "largest pixel difference", "lights.png", "render.json"})
     CHECK(r.out.find(text) != std::string::npos);
 }
