@@ -330,24 +330,19 @@ TEST_CASE("skipped specular terms stay within each light's share, the images wit
 TEST_CASE("cutoffs: a light or eye touching the mesh is always evaluated; a dimmer light skips more") {
   const Mesh mesh = bumpy_sphere(3);
   const Bounds b(mesh);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> groups;
-  std::vector<std::uint32_t> order(mesh.indices.size() / 3);
-  for (std::uint32_t t = 0; t < order.size(); ++t) order[t] = t;
-  for (std::uint32_t first = 0; first < order.size(); first += 64)
-    groups.emplace_back(first, std::min<std::uint32_t>(64, std::uint32_t(order.size()) - first));
-  const MeshDistance distance(mesh, order, groups);
+  const RayScene scene(mesh);
   const glm::vec3 eye = b.centre + glm::vec3(0, 0, 3 * b.radius);
   Lighting l = default_lighting(3, b.centre, b.radius);
   l.lights[0].position = mesh.positions[0];       // on the surface
   l.lights[2].intensity = l.lights[1].intensity / 10;  // as light 1, ten times dimmer
   l.lights[2].position = l.lights[1].position;
-  const auto cut = choose_cutoffs(l, distance, eye);
+  const auto cut = choose_cutoffs(l, scene, eye);
   CHECK(cut[0].always_evaluated);
   CHECK_FALSE(cut[1].always_evaluated);
   CHECK(cut[2].spot.cutoff > cut[1].spot.cutoff);
   CHECK(glint::spot_radius(cut[2].spot) < glint::spot_radius(cut[1].spot));
   // The eye on the mesh: nothing can be skipped.
-  const auto touching = choose_cutoffs(l, distance, mesh.positions[0]);
+  const auto touching = choose_cutoffs(l, scene, mesh.positions[0]);
   for (const auto& c : touching) CHECK(c.always_evaluated);
 }
 

@@ -35,7 +35,7 @@ if(GLINT_BUILD_TOOLS)
     find_package(meshoptimizer REQUIRED CONFIG)
     set_target_properties(meshoptimizer::meshoptimizer PROPERTIES IMPORTED_GLOBAL TRUE)
   endif()
-  add_library(glint_render STATIC visibility.cpp lighting.cpp mesh_distance.cpp render.cpp render_frame.cpp
+  add_library(glint_render STATIC visibility.cpp lighting.cpp render.cpp render_frame.cpp
               render_images.cpp font.cpp)
   target_link_libraries(glint_render PUBLIC glint::glint glint_scene embree TBB::tbb PRIVATE xsimd meshoptimizer::meshoptimizer)
   # Both shading passes must round alike (docs/render.md §3): no contraction

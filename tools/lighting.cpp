@@ -58,13 +58,13 @@ Lighting default_lighting(int count, const glm::vec3& centre, float radius) {
   return l;
 }
 
-std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const MeshDistance& distance, const glm::vec3& eye) {
+std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const RayScene& scene, const glm::vec3& eye) {
   const Material& m = lighting.material;
   const double s = m.shininess, u = std::ldexp(1.0, -24);
   const std::size_t count = lighting.lights.size();
   // docs/render.md §4: the coordinate magnitude that sets the renderer's position rounding.
-  double R = distance.max_coordinate();
-  const double eye_distance = distance.to(glm::dvec3(eye));
+  double R = scene.max_coordinate();
+  const double eye_distance = scene.nearest_distance(eye);
   for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(eye[k])));
   for (const PointLight& l : lighting.lights)
     for (int k = 0; k < 3; ++k) R = std::max(R, double(std::fabs(l.position[k])));
@@ -76,7 +76,7 @@ std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const MeshDist
   std::vector<LightCutoff> out;
   for (const PointLight& light : lighting.lights) {
     LightCutoff c{};
-    c.nearest_distance = distance.to(glm::dvec3(light.position));
+    c.nearest_distance = scene.nearest_distance(light.position);
     const double brightest = std::max({light.colour.r, light.colour.g, light.colour.b});
     const double near = std::max(0.0, c.nearest_distance - position_error) / double(lighting.falloff);
     c.weight = double(m.specular) * double(light.intensity) * brightest / (1.0 + near * near);

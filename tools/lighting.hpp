@@ -11,7 +11,7 @@
 
 #include "default_scene.hpp"
 #include "glint/glint.hpp"
-#include "mesh_distance.hpp"
+#include "visibility.hpp"
 
 namespace glint::tools {
 
@@ -67,6 +67,7 @@ inline constexpr double kSkippedBudget = 0.95 / 255.0;
 // Equal shares of kSkippedBudget (docs/render.md §3: the split that skips
 // the most), one cutoff per light, from the lights' and the eye's distances
 // to the mesh.
-std::vector<LightCutoff> choose_cutoffs(const Lighting&, const MeshDistance&, const glm::vec3& eye);
+// `scene` measures how near the lights and the eye come to the mesh.
+std::vector<LightCutoff> choose_cutoffs(const Lighting&, const RayScene& scene, const glm::vec3& eye);
 
 }  // namespace glint::tools

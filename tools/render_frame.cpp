@@ -10,12 +10,6 @@
 namespace glint::tools {
 namespace {
 
-MeshDistance cluster_distance(const Mesh& mesh, const glint::Mesh& classifier) {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> groups;
-  for (const auto& c : classifier.clusters()) groups.emplace_back(c.first, c.count);
-  return MeshDistance(mesh, classifier.cluster_order(), groups);
-}
-
 glint::Mesh build_timed(const Mesh& mesh, double& seconds) {
   const auto start = std::chrono::steady_clock::now();
   glint::Mesh m = glint::Mesh::build(mesh.positions, mesh.normals, mesh.indices);
@@ -50,7 +44,6 @@ RenderFrame::RenderFrame(Mesh mesh, const Lighting& lighting, const Camera& came
       width_(width),
       height_(height),
       classifier_(build_timed(mesh_, mesh_build_seconds_)),
-      distance_(cluster_distance(mesh_, classifier_)),
       rays_(mesh_),
       shader_(mesh_, lighting, camera.eye),
       masks_(classifier_.size()),
@@ -64,7 +57,7 @@ void RenderFrame::visibility() { rays_.trace(camera_, width_, height_, vb_); }
 void RenderFrame::classification() {
   // Cutoffs from where the lights and the eye are (docs/render.md §3), then
   // every light's bit of every triangle.
-  cutoffs_ = choose_cutoffs(lighting_, distance_, camera_.eye);
+  cutoffs_ = choose_cutoffs(lighting_, rays_, camera_.eye);
   spots_.clear();
   always_ = 0;
   for (std::size_t j = 0; j < cutoffs_.size(); ++j) {

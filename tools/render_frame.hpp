@@ -56,7 +56,6 @@ class RenderFrame {
   int width_, height_;
   double mesh_build_seconds_ = 0;
   glint::Mesh classifier_;
-  MeshDistance distance_;
   RayScene rays_;
   Shader shader_;
   std::vector<glint::Light> lights_;

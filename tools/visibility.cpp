@@ -11,6 +11,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -75,6 +76,9 @@ void VisibilityBuffer::resize(int w, int h) {
 struct RayScene::Embree {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  const float* vertices = nullptr;  // Embree's own copies (the geometry keeps them)
+  const std::uint32_t* indices = nullptr;
+  std::vector<std::uint32_t> drawable;  // triangles with finite corners, which Embree can hit
   std::mutex error_mutex;
   std::string error;  // the first error Embree reported
 
@@ -196,6 +200,52 @@ void trace_packets(RTCScene scene, const Camera& camera, const glm::vec3& lo, co
   });
 }
 
+
+double segment_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * ab));
+}
+
+// Through the plane when p projects inside the triangle, else the nearest
+// edge (which also serves a degenerate triangle).
+double triangle_distance(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double n2 = glm::dot(n, n);
+  if (n2 > 0 && std::isfinite(n2)) {
+    const bool inside = glm::dot(glm::cross(b - a, p - a), n) >= 0 && glm::dot(glm::cross(c - b, p - b), n) >= 0 &&
+                        glm::dot(glm::cross(a - c, p - c), n) >= 0;
+    if (inside) return std::fabs(glm::dot(p - a, n)) / std::sqrt(n2);
+  }
+  return std::min({segment_distance(p, a, b), segment_distance(p, b, c), segment_distance(p, c, a)});
+}
+
+// Embree's closest-point query: per candidate triangle, the exact distance;
+// the query's (float) radius shrinks to just above the nearest so far.
+struct NearestQuery {
+  const float* vertices;
+  const std::uint32_t* indices;
+  glm::dvec3 p;
+  double best = INFINITY;
+};
+bool visit_triangle(RTCPointQueryFunctionArguments* args) {
+  auto* q = static_cast<NearestQuery*>(args->userPtr);
+  const std::uint32_t* v = q->indices + 3 * std::size_t(args->primID);
+  const auto corner = [&](int k) {
+    const float* f = q->vertices + 3 * std::size_t(v[k]);
+    return glm::dvec3(f[0], f[1], f[2]);
+  };
+  const double d = triangle_distance(q->p, corner(0), corner(1), corner(2));
+  if (!(d < q->best)) return false;
+  q->best = d;
+  // Never below the double distance (Embree prunes by float bounds).
+  const float radius = float(d * (1 + 1e-6)) * (1 + 0x1p-20f);
+  if (!(radius < args->query->radius)) return false;
+  args->query->radius = radius;
+  return true;
+}
+
 }  // namespace
 
 RayScene::RayScene(const Mesh& mesh) : embree_(std::make_unique<Embree>()) {
@@ -216,7 +266,10 @@ RayScene::RayScene(const Mesh& mesh) : embree_(std::make_unique<Embree>()) {
 
   lo_ = glm::vec3(INFINITY), hi_ = glm::vec3(-INFINITY);
   for (const glm::vec3& p : mesh.positions)
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) lo_ = glm::min(lo_, p), hi_ = glm::max(hi_, p);
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+      lo_ = glm::min(lo_, p), hi_ = glm::max(hi_, p);
+      for (int k = 0; k < 3; ++k) max_coordinate_ = std::max(max_coordinate_, double(std::fabs(p[k])));
+    }
   const std::size_t triangles = mesh.indices.size() / 3;
   RTCGeometry geometry = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   e.check("creating the geometry");
@@ -233,6 +286,15 @@ RayScene::RayScene(const Mesh& mesh) : embree_(std::make_unique<Embree>()) {
   }
   std::memcpy(vertices, mesh.positions.data(), mesh.positions.size() * sizeof(glm::vec3));
   std::memcpy(indices, mesh.indices.data(), 3 * triangles * sizeof(std::uint32_t));
+  e.vertices = vertices, e.indices = indices;
+  for (std::size_t t = 0; t < triangles; ++t) {
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3& q = mesh.positions[mesh.indices[3 * t + k]];
+      finite = finite && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+    }
+    if (finite) e.drawable.push_back(std::uint32_t(t));
+  }
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(e.scene, geometry);  // geometry id 0
   rtcReleaseGeometry(geometry);
@@ -242,6 +304,25 @@ RayScene::RayScene(const Mesh& mesh) : embree_(std::make_unique<Embree>()) {
 }
 
 RayScene::~RayScene() = default;
+
+double RayScene::nearest_distance(const glm::vec3& p) const {
+  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return 0.0;
+  NearestQuery q{embree_->vertices, embree_->indices, glm::dvec3(p)};
+  // Start from the nearest of a few hundred corners of drawable triangles
+  // (an upper bound), so the BVH walk prunes from its first node.
+  float start = INFINITY;
+  const std::size_t step = std::max<std::size_t>(1, embree_->drawable.size() / 256);
+  for (std::size_t k = 0; k < embree_->drawable.size(); k += step) {
+    const float* f = embree_->vertices + 3 * std::size_t(embree_->indices[3 * std::size_t(embree_->drawable[k])]);
+    start = std::min(start, float(glm::length(glm::dvec3(f[0], f[1], f[2]) - q.p) * (1 + 1e-6)) * (1 + 0x1p-20f));
+  }
+  alignas(16) RTCPointQuery query{p.x, p.y, p.z, 0.0f, start};
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(embree_->scene, &query, &context, visit_triangle, &q);
+  if (!std::isfinite(q.best)) return INFINITY;
+  return std::max(0.0, q.best - 1e-12 * (q.best + max_coordinate_ + glm::length(q.p)));
+}
 
 void RayScene::trace(const Camera& camera, int width, int height, VisibilityBuffer& out) const {
   out.resize(width, height);

@@ -81,12 +81,21 @@ class RayScene {
   int packet_width() const { return packet_width_; }
   double build_seconds() const { return build_seconds_; }
 
+  // How near p comes to the mesh (docs/render.md §3): the distance to the
+  // nearest triangle Embree can hit, found by Embree's closest-point query
+  // over its BVH and measured exactly in double, lowered by a relative 1e-12
+  // for that rounding; 0 for a non-finite p, infinity for a mesh Embree can
+  // never hit. May be called from many threads at once.
+  double nearest_distance(const glm::vec3& p) const;
+  // The largest |coordinate| of any finite vertex (docs/render.md §4).
+  double max_coordinate() const { return max_coordinate_; }
+
  private:
   struct Embree;
   std::unique_ptr<Embree> embree_;
   glm::vec3 lo_, hi_;  // the bounding box of the mesh's finite vertices (Embree never hits the others)
   int packet_width_ = 1;
-  double build_seconds_ = 0;
+  double build_seconds_ = 0, max_coordinate_ = 0;
 };
 
 }  // namespace glint::tools
