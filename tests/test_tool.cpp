@@ -172,6 +172,8 @@ TEST_CASE("bad input: exit 2, one line naming the problem, nothing written") {
       {"render --size 20000x100", "out of range"},
       {"render --size 100", "malformed size"},
       {"render --shininess nan", "shininess"},
+      {"render --shininess 1e39", "--shininess"},
+      {"render --shininess 1e-50", "--shininess"},
       {"render --lights 65", "--lights: 65 is out of range (1 to 64)"},
       {"render --lights 0", "--lights: 0 is out of range"},
       {"render --lights eight", "--lights: 'eight' is not a whole number"},

@@ -84,8 +84,8 @@ int run_render(const RenderArgs& args) {
   int width = 0, height = 0;
   parse_size(args.size, width, height);
   if (!std::isfinite(args.shininess) || !(args.shininess > 0)) throw UsageError("--shininess must be finite and > 0");
-  spot_radius(Spot{float(args.shininess)});  // also finite as a float
-  if (!std::isfinite(float(args.shininess))) throw UsageError("--shininess is too large");
+  if (!std::isfinite(float(args.shininess)) || !(float(args.shininess) > 0))
+    throw UsageError("--shininess " + std::to_string(args.shininess) + " is out of a float's range");
   const std::optional<glm::vec3> eye_arg =
       args.eye.empty() ? std::nullopt : std::optional(parse_vector(args.eye, "--eye"));
   const std::optional<glm::vec3> light_arg =

@@ -75,8 +75,6 @@ void RenderFrame::glint_shading(Image& out, std::uint8_t* evaluated) const {
   shader_.shade(vb_, masks_.data(), always_, out, evaluated);
 }
 
-}  // namespace glint::tools
-
-namespace glint::tools {
 void RenderFrame::no_specular_shading(Image& out) const { shader_.shade(vb_, no_masks_.data(), 0, out); }
+
 }  // namespace glint::tools
