@@ -22,6 +22,7 @@ add_library(glint STATIC
   src/cube_map.cpp
   src/region_caps.cpp
   src/normal_index.cpp
+  src/index_filing.cpp
   kernels/reference/mesh.cpp
   src/mesh_build.cpp
   src/mesh_query.cpp

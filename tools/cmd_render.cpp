@@ -18,6 +18,7 @@
 
 #include "commands.hpp"
 #include "glint/glint.hpp"
+#include "import_report.hpp"
 #include "mesh_io.hpp"
 #include "render_frame.hpp"
 #include "render_images.hpp"
@@ -97,18 +98,7 @@ int run_render(const RenderArgs& args) {
 
   Progress progress;
   progress.step("loading the mesh");
-  LoadedMesh loaded;
-  if (args.mesh.empty()) {
-    loaded.mesh = default_scene();
-  } else {
-    try {
-      loaded = load_mesh(args.mesh);
-    } catch (const MeshError& e) {
-      throw UsageError(e.what());
-    }
-    if (loaded.normals_generated)
-      std::fprintf(stderr, "glint: %s has no vertex normals: using area-weighted smooth normals\n", args.mesh.c_str());
-  }
+  const LoadedMesh loaded = args.mesh.empty() ? single_mesh(default_scene(), "default scene") : load_for_tool(args.mesh);
   const Mesh& mesh = loaded.mesh;
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (const auto& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -132,6 +122,7 @@ int run_render(const RenderArgs& args) {
 
   RenderSummary summary;
   summary.mesh = args.mesh.empty() ? "(embedded default scene)" : args.mesh;
+  summary.scene = scene_summary(loaded);
   summary.width = width, summary.height = height, summary.threads = threads;
   progress.step("building glint::Mesh and the Embree scene");
   Mesh ordered;
@@ -197,7 +188,9 @@ int run_render(const RenderArgs& args) {
   write_png((dir / "lights.png").string(),
             lights_image(vb, evaluated_glint.data(), int(lighting.lights.size()), double(summary.glint_evaluations) / covered,
                          double(summary.reference_evaluations) / covered));
-  const nlohmann::json j = report_json(summary);
+  nlohmann::json j = report_json(summary);
+  // One spot for the whole mesh: every material is shaded with --shininess.
+  add_scene_json(j, loaded, ShininessChoice{args.shininess});
   std::ofstream((dir / "render.json").string()) << j.dump(2) << "\n";
   progress.step("");
   if (args.json)

@@ -59,7 +59,7 @@ Lighting default_lighting(int count, const glm::vec3& centre, float radius) {
 }
 
 std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const RayScene& scene, const glm::vec3& eye) {
-  const Material& m = lighting.material;
+  const BlinnPhong& m = lighting.material;
   const double s = m.shininess, u = std::ldexp(1.0, -24);
   const std::size_t count = lighting.lights.size();
   // docs/render.md §4: the coordinate magnitude that sets the renderer's position rounding.

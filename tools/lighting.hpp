@@ -24,8 +24,9 @@ struct PointLight {
   float intensity = 1.0f;
 };
 
-// Blinn-Phong, one material for the whole mesh (docs/render.md §1).
-struct Material {
+// The Blinn-Phong coefficients, one set for the whole mesh (docs/render.md §1).
+// (Not the imported material of mesh_io.hpp, whose exponent it may take.)
+struct BlinnPhong {
   float ambient = 0.06f, diffuse = 0.7f, specular = 0.6f;  // k_a, k_d, k_s
   glm::vec3 albedo{0.55f, 0.62f, 0.78f};
   float shininess = 128.0f;
@@ -34,7 +35,7 @@ struct Material {
 struct Lighting {
   std::vector<PointLight> lights;
   float falloff = 1.0f;  // the distance at which attenuation is 1/2
-  Material material;
+  BlinnPhong material;
 };
 
 // `count` coloured lights (1..64) around a mesh of bounding sphere (centre,

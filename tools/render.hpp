@@ -63,7 +63,7 @@ class Shader {
   std::vector<ShadingVertex> vertices_;
   std::vector<std::uint32_t> indices_;
   glm::vec3 eye_;
-  Material material_;
+  BlinnPhong material_;
   float inv_falloff2_;
   // Per light: position, k_d I c, k_s I c.
   std::vector<glm::vec3> position_, diffuse_, specular_;

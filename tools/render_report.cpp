@@ -121,6 +121,7 @@ void print_report(const RenderSummary& s, const nlohmann::json& j, const std::st
               s.mesh.c_str(), s.triangles, s.width, s.height, s.lighting.lights.size(),
               s.lighting.lights.size() == 1 ? "" : "s", double(s.lighting.material.shininess), s.threads,
               s.threads == 1 ? "" : "s", std::string(to_string(active_isa())).c_str(), s.packet_width);
+  if (!s.scene.empty()) std::printf("  scene: %s\n", s.scene.c_str());
   double lo = INFINITY, hi = 0, rlo = INFINITY, rhi = 0;
   int always = 0;
   for (const auto& l : j["lights"]) {

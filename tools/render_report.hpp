@@ -24,6 +24,7 @@ struct StageTimes {
 
 struct RenderSummary {
   std::string mesh;  // the path, or the embedded scene's name
+  std::string scene;  // scene_summary: meshes, instances, materials
   std::size_t triangles = 0, clusters = 0;
   int width = 0, height = 0, threads = 0, packet_width = 0;
   Lighting lighting;
