@@ -228,7 +228,6 @@ void check_skipped_terms(const Mesh& mesh, const Lighting& lighting, const Rende
   const VisibilityBuffer& vb = frame.visibility_buffer();
   const std::size_t n = lighting.lights.size();
   const double share = 0.95 / 255.0 / double(n);  // docs/render.md §3, written out: the test's own budget
-  const double s = lighting.material.shininess;
   for (std::size_t i = 0; i < vb.triangle.size(); ++i) {
     const std::uint32_t t = vb.triangle[i];
     if (t == kNoTriangle) continue;
@@ -239,7 +238,8 @@ void check_skipped_terms(const Mesh& mesh, const Lighting& lighting, const Rende
     };
     const glm::dvec3 p = blend(mesh.positions), normal = glm::normalize(blend(mesh.normals));
     const glm::dvec3 to_eye = glm::normalize(glm::dvec3(eye) - p);
-    const std::uint64_t bits = frame.masks()[t] | frame.always_evaluated();
+    const std::uint64_t bits = frame.masks()[t];
+    const double s = frame.triangle_shininess()[t];  // the exponent the frame shades triangle t with
     double sum = 0;
     for (std::size_t j = 0; j < n; ++j) {
       if (bits >> j & 1) {
@@ -305,7 +305,7 @@ TEST_CASE("skipped specular terms stay within each light's share, the images wit
         // The cutoffs: equal shares of the budget; the nearest distance a
         // lower bound of the true one.
         for (std::size_t j = 0; j < c.lighting.lights.size(); ++j) {
-          const LightCutoff& cut = frame.cutoffs()[j];
+          const LightBudget& cut = frame.budgets()[j];
           CHECK(cut.share == doctest::Approx(0.95 / 255.0 / double(c.lighting.lights.size())).epsilon(1e-12));
           const double exact = nearest_distance(mesh, glm::dvec3(c.lighting.lights[j].position));
           CHECK(cut.nearest_distance <= exact);

@@ -5,6 +5,7 @@
 #include <tbb/info.h>
 #include <unistd.h>
 
+#include <array>
 #include <bit>
 #include <cctype>
 #include <chrono>
@@ -112,6 +113,12 @@ int run_render(const RenderArgs& args) {
   if (glm::length(camera.eye - centre) <= 1e-6f * radius) throw UsageError("--eye is at the mesh's centre");
   Lighting lighting = light_arg ? single_light(*light_arg, centre, radius) : default_lighting(light_count, centre, radius);
   lighting.material.shininess = float(args.shininess);
+  // --shininess given: one exponent for everything; otherwise each
+  // material's (docs/materials.md §4), for its triangles' shading and spots.
+  const ShininessChoice choice{args.shininess_given ? std::optional(args.shininess) : std::nullopt};
+  std::vector<float> exponent(loaded.triangle_material.size());
+  for (std::size_t t = 0; t < exponent.size(); ++t)
+    exponent[t] = float(choice.of(loaded.materials[loaded.triangle_material[t]]));
 
   std::error_code ec;
   std::filesystem::create_directories(args.out_dir, ec);
@@ -125,12 +132,19 @@ int run_render(const RenderArgs& args) {
   summary.scene = scene_summary(loaded);
   summary.width = width, summary.height = height, summary.threads = threads;
   progress.step("building glint::Mesh and the Embree scene");
-  Mesh ordered;
-  const double order_seconds = timed([&] { ordered = in_locality_order(mesh); });
-  RenderFrame frame(std::move(ordered), lighting, camera, width, height);
+  // Sorted by exponent, then along the curve: one glint::Mesh per exponent.
+  LocalityOrder ordered;
+  const double order_seconds = timed([&] { ordered = locality_order(mesh, exponent); });
+  std::vector<float> ordered_exponent(exponent.size());
+  std::vector<std::uint32_t> material_of(exponent.size());  // per rendered triangle
+  for (std::size_t t = 0; t < exponent.size(); ++t) {
+    ordered_exponent[t] = exponent[ordered.source_triangle[t]];
+    material_of[t] = loaded.triangle_material[ordered.source_triangle[t]];
+  }
+  RenderFrame frame(std::move(ordered.mesh), lighting, camera, width, height, std::move(ordered_exponent));
   summary.locality_order_seconds = order_seconds;
-  summary.triangles = frame.classifier().size();
-  summary.clusters = frame.classifier().cluster_count();
+  summary.triangles = frame.mesh().indices.size() / 3;
+  summary.clusters = frame.cluster_count();
   summary.mesh_build_seconds = frame.mesh_build_seconds();
   summary.ray_scene_build_seconds = frame.ray_scene().build_seconds();
   summary.packet_width = frame.ray_scene().packet_width();
@@ -160,19 +174,36 @@ int run_render(const RenderArgs& args) {
   Image scratch;
   frame.reference_shading(scratch, evaluated_reference.data());
   frame.glint_shading(scratch, evaluated_glint.data());
+  const std::size_t group_count = frame.groups().size();
+  summary.groups.resize(group_count);
+  std::vector<std::array<std::uint64_t, 2>> material_evaluations(loaded.materials.size());  // reference, glint
   for (std::size_t i = 0; i < pixels; ++i) {
-    summary.covered_pixels += vb.triangle[i] != kNoTriangle;
+    if (vb.triangle[i] == kNoTriangle) continue;
+    ++summary.covered_pixels;
     summary.reference_evaluations += evaluated_reference[i];
     summary.glint_evaluations += evaluated_glint[i];
+    GroupSummary& g = summary.groups[frame.group_of(vb.triangle[i])];
+    g.reference_evaluations += evaluated_reference[i], g.glint_evaluations += evaluated_glint[i];
+    auto& e = material_evaluations[material_of[vb.triangle[i]]];
+    e[0] += evaluated_reference[i], e[1] += evaluated_glint[i];
   }
   std::uint64_t bits = 0;
-  for (std::uint64_t m : frame.masks()) bits += std::uint64_t(std::popcount(m | frame.always_evaluated()));
+  for (std::uint64_t m : frame.masks()) bits += std::uint64_t(std::popcount(m));
   summary.skipped_bits_share = 1.0 - double(bits) / (double(frame.masks().size()) * double(lighting.lights.size()));
   summary.max_pixel_difference = max_channel_difference(reference, culled);
-  summary.cutoffs = frame.cutoffs();
-  const Spot first_spot = frame.cutoffs()[0].spot;
-  std::vector<Placement> classes(frame.classifier().size());
-  frame.classifier().place(frame.lights()[0], frame.eye(), first_spot, classes, glint::Threads::all);
+  summary.budgets = frame.budgets();
+  // Light 1's classes, each group's triangles with that group's spot.
+  std::vector<Placement> classes(summary.triangles);
+  for (std::size_t k = 0; k < group_count; ++k) {
+    const ShininessGroup& g = frame.groups()[k];
+    GroupSummary& out = summary.groups[k];
+    out.shininess = g.shininess, out.triangles = g.count, out.clusters = g.classifier.cluster_count();
+    out.cutoffs = g.cutoffs, out.mesh_build_seconds = g.build_seconds;
+    for (const Material& m : loaded.materials)
+      if (float(choice.of(m)) == g.shininess) out.materials.push_back(m.name);
+    g.classifier.place(frame.lights()[0], frame.eye(), g.cutoffs[0].spot,
+                       std::span(classes).subspan(g.first, g.count), glint::Threads::all);
+  }
   for (Placement c : classes) ++summary.classes[std::size_t(c)];
   summary.lighting = lighting;
 
@@ -181,7 +212,11 @@ int run_render(const RenderArgs& args) {
   write_png((dir / "reference.png").string(), reference);
   write_png((dir / "glint.png").string(), culled);
   char caption[96];
-  std::snprintf(caption, sizeof caption, "light 1 of %zu, cutoff %.2g", lighting.lights.size(), double(first_spot.cutoff));
+  if (group_count == 1)
+    std::snprintf(caption, sizeof caption, "light 1 of %zu, cutoff %.2g", lighting.lights.size(),
+                  double(frame.groups()[0].cutoffs[0].spot.cutoff));
+  else
+    std::snprintf(caption, sizeof caption, "light 1 of %zu, %zu exponents", lighting.lights.size(), group_count);
   write_png((dir / "classes.png").string(),
             classes_image(vb, frame.mesh(), lighting.lights[0].position, reinterpret_cast<const std::uint8_t*>(classes.data()), caption));
   const double covered = double(std::max<std::size_t>(summary.covered_pixels, 1));
@@ -189,8 +224,19 @@ int run_render(const RenderArgs& args) {
             lights_image(vb, evaluated_glint.data(), int(lighting.lights.size()), double(summary.glint_evaluations) / covered,
                          double(summary.reference_evaluations) / covered));
   nlohmann::json j = report_json(summary);
-  // One spot for the whole mesh: every material is shaded with --shininess.
-  add_scene_json(j, loaded, ShininessChoice{args.shininess});
+  add_scene_json(j, loaded, choice);
+  // Per material: its group's spot per light and the share of its (pixel,
+  // light) specular terms glint skipped.
+  for (std::size_t m = 0; m < loaded.materials.size(); ++m) {
+    nlohmann::json& e = j["materials"][m];
+    for (std::size_t k = 0; k < group_count; ++k)
+      if (summary.groups[k].shininess == float(choice.of(loaded.materials[m]))) {
+        e["shininess_group"] = k;
+        e["spot_radius_degrees"] = j["shininess_groups"][k]["spot_radius_degrees"];
+      }
+    const auto& [ref, gl] = material_evaluations[m];
+    e["specular_evaluations"] = {{"reference", ref}, {"glint", gl}, {"skipped_share", ref ? 1.0 - double(gl) / double(ref) : 0.0}};
+  }
   std::ofstream((dir / "render.json").string()) << j.dump(2) << "\n";
   progress.step("");
   if (args.json)

@@ -59,6 +59,7 @@ struct RenderArgs {
   };
   Count lights, threads, frames;
   double shininess = 128;
+  bool shininess_given = false;  // --shininess overrides every material's; else each material its own
   bool json = false;
 };
 

@@ -58,9 +58,9 @@ Lighting default_lighting(int count, const glm::vec3& centre, float radius) {
   return l;
 }
 
-std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const RayScene& scene, const glm::vec3& eye) {
+std::vector<LightBudget> light_budgets(const Lighting& lighting, const RayScene& scene, const glm::vec3& eye) {
   const BlinnPhong& m = lighting.material;
-  const double s = m.shininess, u = std::ldexp(1.0, -24);
+  const double u = std::ldexp(1.0, -24);
   const std::size_t count = lighting.lights.size();
   // docs/render.md §4: the coordinate magnitude that sets the renderer's position rounding.
   double R = scene.max_coordinate();
@@ -73,9 +73,9 @@ std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const RayScene
   const double turn_of_normal = std::numbers::pi / 2 * kConditioning * 9 * u + 2 * u;
   const double turn_of_eye = eye_distance > 2 * position_error ? position_error / eye_distance : INFINITY;
 
-  std::vector<LightCutoff> out;
+  std::vector<LightBudget> out;
   for (const PointLight& light : lighting.lights) {
-    LightCutoff c{};
+    LightBudget c{};
     c.nearest_distance = scene.nearest_distance(light.position);
     const double brightest = std::max({light.colour.r, light.colour.g, light.colour.b});
     const double near = std::max(0.0, c.nearest_distance - position_error) / double(lighting.falloff);
@@ -84,21 +84,33 @@ std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const RayScene
     const double turn_of_light =
         c.nearest_distance > 2 * position_error ? position_error / c.nearest_distance : INFINITY;
     c.rounding_turn = turn_of_normal + std::numbers::pi / 2 * kConditioning * (turn_of_light + turn_of_eye + 10 * u);
-    // docs/render.md §4: every computed term <= weight (1 + 2^-20) (cos(rho - turn) + 10u)^s <= share.
-    const double x = std::pow(c.share / (c.weight * (1.0 + std::ldexp(1.0, -20))), 1.0 / s) - 10 * u;
-    const double rho = (x >= 1.0 ? 0.0 : std::acos(std::max(x, -1.0))) + c.rounding_turn;
-    const double cutoff = rho < std::numbers::pi / 2 ? std::pow(std::cos(rho), s) * (1.0 - std::ldexp(1.0, -30)) : 0.0;
-    // The float Spot must be no narrower than the double one.
-    float f = float(std::min(cutoff, 1.0));
-    if (double(f) > cutoff) f = std::nextafter(f, 0.0f);
-    f = std::min(f, std::nextafter(1.0f, 0.0f));
-    // No valid Spot is this wide (the light or eye may touch the mesh, or a
-    // non-finite input): the light's specular term is evaluated everywhere
-    // (its bits forced to 1; glint::Mesh still gets a valid Spot).
-    c.always_evaluated = !(f >= std::numeric_limits<float>::min());
-    c.spot = Spot{m.shininess, c.always_evaluated ? std::numeric_limits<float>::min() : f};
     out.push_back(c);
   }
+  return out;
+}
+
+LightCutoff cutoff_for(const LightBudget& b, float shininess) {
+  const double s = shininess, u = std::ldexp(1.0, -24);
+  LightCutoff c{b, Spot{}, false};
+  // docs/render.md §4: every computed term <= weight (1 + 2^-20) (cos(rho - turn) + 10u)^s <= share.
+  const double x = std::pow(b.share / (b.weight * (1.0 + std::ldexp(1.0, -20))), 1.0 / s) - 10 * u;
+  const double rho = (x >= 1.0 ? 0.0 : std::acos(std::max(x, -1.0))) + b.rounding_turn;
+  const double cutoff = rho < std::numbers::pi / 2 ? std::pow(std::cos(rho), s) * (1.0 - std::ldexp(1.0, -30)) : 0.0;
+  // The float Spot must be no narrower than the double one.
+  float f = float(std::min(cutoff, 1.0));
+  if (double(f) > cutoff) f = std::nextafter(f, 0.0f);
+  f = std::min(f, std::nextafter(1.0f, 0.0f));
+  // No valid Spot is this wide (the light or eye may touch the mesh, or a
+  // non-finite input): the light's specular term is evaluated everywhere
+  // (its bits forced to 1; glint::Mesh still gets a valid Spot).
+  c.always_evaluated = !(f >= std::numeric_limits<float>::min());
+  c.spot = Spot{shininess, c.always_evaluated ? std::numeric_limits<float>::min() : f};
+  return c;
+}
+
+std::vector<LightCutoff> choose_cutoffs(const Lighting& lighting, const RayScene& scene, const glm::vec3& eye) {
+  std::vector<LightCutoff> out;
+  for (const LightBudget& b : light_budgets(lighting, scene, eye)) out.push_back(cutoff_for(b, lighting.material.shininess));
   return out;
 }
 

@@ -49,15 +49,20 @@ Lighting default_lighting(int count, const glm::vec3& centre, float radius);
 // One white light at `position`, its irradiance at `centre` 1.
 Lighting single_light(const glm::vec3& position, const glm::vec3& centre, float radius);
 
-// Light j's share of the error budget and the cutoff that keeps every
-// specular term skipped under it (docs/render.md §3, §4).
-struct LightCutoff {
+// Light j's share of the error budget and what bounds its specular term,
+// whatever the exponent (docs/render.md §3, §4).
+struct LightBudget {
   double nearest_distance;  // lower bound of the light's distance to the mesh
   double weight;            // k_s * intensity * largest colour channel * attenuation at that distance
   double share;             // this light's skipped terms stay <= share at every pixel
   double rounding_turn;     // radians the renderer's float n and h may be off the exact ones (docs/render.md §4)
-  Spot spot;                // shininess and cutoff handed to glint::Mesh
-  bool always_evaluated;    // no cutoff is small enough (the light or eye may touch the mesh)
+};
+
+// The cutoff for one exponent that keeps every specular term skipped under
+// the light's share (docs/render.md §4).
+struct LightCutoff : LightBudget {
+  Spot spot;              // shininess and cutoff handed to glint::Mesh
+  bool always_evaluated;  // no cutoff is small enough (the light or eye may touch the mesh)
 };
 
 // The budget for all skipped specular terms of a pixel, per channel: 0.95 of
@@ -66,9 +71,12 @@ struct LightCutoff {
 inline constexpr double kSkippedBudget = 0.95 / 255.0;
 
 // Equal shares of kSkippedBudget (docs/render.md §3: the split that skips
-// the most), one cutoff per light, from the lights' and the eye's distances
-// to the mesh.
-// `scene` measures how near the lights and the eye come to the mesh.
+// the most, for any exponent), one per light, from the lights' and the eye's
+// distances to the mesh. `scene` measures how near they come to the mesh.
+std::vector<LightBudget> light_budgets(const Lighting&, const RayScene& scene, const glm::vec3& eye);
+// Light budget `b`'s cutoff for the exponent `shininess` (> 0, finite).
+LightCutoff cutoff_for(const LightBudget& b, float shininess);
+// Both, with the lighting's own exponent (lighting.material.shininess).
 std::vector<LightCutoff> choose_cutoffs(const Lighting&, const RayScene& scene, const glm::vec3& eye);
 
 }  // namespace glint::tools

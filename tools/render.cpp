@@ -26,10 +26,16 @@ Batch normalize_length(const Batch& x, const Batch& y, const Batch& z) { return 
 
 }  // namespace
 
-Shader::Shader(const Mesh& mesh, const Lighting& lighting, const glm::vec3& eye)
+Shader::Shader(const Mesh& mesh, const Lighting& lighting, const glm::vec3& eye, std::span<const float> triangle_shininess)
     : indices_(mesh.indices), eye_(eye), material_(lighting.material),
       inv_falloff2_(1.0f / (lighting.falloff * lighting.falloff)) {
   if (lighting.lights.size() > 64) throw std::invalid_argument("at most 64 lights");
+  if (triangle_shininess.empty())
+    shininess_.assign(mesh.indices.size() / 3, lighting.material.shininess);
+  else if (triangle_shininess.size() == mesh.indices.size() / 3)
+    shininess_.assign(triangle_shininess.begin(), triangle_shininess.end());
+  else
+    throw std::invalid_argument("one shininess per triangle");
   vertices_.reserve(mesh.positions.size());
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) vertices_.push_back({mesh.positions[v], mesh.normals[v]});
   for (const PointLight& l : lighting.lights) {
@@ -39,12 +45,10 @@ Shader::Shader(const Mesh& mesh, const Lighting& lighting, const glm::vec3& eye)
   }
 }
 
-void Shader::shade(const VisibilityBuffer& vb, const std::uint64_t* masks, std::uint64_t always, Image& out,
-                   std::uint8_t* evaluated) const {
+void Shader::shade(const VisibilityBuffer& vb, const std::uint64_t* masks, Image& out, std::uint8_t* evaluated) const {
   out.width = vb.width, out.height = vb.height;
   out.rgb.resize(std::size_t(vb.width) * std::size_t(vb.height) * 3);
   const int lights = int(position_.size());
-  const float shininess = material_.shininess;
   const glm::vec3 ambient = material_.ambient * material_.albedo, albedo = material_.albedo;
   const int tiles_x = (vb.width + kTile - 1) / kTile, tiles_y = (vb.height + kTile - 1) / kTile;
 
@@ -127,7 +131,8 @@ void Shader::shade(const VisibilityBuffer& vb, const std::uint64_t* masks, std::
             const std::uint32_t t = triangle[q];
             if (t == kNoTriangle) continue;
             const std::uint64_t lit = std::uint64_t(lit_low[q]) | std::uint64_t(lit_high[q]) << 32;
-            std::uint64_t todo = masks ? lit & (masks[t] | always) : lit;
+            std::uint64_t todo = masks ? lit & masks[t] : lit;
+            const float shininess = shininess_[t];  // the triangle's material's (docs/render.md §3)
             if (evaluated) evaluated[first + std::size_t(q)] = std::uint8_t(std::popcount(todo));
             glm::vec3 specular(0.0f);
             for (; todo; todo &= todo - 1) {

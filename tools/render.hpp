@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -42,7 +43,10 @@ inline SurfacePoint surface_at(const VisibilityBuffer& vb, const Mesh& mesh, std
 class Shader {
  public:
   // At most 64 lights (one mask bit each); throws std::invalid_argument.
-  Shader(const Mesh&, const Lighting&, const glm::vec3& eye);
+  // Triangle t is shaded with the exponent triangle_shininess[t] (its
+  // material's); empty: lighting.material.shininess for every triangle.
+  // Otherwise one per triangle, or std::invalid_argument.
+  Shader(const Mesh&, const Lighting&, const glm::vec3& eye, std::span<const float> triangle_shininess = {});
 
   // Shades every pixel of `vb` into `out` (resized), tiles of 16 x 16 pixels
   // spread over oneTBB's threads. Per pixel (docs/render.md §1): the hit
@@ -52,16 +56,16 @@ class Shader {
   // bit is set. masks == nullptr: the reference, every light's
   // specular term wherever the light is in front of the shading normal.
   // Otherwise one word per triangle: light j's specular term only where bit j
-  // of (masks[t] | always) is set. `evaluated`, if not null, gets per pixel
-  // the number of lights whose specular term was evaluated.
-  void shade(const VisibilityBuffer& vb, const std::uint64_t* masks, std::uint64_t always, Image& out,
-             std::uint8_t* evaluated = nullptr) const;
+  // of masks[t] is set. `evaluated`, if not null, gets per pixel the number
+  // of lights whose specular term was evaluated.
+  void shade(const VisibilityBuffer& vb, const std::uint64_t* masks, Image& out, std::uint8_t* evaluated = nullptr) const;
 
   std::size_t light_count() const { return position_.size(); }
 
  private:
   std::vector<ShadingVertex> vertices_;
   std::vector<std::uint32_t> indices_;
+  std::vector<float> shininess_;  // per triangle
   glm::vec3 eye_;
   BlinnPhong material_;
   float inv_falloff2_;

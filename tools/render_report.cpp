@@ -38,25 +38,55 @@ nlohmann::json stages_ms(const std::vector<StageTimes>& frames, std::size_t from
 
 nlohmann::json vec(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 
+double share_skipped(std::uint64_t reference, std::uint64_t glint) {
+  return reference > 0 ? 1.0 - double(glint) / double(reference) : 0.0;
+}
+
+double degrees(const LightCutoff& c) { return c.always_evaluated ? 90.0 : spot_radius(c.spot) * 180.0 / M_PI; }
+
 }  // namespace
 
 nlohmann::json report_json(const RenderSummary& s) {
+  // The lights' cutoffs and spots depend on the exponent: the lights list
+  // gives the first group's, `shininess_groups` every group's (docs/render.md §5).
   nlohmann::json lights = nlohmann::json::array();
   double bound = 0;
-  for (std::size_t j = 0; j < s.cutoffs.size(); ++j) {
+  for (std::size_t j = 0; j < s.budgets.size(); ++j) {
     const PointLight& l = s.lighting.lights[j];
-    const LightCutoff& c = s.cutoffs[j];
-    bound += c.share;
+    const LightBudget& b = s.budgets[j];
+    const LightCutoff& c = s.groups.at(0).cutoffs.at(j);
+    bound += b.share;
     lights.push_back({{"position", vec(l.position)},
                       {"colour", vec(l.colour)},
                       {"intensity", l.intensity},
-                      {"nearest_distance", c.nearest_distance},
-                      {"weight", c.weight},
-                      {"share", c.share},
-                      {"rounding_turn_radians", c.rounding_turn},
+                      {"nearest_distance", b.nearest_distance},
+                      {"weight", b.weight},
+                      {"share", b.share},
+                      {"rounding_turn_radians", b.rounding_turn},
                       {"cutoff", c.always_evaluated ? 0.0 : double(c.spot.cutoff)},
-                      {"spot_radius_degrees", c.always_evaluated ? 90.0 : spot_radius(c.spot) * 180.0 / M_PI},
+                      {"spot_radius_degrees", degrees(c)},
                       {"always_evaluated", c.always_evaluated}});
+  }
+  nlohmann::json groups = nlohmann::json::array();
+  for (const GroupSummary& g : s.groups) {
+    nlohmann::json cutoffs = nlohmann::json::array(), radii = nlohmann::json::array(), always = nlohmann::json::array();
+    for (const LightCutoff& c : g.cutoffs) {
+      cutoffs.push_back(c.always_evaluated ? 0.0 : double(c.spot.cutoff));
+      radii.push_back(degrees(c));
+      always.push_back(c.always_evaluated);
+    }
+    groups.push_back({{"shininess", g.shininess},
+                      {"triangles", g.triangles},
+                      {"clusters", g.clusters},
+                      {"materials", g.materials},
+                      {"cutoffs", cutoffs},
+                      {"spot_radius_degrees", radii},
+                      {"always_evaluated", always},
+                      {"mesh_build_ms", g.mesh_build_seconds * 1e3},
+                      {"specular_evaluations",
+                       {{"reference", g.reference_evaluations},
+                        {"glint", g.glint_evaluations},
+                        {"skipped_share", share_skipped(g.reference_evaluations, g.glint_evaluations)}}}});
   }
   const nlohmann::json median_ms = stages_ms(s.frames, s.frames.size() > 1 ? 1 : 0);
   const auto ratio = [&](const char* a, const char* b) { return median_ms[a].get<double>() / median_ms[b].get<double>(); };
@@ -80,7 +110,8 @@ nlohmann::json report_json(const RenderSummary& s) {
           {"isa", std::string(to_string(active_isa()))},
           {"threads", s.threads},
           {"embree_packet_width", s.packet_width},
-          {"shininess", s.lighting.material.shininess},
+          {"shininess", s.groups.size() == 1 ? nlohmann::json(s.groups[0].shininess) : nlohmann::json("per material")},
+          {"shininess_groups", groups},
           {"falloff_distance", s.lighting.falloff},
           {"light_count", s.lighting.lights.size()},
           {"lights", lights},
@@ -108,7 +139,7 @@ nlohmann::json report_json(const RenderSummary& s) {
           {"specular_evaluations",
            {{"reference", s.reference_evaluations},
             {"glint", s.glint_evaluations},
-            {"skipped_share", ref > 0 ? 1.0 - gl / ref : 0.0},
+            {"skipped_share", share_skipped(s.reference_evaluations, s.glint_evaluations)},
             {"reference_per_covered_pixel", s.covered_pixels ? ref / double(s.covered_pixels) : 0.0},
             {"glint_per_covered_pixel", s.covered_pixels ? gl / double(s.covered_pixels) : 0.0}}},
           {"triangle_light_bits_skipped_share", s.skipped_bits_share},
@@ -117,25 +148,44 @@ nlohmann::json report_json(const RenderSummary& s) {
 }
 
 void print_report(const RenderSummary& s, const nlohmann::json& j, const std::string& out_dir) {
-  std::printf("glint render: %s, %zu triangles, %dx%d, %zu light%s, shininess %g, %d thread%s, ISA %s, Embree packets of %d\n",
+  char shininess[48];
+  if (s.groups.size() == 1)
+    std::snprintf(shininess, sizeof shininess, "shininess %g", double(s.groups[0].shininess));
+  else
+    std::snprintf(shininess, sizeof shininess, "%zu exponents", s.groups.size());
+  std::printf("glint render: %s, %zu triangles, %dx%d, %zu light%s, %s, %d thread%s, ISA %s, Embree packets of %d\n",
               s.mesh.c_str(), s.triangles, s.width, s.height, s.lighting.lights.size(),
-              s.lighting.lights.size() == 1 ? "" : "s", double(s.lighting.material.shininess), s.threads,
-              s.threads == 1 ? "" : "s", std::string(to_string(active_isa())).c_str(), s.packet_width);
+              s.lighting.lights.size() == 1 ? "" : "s", shininess, s.threads, s.threads == 1 ? "" : "s",
+              std::string(to_string(active_isa())).c_str(), s.packet_width);
   if (!s.scene.empty()) std::printf("  scene: %s\n", s.scene.c_str());
-  double lo = INFINITY, hi = 0, rlo = INFINITY, rhi = 0;
-  int always = 0;
-  for (const auto& l : j["lights"]) {
-    if (l["always_evaluated"].get<bool>()) {
-      ++always;
-      continue;
+  // One line per exponent: its cutoffs and spot radii over the lights.
+  for (const auto& g : j["shininess_groups"]) {
+    double lo = INFINITY, hi = 0, rlo = INFINITY, rhi = 0;
+    std::size_t always = 0, n = g["cutoffs"].size();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (g["always_evaluated"][k].get<bool>()) {
+        ++always;
+        continue;
+      }
+      lo = std::min(lo, g["cutoffs"][k].get<double>()), hi = std::max(hi, g["cutoffs"][k].get<double>());
+      const double r = g["spot_radius_degrees"][k].get<double>();
+      rlo = std::min(rlo, r), rhi = std::max(rhi, r);
     }
-    lo = std::min(lo, l["cutoff"].get<double>()), hi = std::max(hi, l["cutoff"].get<double>());
-    rlo = std::min(rlo, l["spot_radius_degrees"].get<double>()), rhi = std::max(rhi, l["spot_radius_degrees"].get<double>());
+    std::string who;
+    if (s.groups.size() > 1) {
+      char line[128];
+      std::snprintf(line, sizeof line, "shininess %g (%zu material%s, %zu triangles, %.1f%% skipped): ",
+                    g["shininess"].get<double>(), g["materials"].size(), g["materials"].size() == 1 ? "" : "s",
+                    g["triangles"].get<std::size_t>(), 100 * g["specular_evaluations"]["skipped_share"].get<double>());
+      who = line;
+    }
+    if (always < n)
+      std::printf("  %scutoffs %.3g to %.3g (spot radii %.1f to %.1f deg)%s\n", who.c_str(), lo, hi, rlo, rhi,
+                  always ? " (some lights always evaluated: touching the mesh)" : "");
+    else
+      std::printf("  %severy light always evaluated (touching the mesh)\n", who.c_str());
   }
-  if (always < int(s.cutoffs.size()))
-    std::printf("  cutoffs %.3g to %.3g (spot radii %.1f to %.1f deg), skipped terms <= %.2f/255 per channel in sum%s\n", lo, hi,
-                rlo, rhi, j["error_bound"]["sum_of_light_shares"].get<double>() * 255.0,
-                always ? " (some lights always evaluated: touching the mesh)" : "");
+  std::printf("  skipped terms <= %.2f/255 per channel in sum\n", j["error_bound"]["sum_of_light_shares"].get<double>() * 255.0);
   const auto& m = j["median_ms"];
   const auto& f = j["first_frame_ms"];
   char label[64];

@@ -22,13 +22,24 @@ struct StageTimes {
   double glint_frame() const { return visibility + classification + glint_shading; }
 };
 
+// The triangles of one Blinn-Phong exponent (RenderFrame's ShininessGroup).
+struct GroupSummary {
+  float shininess = 0;
+  std::size_t triangles = 0, clusters = 0;
+  std::vector<LightCutoff> cutoffs;  // per light
+  std::vector<std::string> materials;  // the names of the materials with this exponent
+  std::uint64_t reference_evaluations = 0, glint_evaluations = 0;  // on its pixels
+  double mesh_build_seconds = 0;
+};
+
 struct RenderSummary {
   std::string mesh;  // the path, or the embedded scene's name
   std::string scene;  // scene_summary: meshes, instances, materials
   std::size_t triangles = 0, clusters = 0;
   int width = 0, height = 0, threads = 0, packet_width = 0;
   Lighting lighting;
-  std::vector<LightCutoff> cutoffs;
+  std::vector<LightBudget> budgets;   // per light
+  std::vector<GroupSummary> groups;   // per exponent; the lights' cutoffs in each
   double locality_order_seconds = 0, mesh_build_seconds = 0, ray_scene_build_seconds = 0;
   std::vector<StageTimes> frames;  // frames[0] is the first frame
   std::uint64_t reference_evaluations = 0, glint_evaluations = 0;  // (pixel, light) specular terms
