@@ -327,6 +327,94 @@ TEST_CASE("skipped specular terms stay within each light's share, the images wit
   CHECK(all.worst_ratio > 0.05);
 }
 
+TEST_CASE("per-material exponents: each triangle shaded and classified with its own, the bound held for the sum") {
+  // Three exponents over regions of the mesh (a rough left, a glossy right,
+  // a mid top), as a scene's materials: triangles sorted by exponent, one
+  // glint::Mesh per exponent, every light's cutoff per exponent.
+  const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 2);
+  const Mesh meshes[] = {bunny(), bumpy_sphere(4)};
+  for (const Mesh& mesh : meshes) {
+    const Bounds b(mesh);
+    const int width = 160, height = 120;
+    const Camera camera = framing_camera(b.lo, b.hi, b.centre, default_view_direction(), width, height);
+    const std::size_t n = mesh.indices.size() / 3;
+    std::vector<float> exponent(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      const glm::vec3 c = (mesh.positions[mesh.indices[3 * t]] + mesh.positions[mesh.indices[3 * t + 1]] +
+                           mesh.positions[mesh.indices[3 * t + 2]]) / 3.0f;
+      exponent[t] = c.y > b.centre.y + 0.3f * b.radius ? 128.0f : c.x < b.centre.x ? 20.0f : 1000.0f;
+    }
+    const LocalityOrder ordered = locality_order(mesh, exponent);
+    // The order is a permutation that keeps each triangle's corners; the exponents come out sorted.
+    std::vector<std::uint32_t> seen(ordered.source_triangle);
+    std::sort(seen.begin(), seen.end());
+    for (std::size_t t = 0; t < n; ++t) REQUIRE(seen[t] == t);
+    std::vector<float> sorted(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::uint32_t src = ordered.source_triangle[t];
+      sorted[t] = exponent[src];
+      for (int k = 0; k < 3; ++k)
+        REQUIRE(ordered.mesh.positions[ordered.mesh.indices[3 * t + k]] == mesh.positions[mesh.indices[3 * src + k]]);
+    }
+    REQUIRE(std::is_sorted(sorted.begin(), sorted.end()));
+    Lighting lightings[] = {default_lighting(8, b.centre, b.radius), default_lighting(64, b.centre, b.radius),
+                            single_light(light_above(mesh, facing_vertex(mesh, camera.eye, 3), 0.02f, b.radius, {}, 1).position,
+                                         b.centre, b.radius)};
+    for (std::size_t j = 0; j < 8; j += 2)  // some lights close to the surface
+      lightings[0].lights[j] = light_above(mesh, facing_vertex(mesh, camera.eye, 7 * j), 0.02f + 0.02f * j, b.radius, {1, 1, 1}, 0.4f);
+    for (const Lighting& lighting : lightings) {
+      CAPTURE(n);
+      CAPTURE(lighting.lights.size());
+      RenderFrame frame(ordered.mesh, lighting, camera, width, height, sorted);
+      REQUIRE(frame.groups().size() == 3);
+      for (const ShininessGroup& g : frame.groups()) {
+        CHECK(g.classifier.size() == g.count);
+        for (std::uint32_t t = g.first; t < g.first + g.count; ++t) REQUIRE(frame.triangle_shininess()[t] == g.shininess);
+      }
+      frame.visibility();
+      frame.classification();
+      Image reference, culled;
+      std::vector<std::uint8_t> evaluated_reference(std::size_t(width) * height), evaluated_glint(evaluated_reference.size());
+      frame.reference_shading(reference, evaluated_reference.data());
+      frame.glint_shading(culled, evaluated_glint.data());
+      CHECK(max_channel_difference(reference, culled) <= 1);
+      // Every skipped term, in double with its triangle's exponent, within its light's share.
+      Tally tally;
+      check_skipped_terms(frame.mesh(), lighting, frame, camera.eye, tally);
+      CHECK(tally.skipped > 0);
+      // Teeth: the glossy triangles' spots are narrower, so more of their terms are skipped.
+      std::array<double, 3> reference_terms{}, glint_terms{};
+      for (std::size_t i = 0; i < evaluated_reference.size(); ++i) {
+        const std::uint32_t t = frame.visibility_buffer().triangle[i];
+        if (t == kNoTriangle) continue;
+        reference_terms[frame.group_of(t)] += evaluated_reference[i], glint_terms[frame.group_of(t)] += evaluated_glint[i];
+      }
+      // groups() are in exponent order: 20, 128, 1000.
+      CHECK(frame.groups()[0].shininess == 20.0f);
+      CHECK(frame.groups()[2].shininess == 1000.0f);
+      REQUIRE(reference_terms[0] > 0);
+      REQUIRE(reference_terms[2] > 0);
+      CHECK(glint_terms[2] / reference_terms[2] < glint_terms[0] / reference_terms[0]);
+      for (std::size_t j = 0; j < lighting.lights.size(); ++j)
+        if (!frame.groups()[0].cutoffs[j].always_evaluated)
+          CHECK(glint::spot_radius(frame.groups()[2].cutoffs[j].spot) < glint::spot_radius(frame.groups()[0].cutoffs[j].spot));
+    }
+  }
+  // Bad exponents are refused.
+  const Mesh m = bumpy_sphere(2);
+  const Bounds b(m);
+  const Lighting l = default_lighting(2, b.centre, b.radius);
+  const Camera camera = framing_camera(b.lo, b.hi, b.centre, default_view_direction(), 32, 32);
+  std::vector<float> bad(m.indices.size() / 3, 30.0f);
+  CHECK_THROWS_AS(RenderFrame(m, l, camera, 32, 32, std::vector<float>(3, 30.0f)), std::invalid_argument);
+  bad[5] = NAN;
+  CHECK_THROWS_AS(RenderFrame(m, l, camera, 32, 32, bad), std::invalid_argument);
+  bad[5] = 0.0f;
+  CHECK_THROWS_AS(RenderFrame(m, l, camera, 32, 32, bad), std::invalid_argument);
+  bad[5] = NAN;
+  CHECK_THROWS_AS(locality_order(m, bad), std::invalid_argument);
+}
+
 TEST_CASE("cutoffs: a light or eye touching the mesh is always evaluated; a dimmer light skips more") {
   const Mesh mesh = bumpy_sphere(3);
   const Bounds b(mesh);
