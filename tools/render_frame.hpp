@@ -34,7 +34,7 @@ inline Mesh in_locality_order(const Mesh& mesh) { return locality_order(mesh).me
 
 // The triangles [first, first + count) of the frame's mesh, all of one
 // Blinn-Phong exponent, with their own glint::Mesh and, each frame, their own
-// per-light spots (docs/render.md §3: a light's share is the same for every
+// per-light spots (docs/render.md §3, §7: a light's share is the same for every
 // exponent; its cutoff is not).
 struct ShininessGroup {
   float shininess;
