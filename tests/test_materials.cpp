@@ -88,7 +88,8 @@ TEST_CASE("render shades and classifies each material with its own exponent; --s
   const Scene& s = scene();
   const auto render = [&](const std::string& name, const std::string& extra) {
     const fs::path dir = scratch() / name;
-    const Run r = run("render " + s.gltf.string() + " --out " + dir.string() + " --size 160x120 --frames 2 --lights 3 --json" + extra);
+    const Run r = run("render " + s.gltf.string() + " --out " + dir.string() +
+                      " --size 160x120 --frames 2 --lights 3 --json" + extra);
     REQUIRE(r.code == 0);
     return std::pair(nlohmann::json::parse(slurp(dir / "render.json")),
                      glint::tools::read_png((dir / "reference.png").string()));

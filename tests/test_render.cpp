@@ -361,7 +361,8 @@ TEST_CASE("per-material exponents: each triangle shaded and classified with its 
                             single_light(light_above(mesh, facing_vertex(mesh, camera.eye, 3), 0.02f, b.radius, {}, 1).position,
                                          b.centre, b.radius)};
     for (std::size_t j = 0; j < 8; j += 2)  // some lights close to the surface
-      lightings[0].lights[j] = light_above(mesh, facing_vertex(mesh, camera.eye, 7 * j), 0.02f + 0.02f * j, b.radius, {1, 1, 1}, 0.4f);
+      lightings[0].lights[j] =
+          light_above(mesh, facing_vertex(mesh, camera.eye, 7 * j), 0.02f + 0.02f * j, b.radius, {1, 1, 1}, 0.4f);
     for (const Lighting& lighting : lightings) {
       CAPTURE(n);
       CAPTURE(lighting.lights.size());

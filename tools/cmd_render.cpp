@@ -235,7 +235,8 @@ int run_render(const RenderArgs& args) {
         e["spot_radius_degrees"] = j["shininess_groups"][k]["spot_radius_degrees"];
       }
     const auto& [ref, gl] = material_evaluations[m];
-    e["specular_evaluations"] = {{"reference", ref}, {"glint", gl}, {"skipped_share", ref ? 1.0 - double(gl) / double(ref) : 0.0}};
+    e["specular_evaluations"] = {
+        {"reference", ref}, {"glint", gl}, {"skipped_share", ref ? 1.0 - double(gl) / double(ref) : 0.0}};
   }
   std::ofstream((dir / "render.json").string()) << j.dump(2) << "\n";
   progress.step("");
