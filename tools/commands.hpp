@@ -52,7 +52,14 @@ struct FigureArgs {
 };
 struct RenderArgs {
   std::string mesh, out_dir, size, light, eye;
+  // Whole numbers as typed, checked by run_render; not given: the default.
+  struct Count {
+    std::string text;
+    bool given = false;
+  };
+  Count lights, threads, frames;
   double shininess = 128;
+  bool shininess_given = false;  // --shininess overrides every material's; else each material its own
   bool json = false;
 };
 

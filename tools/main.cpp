@@ -1,10 +1,11 @@
 // glint: the command-line tool. Classifies real meshes with glint's kernels
-// and renders the highlight picture with and without glint's culling.
+// and renders and times a many-light frame with and without glint (render).
 //
 //   glint detect MESH [--method safe] [--index] [--h X,Y,Z | --light X,Y,Z --view X,Y,Z] [--isa ISA] [--out FILE] [--json]
 //                [--truth-samples N [--seed S]]
 //   glint place  MESH [--shininess N] [--cutoff C] [--h ... | --light ... --view ...] [--isa ISA] [--out FILE] [--json]
-//   glint render [MESH] [--out DIR] [--size WxH] [--shininess N] [--light X,Y,Z] [--eye X,Y,Z] [--json]
+//   glint render [MESH] [--out DIR] [--size WxH] [--lights N | --light X,Y,Z] [--shininess N] [--eye X,Y,Z]
+//                [--threads N] [--frames N] [--json]
 //   glint figure projection|miss|placements|accuracy --out FILE.svg|png [options]
 //   glint info [MESH]
 //
@@ -43,13 +44,20 @@ int main(int argc, char** argv) {
   add_common_options(*p, place.common);
 
   RenderArgs render;
-  auto* r = app.add_subcommand("render", "render reference.png, glint.png and classes.png");
+  auto* r = app.add_subcommand("render", "render and time a frame with and without glint: reference.png, glint.png, "
+                                          "classes.png, lights.png, render.json");
   r->add_option("mesh", render.mesh, "mesh file (default: the embedded scene)");
   r->add_option("--out", render.out_dir, "output folder")->default_val("out");
-  r->add_option("--size", render.size, "image size WxH")->default_val("960x540");
-  r->add_option("--shininess", render.shininess, "Blinn-Phong exponent n (> 0)")->default_val(128.0);
-  r->add_option("--light", render.light, "point light position X,Y,Z (default: above left of the eye)");
+  r->add_option("--size", render.size, "image size WxH")->default_val("1280x720");
+  auto* lights = r->add_option("--lights", render.lights.text, "number of coloured point lights, 1 to 64 (default 8)");
+  r->add_option("--light", render.light, "one white point light at X,Y,Z (instead of --lights)");
+  auto* render_shininess = r->add_option("--shininess", render.shininess,
+                                         "Blinn-Phong exponent n (> 0) for every material; default: each material's own")
+                               ->default_val(128.0);
   r->add_option("--eye", render.eye, "eye position X,Y,Z (default: in front of the mesh)");
+  auto* threads = r->add_option("--threads", render.threads.text, "oneTBB threads for every stage (default: all cores)");
+  auto* frames = r->add_option("--frames", render.frames.text,
+                               "frames rendered and timed, 2 to 1000; the first is reported apart (default 9)");
   r->add_flag("--json", render.json, "print the numbers as one JSON object");
 
   FigureArgs figure;
@@ -77,6 +85,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "glint: %s\n", e.what());
     return 2;
   }
+  render.lights.given = lights->count() > 0;
+  render.threads.given = threads->count() > 0;
+  render.frames.given = frames->count() > 0;
+  render.shininess_given = render_shininess->count() > 0;
   try {
     if (*d) return run_detect(detect);
     if (*p) {
