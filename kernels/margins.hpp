@@ -99,16 +99,18 @@ namespace glint::margins {
 // light and the eye; over the ball, h(p) stays within asin(sigma) of w_f's
 // direction, sigma = fl((chord_L + chord_V + turn_absolute) / |w_f|) *
 // (1 + turn_relative), where chord_X = x (1 + x^2 / 2), x = r / |X - c|.
-// turn_absolute bounds |w_f - w(c)| (17u: each direction's normalization,
-// 5.5u, and the rounding of source - c, 2u; the sum's, 2u); turn_relative the
-// relative error of the chords, their sum, 1/|w_f| and the product (31u).
-inline constexpr float turn_absolute = 26.0f * u;
-inline constexpr float turn_relative = 48.0f * u;
+// turn_absolute bounds |w_f - w(c)| (15u: each direction 6.5u, the rounding
+// of source - c and of the pre-scale turning it by 2u, the normalization
+// 4.5u; the sum's, 2u); turn_relative the relative error of the sines (7.5u,
+// times 5/3 through the chord), the chords, their sum, 1/|w_f| and the
+// products (21.8u).
+inline constexpr float turn_absolute = 19.0f * u;
+inline constexpr float turn_relative = 26.0f * u;
 // The spot limits widened by that turn are computed per lane in float:
 // (chord(rho) + chord(sigma)) * (1 + spot_relative + limit_relative) +
-// spot_absolute, likewise the sine. limit_relative covers the 6u of those
-// few float operations.
-inline constexpr float limit_relative = 10.0f * u;
+// spot_absolute, likewise the sine. limit_relative covers the 4.7u of those
+// few float operations (6u: 1 + spot_relative + limit_relative stays a float).
+inline constexpr float limit_relative = 6.0f * u;
 // Cluster level: (cluster, light) is decided "not reached" when
 // axis . h_f < cos(theta + rho + asin(sigma)) - cluster_cosine, the cosine
 // formed from the cone's and the spot's cos/sin in float (17u) and the dot

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   for (Check check : all_checks) {
     if (!only.empty() && only != name(check)) continue;
     const auto found = search::run(check, seed, starts, steps);
-    std::printf("%-14s %6zu climbs, worst closeness %.4f", std::string(name(check)).c_str(), found.size(),
+    std::printf("%-19s %6zu climbs, worst closeness %.4f", std::string(name(check)).c_str(), found.size(),
                 found.empty() ? 0.0 : found.front().closeness);
     if (found.size() > 1) std::printf(", median %.4f", found[found.size() / 2].closeness);
     std::printf("\n");

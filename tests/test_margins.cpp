@@ -95,13 +95,18 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // The least worst-case closeness each check's corpus must show. The goal is
 // 0.25 for every margin (none more than 4x looser than a case the search can
 // construct, so that cutting it to a quarter fails here): met by exact's
-// margins (exact_corner, exact_edge, degenerate_area, exact_length_slack).
+// margins (exact_corner, exact_edge, degenerate_area, exact_length_slack) and
+// glint::Mesh's turn_absolute, turn_relative and limit_relative.
 // The others are held at the level the search reaches today, below the goal
 // (docs/margins.md §7): a margin loosened past that still fails.
 double required(Check check) {
   switch (check) {
     case Check::exact_edge:
-    case Check::exact_det: return 0.25;
+    case Check::exact_det:
+    case Check::mesh_turn_absolute:
+    case Check::mesh_turn_relative:
+    case Check::mesh_limit: return 0.25;
+    case Check::mesh_beyond: return 0.07;
     case Check::cone: return 0.12;
     case Check::spot_corner: return 0.09;
     case Check::cap_exact: return 0.08;
@@ -113,7 +118,7 @@ double required(Check check) {
 }  // namespace
 
 TEST_CASE("worst-case corpus: no case exceeds its margin, and every margin is within 4x of its worst case") {
-  std::printf("%-14s %6s %12s %12s\n", "check", "cases", "worst", "as written");
+  std::printf("%-19s %6s %12s %12s\n", "check", "cases", "worst", "as written");
   for (Check check : all_checks) {
     CAPTURE(name(check));
     const auto cases = committed(check);
@@ -126,7 +131,7 @@ TEST_CASE("worst-case corpus: no case exceeds its margin, and every margin is wi
       worst = std::max(worst, *c);
       written = std::max(written, f.closeness);
     }
-    std::printf("%-14s %6zu %12.4f %12.4f\n", std::string(name(check)).c_str(), cases.size(), worst, written);
+    std::printf("%-19s %6zu %12.4f %12.4f\n", std::string(name(check)).c_str(), cases.size(), worst, written);
     CHECK(worst >= required(check));
   }
 }
@@ -181,7 +186,7 @@ TEST_CASE("a fresh worst-case search finds no case beyond its margin") {
     const auto found = search::run(check, 7, starts, steps);
     CAPTURE(name(check));
     REQUIRE(!found.empty());
-    std::printf("%-14s fresh search (%d x %d steps): worst %.4f\n", std::string(name(check)).c_str(), starts, steps,
+    std::printf("%-19s fresh search (%d x %d steps): worst %.4f\n", std::string(name(check)).c_str(), starts, steps,
                 found.front().closeness);
     CHECK(found.front().closeness <= 1.0);
   }

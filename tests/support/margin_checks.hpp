@@ -29,17 +29,15 @@
 
 #include "kernels/margins.hpp"
 #include "kernels/reference/reference.hpp"
+#include "margin_case.hpp"
 #include "margin_truth.hpp"
+#include "mesh_margin_checks.hpp"
 #include "oracle.hpp"
 #include "src/region_caps.hpp"
 #include "src/spot_limits.hpp"
 
 namespace glint::test::margins {
 
-struct Case {
-  glm::vec3 a, b, c, h;
-  float shininess = 64.0f, cutoff = 1.0f / 255.0f;  // the spot checks only
-};
 
 enum class Check {
   exact_edge,       // exact_corner, exact_edge: s det(a,b,h) >= -tau for h inside
@@ -52,15 +50,22 @@ enum class Check {
   cap_exact,        // filing::tau_relative, dot_rounding: an accepted h in the pushed planes
   cap_projected,    // filing::line_rounding: an accepted h' within the pushed lines
   cap_cone,         // filing::cone_relative, cone_absolute: an accepted h in the pushed cap
+  // glint::Mesh (docs/margins.md §6; what the fields of Case mean: mesh_margin_checks.hpp)
+  mesh_turn_absolute,  // turn_absolute: |w_f - w(c)|, the float halfway sum against the true one
+  mesh_turn_relative,  // turn_relative: the true turn's sine bound within the float turn
+  mesh_limit,          // limit_relative: the widened spot limits at least their true value
+  mesh_beyond,         // beyond_relative, beyond_absolute: a cap within reach is not "beyond"
 };
 inline constexpr Check all_checks[] = {Check::exact_edge,   Check::exact_det,    Check::cone,
                                        Check::safe_line,    Check::spot_corner,  Check::spot_arc,
                                        Check::spot_between, Check::cap_exact,    Check::cap_projected,
-                                       Check::cap_cone};
+                                       Check::cap_cone,     Check::mesh_turn_absolute, Check::mesh_turn_relative,
+                                       Check::mesh_limit,   Check::mesh_beyond};
 inline std::string_view name(Check c) {
   constexpr std::string_view names[] = {"exact_edge",  "exact_det",    "cone",      "safe_line",
                                         "spot_corner", "spot_arc",     "spot_between", "cap_exact",
-                                        "cap_projected", "cap_cone"};
+                                        "cap_projected", "cap_cone", "mesh_turn_absolute", "mesh_turn_relative",
+                                        "mesh_limit", "mesh_beyond"};
   return names[int(c)];
 }
 
@@ -312,6 +317,10 @@ inline std::optional<double> closeness(Check check, const Case& k) {
     case Check::cap_exact: return detail::cap_exact(k);
     case Check::cap_projected: return detail::cap_projected(k);
     case Check::cap_cone: return detail::cap_cone(k);
+    case Check::mesh_turn_absolute: return mesh::turn_absolute(k);
+    case Check::mesh_turn_relative: return mesh::turn_relative(k);
+    case Check::mesh_limit: return mesh::limit(k);
+    case Check::mesh_beyond: return mesh::beyond(k);
   }
   return std::nullopt;
 }

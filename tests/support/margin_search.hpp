@@ -45,7 +45,50 @@ inline float* field(Case& k, int i) {
 }
 
 inline bool uses_spot(Check c) {
-  return c == Check::spot_corner || c == Check::spot_arc || c == Check::spot_between;
+  return c == Check::spot_corner || c == Check::spot_arc || c == Check::spot_between || c == Check::mesh_limit ||
+         c == Check::mesh_beyond;
+}
+inline bool mesh_turn(Check c) { return c == Check::mesh_turn_absolute || c == Check::mesh_turn_relative; }
+// Whether h (fields 9..11) is where the check's input sits.
+inline bool h_decides(Check c) { return !mesh_turn(c) && c != Check::mesh_limit; }
+
+// The fields a climb moves (mesh_margin_checks.hpp gives the Mesh checks'
+// fields their meaning).
+inline int random_field(std::mt19937_64& rng, Check check) {
+  if (mesh_turn(check)) {  // light, eye, centre, radius
+    const int f = uniform_int(rng, 10);
+    return f == 9 ? 12 : f;
+  }
+  if (check == Check::mesh_limit) {  // sigma, the spot
+    const int f = uniform_int(rng, 3);
+    return f == 0 ? 9 : 11 + f;
+  }
+  if (uniform01(rng) < 0.5) return 9 + uniform_int(rng, 3);
+  return uniform_int(rng, uses_spot(check) ? 14 : 12);
+}
+
+// Starts of the Mesh checks.
+inline glm::vec3 point_f(dvec3 p) { return to_f(p); }
+inline Case start_mesh_turn(std::mt19937_64& rng, Check check) {
+  Case k;
+  const dvec3 centre = random_unit_d(rng) * log_uniform(rng, 1e-2, 1e3);
+  const dvec3 u = random_unit_d(rng);
+  dvec3 v = random_unit_d(rng);
+  if (uniform01(rng) < 0.5) v = glm::normalize(u + 0.3 * v);  // eye and light on one side: |w| near 2
+  if (glm::dot(u, v) < -0.9) v = -v;
+  const double d_light = log_uniform(rng, 1e-2, 1e4), d_eye = log_uniform(rng, 1e-2, 1e4);
+  const double x = check == Check::mesh_turn_absolute ? log_uniform(rng, 1e-9, 1e-6) : log_uniform(rng, 1e-3, 0.9);
+  const double r = x * std::min(d_light, d_eye);
+  k.a = point_f(centre + d_light * u);
+  k.b = point_f(centre + d_eye * v);
+  k.c = point_f(centre);
+  k.h = {0.0f, 0.0f, 0.0f};
+  k.shininess = float(r);
+  return k;
+}
+inline void start_spot(std::mt19937_64& rng, Case& k) {
+  k.shininess = float(log_uniform(rng, 1.0, 1e5));
+  k.cutoff = uniform01(rng) < 0.5 ? 1.0f / 255.0f : float(log_uniform(rng, 1e-4, 0.5));
 }
 
 // Corners scaled as the public API allows (the kernels normalize): unit,
@@ -82,7 +125,31 @@ inline Tri start_triangle(std::mt19937_64& rng) {
 // caps, outside: they bound what the kernel accepts).
 inline Case start_case(std::mt19937_64& rng, Check check) {
   Case k;
+  if (mesh_turn(check)) return start_mesh_turn(rng, check);
+  if (check == Check::mesh_limit) {
+    start_spot(rng, k);
+    k.h = {float(uniform01(rng) < 0.2 ? 0.0 : log_uniform(rng, 1e-6, 0.95)), 0.0f, 0.0f};
+    return k;
+  }
   const Tri t = start_triangle(rng);
+  if (check == Check::mesh_beyond) {
+    // dir(w_f) a hair inside the cap's radius plus the spot's chord reach.
+    k.a = t.a, k.b = t.b, k.c = t.c;
+    start_spot(rng, k);
+    const auto spot = mesh::shape(k);
+    const reference::ConeCap cone = reference::cone_cap(reference::analyse(k.a, k.b, k.c));
+    if (!spot || !std::isfinite(cone.limit2)) return k;  // out of the domain: the next attempt
+    const double reach = double(std::sqrt(cone.limit2)) + double(reference::widened_spot(*spot, 0.0f).reach_chord);
+    const double chord = reach * (1 - log_uniform(rng, 1e-9, 1e-6));
+    if (!(chord < 1.9)) return k;
+    const dvec3 axis = test::detail::unit_d(cone.axis);
+    dvec3 e1, e2;
+    test::detail::frame(axis, e1, e2);
+    const double theta = 2 * std::asin(chord / 2), phi = uniform(rng, 0, 6.283185307179586);
+    const dvec3 dir = std::cos(theta) * axis + std::sin(theta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    k.h = to_f(dir * uniform(rng, 0.05, 2.0));
+    return k;
+  }
   k.a = t.a;
   k.b = t.b;
   k.c = t.c;
@@ -148,10 +215,9 @@ inline void best_h_nearby(Check check, Case& k, std::optional<double>& value, in
 inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int steps) {
   auto value = closeness(check, k);
   if (!value) return std::nullopt;
-  const int fields = uses_spot(check) ? 14 : 12;
   for (int i = 0; i < steps; ++i) {
     Case next = k;
-    const int f = uniform01(rng) < 0.5 ? 9 + uniform_int(rng, 3) : uniform_int(rng, fields);
+    const int f = random_field(rng, check);
     const int size = 1 << uniform_int(rng, 11);
     *field(next, f) = ulp_step(*field(next, f), uniform01(rng) < 0.5 ? size : -size);
     const auto v = closeness(check, next);
@@ -159,7 +225,7 @@ inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int
       k = next;
       value = v;
     }
-    if (i % 256 == 255) best_h_nearby(check, k, value, 2);
+    if (i % 256 == 255 && h_decides(check)) best_h_nearby(check, k, value, 2);
   }
   return Found{k, *value};
 }
