@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     std::printf("\n");
     if (dir.empty()) continue;
     std::ofstream out(dir + "/" + std::string(name(check)) + ".txt");
-    out << corpus::header(check, starts, steps, seed);
+    out << corpus::header(check, starts, steps, seed, !only.empty());
     for (int i = 0; i < keep && i < int(found.size()); ++i) out << corpus::line(found[std::size_t(i)]);
     if (!out) {
       std::fprintf(stderr, "cannot write %s/%s.txt\n", dir.c_str(), std::string(name(check)).c_str());

@@ -14,11 +14,15 @@
 
 namespace glint::test::margins::corpus {
 
-inline std::string header(Check check, int starts, int steps, unsigned long long seed) {
+// `only`: the file was written by a run of this check alone (each check's
+// search is seeded by the seed and the check, so alone or not it is the same).
+inline std::string header(Check check, int starts, int steps, unsigned long long seed, bool only = false) {
   std::ostringstream s;
   s << "# glint worst cases for the check `" << name(check) << "` (tests/support/margin_checks.hpp).\n"
     << "# Regenerate: build/tests/glint_margin_search --write tests/data/margins --starts " << starts
-    << " --steps " << steps << " --seed " << seed << "\n"
+    << " --steps " << steps << " --seed " << seed;
+  if (only) s << " --only " << name(check);
+  s << "\n"
     << "# closeness  a.x a.y a.z  b.x b.y b.z  c.x c.y c.z  h.x h.y h.z  shininess cutoff\n";
   return s.str();
 }
