@@ -55,17 +55,18 @@ enum class Check {
   mesh_turn_relative,  // turn_relative: the true turn's sine bound within the float turn
   mesh_limit,          // limit_relative: the widened spot limits at least their true value
   mesh_beyond,         // beyond_relative, beyond_absolute: a cap within reach is not "beyond"
+  mesh_cluster,        // cluster_cosine: a cluster cone within reach is not ruled out
 };
 inline constexpr Check all_checks[] = {Check::exact_edge,   Check::exact_det,    Check::cone,
                                        Check::safe_line,    Check::spot_corner,  Check::spot_arc,
                                        Check::spot_between, Check::cap_exact,    Check::cap_projected,
                                        Check::cap_cone,     Check::mesh_turn_absolute, Check::mesh_turn_relative,
-                                       Check::mesh_limit,   Check::mesh_beyond};
+                                       Check::mesh_limit,   Check::mesh_beyond,        Check::mesh_cluster};
 inline std::string_view name(Check c) {
   constexpr std::string_view names[] = {"exact_edge",  "exact_det",    "cone",      "safe_line",
                                         "spot_corner", "spot_arc",     "spot_between", "cap_exact",
                                         "cap_projected", "cap_cone", "mesh_turn_absolute", "mesh_turn_relative",
-                                        "mesh_limit", "mesh_beyond"};
+                                        "mesh_limit", "mesh_beyond", "mesh_cluster"};
   return names[int(c)];
 }
 
@@ -321,6 +322,7 @@ inline std::optional<double> closeness(Check check, const Case& k) {
     case Check::mesh_turn_relative: return mesh::turn_relative(k);
     case Check::mesh_limit: return mesh::limit(k);
     case Check::mesh_beyond: return mesh::beyond(k);
+    case Check::mesh_cluster: return mesh::cluster(k);
   }
   return std::nullopt;
 }

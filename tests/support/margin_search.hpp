@@ -46,7 +46,7 @@ inline float* field(Case& k, int i) {
 
 inline bool uses_spot(Check c) {
   return c == Check::spot_corner || c == Check::spot_arc || c == Check::spot_between || c == Check::mesh_limit ||
-         c == Check::mesh_beyond;
+         c == Check::mesh_beyond || c == Check::mesh_cluster;
 }
 inline bool mesh_turn(Check c) { return c == Check::mesh_turn_absolute || c == Check::mesh_turn_relative; }
 // Whether h (fields 9..11) is where the check's input sits.
@@ -129,6 +129,23 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
   if (check == Check::mesh_limit) {
     start_spot(rng, k);
     k.h = {float(uniform01(rng) < 0.2 ? 0.0 : log_uniform(rng, 1e-6, 0.95)), 0.0f, 0.0f};
+    return k;
+  }
+  if (check == Check::mesh_cluster) {
+    // dir(w_f) a hair inside theta + rho + asin(sigma) of the axis.
+    start_spot(rng, k);
+    const dvec3 axis = random_unit_d(rng);
+    const double theta = log_uniform(rng, 1e-4, 1.2), turn = log_uniform(rng, 1e-6, 0.5);
+    k.a = to_f(axis);
+    k.b = {glint::detail::round_down(std::cos(theta)), glint::detail::round_up(std::sin(theta)), float(turn)};
+    const double g =
+        (theta + glint::spot_radius({k.shininess, k.cutoff}) + std::asin(double(k.b.z))) * (1 - log_uniform(rng, 1e-9, 1e-6));
+    if (!(g < 3.1)) return k;  // out of the domain: the next attempt
+    dvec3 e1, e2;
+    test::detail::frame(axis, e1, e2);
+    const double phi = uniform(rng, 0, 6.283185307179586);
+    const dvec3 dir = std::cos(g) * axis + std::sin(g) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+    k.h = to_f(dir * uniform(rng, 0.05, 2.0));
     return k;
   }
   const Tri t = start_triangle(rng);

@@ -6,7 +6,10 @@
 // - mesh_limit: shininess, cutoff = the spot, h.x = the turn sigma (in [0, 1));
 // - mesh_beyond: a, b, c = the triangle's normals, h = the float halfway sum
 //   w_f (the kernel's h is w_f (1 / |w_f|)), shininess, cutoff = the spot
-//   (turn 0).
+//   (turn 0);
+// - mesh_cluster: a = the cluster cone's stored axis, b = its stored
+//   (cos theta, sin theta) and the turn sigma, h = w_f, shininess, cutoff =
+//   the spot.
 // The exact side is the proof's own quantity for the float inputs, in long
 // double (margin_truth.hpp): the float sum's distance from the true w(c), the
 // chord bound x (1 + x^2 / 2) of the true sine x = r / |source - c|, the
@@ -130,6 +133,44 @@ inline std::optional<double> beyond(const Case& k) {
   const float limit =
       (cap.radius + s.reach_chord) * (1.0f + glint::margins::beyond_relative) + glint::margins::beyond_absolute;
   const real computed_limit = std::sqrt(real(limit * limit));
+  return double((computed - exact_limit) / (computed_limit - exact_limit));
+}
+
+// cluster_cosine: when dir(w_f) is truly within g = theta + rho + asin(sigma)
+// of the axis's direction (theta the widest angle the stored, outward-rounded
+// cos and sin allow, rho the spot's exact radius), cluster_may_reach() says
+// yes: dot(axis, h_f) >= cos_g - cluster_cosine, against cos g exactly.
+inline std::optional<double> cluster(const Case& k) {
+  const auto spot = shape(k);
+  const float cos_theta = k.b.x, sin_theta = k.b.y, turn = k.b.z;
+  if (!spot || !(cos_theta >= 0.0f && cos_theta <= 1.0f && sin_theta >= 0.0f && sin_theta <= 1.0f) ||
+      !(turn >= 0.0f && turn <= glint::margins::cluster_max_turn))
+    return std::nullopt;
+  const real axis_length = truth::length(truth::of(k.a));
+  if (!(std::fabs(axis_length - 1) <= 2 * real(glint::margins::u))) return std::nullopt;  // as stored: within u of unit
+  const glm::vec3 w = k.h;
+  const float dot_w = ref::dot(w, w);
+  if (!(dot_w > 0x1p-120f) || !(dot_w <= 4.0f)) return std::nullopt;
+  const glm::vec3 h = w * (1.0f / std::sqrt(dot_w));
+  // The stored pair is (round_down(cos theta), round_up(sin theta)) of one
+  // theta (src/mesh_build.cpp): the thetas that round to it, the widest of them.
+  const real theta = std::min(std::acos(real(cos_theta)), std::asin(real(sin_theta)));
+  const real narrowest = std::max(std::acos(real(std::nextafter(cos_theta, 2.0f))),
+                                  std::asin(real(std::nextafter(sin_theta, -1.0f))));
+  if (!(narrowest < theta)) return std::nullopt;
+  const real g = theta + glint::spot_radius({k.shininess, k.cutoff}) + std::asin(real(turn));
+  if (!(g < 3.14159265358979323846264338327950288L)) return std::nullopt;
+  const real cos_angle = truth::dot(truth::unit(truth::of(k.a)), truth::direction(w));
+  if (cos_angle < std::cos(g)) return std::nullopt;
+  // The kernel's own cos g (kernels/reference/mesh.cpp), and its verdict.
+  const float cos_sum = cos_theta * spot->cosine - sin_theta * spot->sine;
+  const float sin_sum = sin_theta * spot->cosine + cos_theta * spot->sine;
+  const float cos_turn = std::sqrt(1.0f - turn * turn);
+  const float cos_g = cos_sum * cos_turn - sin_sum * turn;
+  const float sin_g = sin_sum * cos_turn + cos_sum * turn;
+  if (!(sin_g > 0.0f)) return std::nullopt;  // g >= 180°: kept without a comparison
+  const real computed = -real(ref::dot(k.a, h)), exact_limit = -std::cos(g);
+  const real computed_limit = -(real(cos_g - glint::margins::cluster_cosine));
   return double((computed - exact_limit) / (computed_limit - exact_limit));
 }
 
