@@ -1,7 +1,8 @@
 // Rounding margins shared by the scalar reference and every SIMD kernel.
 //
 // u = 2^-24 is float's unit roundoff. Each constant below is an error bound
-// derived in docs/margins.md, multiplied by a safety factor of at least 1.5.
+// derived in docs/margins.md, multiplied by a safety factor of 1.1 or more
+// (each derivation states its own).
 // They are what lets `safe`, `exact` and `cone` promise "never rejects an H
 // that truly lies in the spherical triangle of the float inputs".
 //
