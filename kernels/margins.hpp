@@ -1,7 +1,8 @@
 // Rounding margins shared by the scalar reference and every SIMD kernel.
 //
 // u = 2^-24 is float's unit roundoff. Each constant below is an error bound
-// derived in docs/margins.md, multiplied by a safety factor of at least 1.5.
+// derived in docs/margins.md, multiplied by a safety factor of 1.1 or more
+// (each derivation states its own).
 // They are what lets `safe`, `exact` and `cone` promise "never rejects an H
 // that truly lies in the spherical triangle of the float inputs".
 //
@@ -99,16 +100,18 @@ namespace glint::margins {
 // light and the eye; over the ball, h(p) stays within asin(sigma) of w_f's
 // direction, sigma = fl((chord_L + chord_V + turn_absolute) / |w_f|) *
 // (1 + turn_relative), where chord_X = x (1 + x^2 / 2), x = r / |X - c|.
-// turn_absolute bounds |w_f - w(c)| (17u: each direction's normalization,
-// 5.5u, and the rounding of source - c, 2u; the sum's, 2u); turn_relative the
-// relative error of the chords, their sum, 1/|w_f| and the product (31u).
-inline constexpr float turn_absolute = 26.0f * u;
-inline constexpr float turn_relative = 48.0f * u;
+// turn_absolute bounds |w_f - w(c)| (15u: each direction 6.5u, the rounding
+// of source - c and of the pre-scale turning it by 2u, the normalization
+// 4.5u; the sum's, 2u); turn_relative the relative error of the sines (7.5u,
+// times 5/3 through the chord), the chords, their sum, 1/|w_f| and the
+// products (21.8u).
+inline constexpr float turn_absolute = 19.0f * u;
+inline constexpr float turn_relative = 26.0f * u;
 // The spot limits widened by that turn are computed per lane in float:
 // (chord(rho) + chord(sigma)) * (1 + spot_relative + limit_relative) +
-// spot_absolute, likewise the sine. limit_relative covers the 6u of those
-// few float operations.
-inline constexpr float limit_relative = 10.0f * u;
+// spot_absolute, likewise the sine. limit_relative covers the 4.7u of those
+// few float operations (6u: 1 + spot_relative + limit_relative stays a float).
+inline constexpr float limit_relative = 6.0f * u;
 // Cluster level: (cluster, light) is decided "not reached" when
 // axis . h_f < cos(theta + rho + asin(sigma)) - cluster_cosine, the cosine
 // formed from the cone's and the spot's cos/sin in float (17u) and the dot
@@ -119,10 +122,12 @@ inline constexpr float cluster_max_turn = 0.5f;
 // Triangle level, before the placement test: the triangle's cone cap (the
 // cone rule's, radius `limit` about X) holds its spherical triangle, so no
 // normal is within the widened reach of h when |h - X| > (limit + reach) *
-// (1 + beyond_relative) + beyond_absolute: the rounding of |h - X| (2u
-// relative, 3.5u absolute), of sqrt(limit^2) (1.5u) and of the sum (3u), and
-// h's normalization (4.5u absolute).
+// (1 + beyond_relative) + beyond_absolute: h's and X's lengths (3.5u, 4.5u)
+// count half, relative (the chord meets them at half its angle), the
+// subtraction, dot product, sum, products and the square 6u relative (10u
+// in all); h's direction (u) and the two lengths' disagreement, which can
+// only lengthen the chord sideways (1.6u), absolute (2.6u).
 inline constexpr float beyond_relative = 12.0f * u;
-inline constexpr float beyond_absolute = 24.0f * u;
+inline constexpr float beyond_absolute = 4.0f * u;
 
 }  // namespace glint::margins
