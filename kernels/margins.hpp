@@ -106,6 +106,12 @@ namespace glint::margins {
 // times 5/3 through the chord), the chords, their sum, 1/|w_f| and the
 // products (21.8u).
 inline constexpr float turn_absolute = 19.0f * u;
+// chord_of_turn() bounds the turn only for a float sine at most this: the true
+// sine is at most the float one times (1 + 7.5u), so a source inside the ball
+// (true sine above 1, h's turn unbounded) can read as a float sine of 1, and
+// (1 - 8u)(1 + 7.5u) < 1 keeps every float sine the limit admits a true one
+// below 1 (docs/margins.md §6, "The quotient").
+inline constexpr float sight_sine_limit = 1.0f - 8.0f * u;
 inline constexpr float turn_relative = 26.0f * u;
 // The spot limits widened by that turn are computed per lane in float:
 // (chord(rho) + chord(sigma)) * (1 + spot_relative + limit_relative) +

@@ -154,3 +154,36 @@ TEST_CASE("lit by 1e-5 rad at the limit of h's turn: kept; dark beyond the predi
   }
   std::printf("turn bound at its limit: %d constructed cases\n", cases);
 }
+
+TEST_CASE("a light a few ulps inside the triangle's ball, next to a corner: the turn is unbounded, the triangle kept") {
+  // A case where the float sine of the light's sight of the ball rounds to
+  // exactly 1 while the light is inside the ball (docs/margins.md §6, "The
+  // quotient"): a bound of 48.7° would have been taken for h's turn, which is
+  // 84.8° at corner 1. The normals all point along the true h at corner 1, so
+  // the spot's centre falls on the triangle there, on every ISA.
+  const std::vector<glm::vec3> positions = {{0x1.01edb6p-3f, 0x1.fc7012p-3f, 0x1.889658p-2f},
+                                            {-0x1.176e56p-3f, -0x1.47c3b4p-1f, 0x1.df7054p-3f},
+                                            {-0x1.3b8776p-3f, 0x1.0f6d22p-2f, 0x1.9dd26p-1f}};
+  const glm::vec3 light(-0x1.176e56p-3f, -0x1.47c3b2p-1f, 0x1.df7056p-3f);
+  const glm::vec3 eye(-0x1.0ff3fcp+11f, -0x1.1b9994p+13f, -0x1.cfcd64p+11f);
+  const dvec3 corner(positions[1]);
+  const dvec3 h = glm::normalize(glm::normalize(dvec3(light) - corner) + glm::normalize(dvec3(eye) - corner));
+  const std::vector<glm::vec3> normals(3, glm::vec3(h));
+  const std::vector<std::uint32_t> indices = {0, 1, 2};
+  const Mesh mesh = Mesh::build(positions, normals, indices);
+  const Light l = Light::point(light);
+  for (const glint::Isa isa : glint::supported_isas()) {
+    CAPTURE(glint::to_string(isa));
+    glint::force_isa(isa);
+    for (const float n : {8.0f, 64.0f, 1024.0f}) {
+      CAPTURE(n);
+      glint::Placement p = glint::Placement::outside;
+      mesh.place(l, Eye::at(eye), Spot{n}, std::span(&p, 1));
+      CHECK(p != glint::Placement::outside);
+      std::uint64_t bit = 0;
+      mesh.specular_masks(std::span(&l, 1), Eye::at(eye), Spot{n}, std::span(&bit, 1));
+      CHECK(bit == 1);
+    }
+  }
+  glint::reset_isa();
+}

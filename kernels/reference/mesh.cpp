@@ -22,13 +22,17 @@ Sighting sight(const mesh::Source& s, const vec3& c, float r) {
   const float inv_length = 1.0f / std::sqrt(dot(scaled, scaled));
   const vec3 direction = scaled * inv_length;
   const bool ok = finite(to) && m > 0.0f && finite(inv_m);
-  return {{direction, ok}, ((r * s.w) * inv_length) * inv_m};
+  // r / m before the length: r * (1/|scaled|) first could go subnormal for a
+  // tiny ball, and 1/m (up to 2^128) would then blow up its absolute error.
+  return {{direction, ok}, ((r * s.w) * inv_m) * inv_length};
 }
 
 float chord_of_turn(float sine) {
   // 2 sin(a/2) = sine * sqrt(2 / (1 + cos a)) <= sine * sqrt(1 + sine^2)
   // <= sine * (1 + sine^2 / 2), for sine = sin a, a <= 90° (docs/mesh.md §3).
-  return sine <= 1.0f ? sine + (sine * (sine * sine)) * 0.5f : INFINITY;
+  // Above sight_sine_limit the true sine may exceed 1 (the source inside the
+  // ball): no bound.
+  return sine <= margins::sight_sine_limit ? sine + (sine * (sine * sine)) * 0.5f : INFINITY;
 }
 
 HalfwayOverBall halfway_over_ball(const Sighting& light, const Sighting& eye) {

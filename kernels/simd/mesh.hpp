@@ -40,11 +40,11 @@ struct MeshKernel {
     const F inv_length = divide(F(1.0f), square_root(dot(scaled, scaled)));
     const V3<F> direction = scaled * inv_length;
     const M ok = finite(to) & (m > F(0.0f)) & finite(inv_m);
-    return {{direction, ok}, ((r * w) * inv_length) * inv_m};
+    return {{direction, ok}, ((r * w) * inv_m) * inv_length};  // as the reference: r / m first
   }
 
   static F chord_of_turn(const F& sine) {
-    return xsimd::select(sine <= F(1.0f), sine + (sine * (sine * sine)) * F(0.5f), F(INFINITY));
+    return xsimd::select(sine <= F(margins::sight_sine_limit), sine + (sine * (sine * sine)) * F(0.5f), F(INFINITY));
   }
 
   struct HalfwayOverBall {
