@@ -22,5 +22,10 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 
 # add_test() commands that name a target run through the emulator, so plain
 # ctest runs the suite emulated; -L: the dynamic loader and libraries from the
-# cross toolchain's sysroot (no binfmt registration needed).
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64;-L;${GLINT_AARCH64_SYSROOT})
+# cross toolchain's sysroot (no binfmt registration needed). LD_LIBRARY_PATH
+# keeps the C library the sysroot's too: Debian's arm64 multiarch packages
+# (meshoptimizer, oneTBB) bring libc6:arm64 into /usr/lib/aarch64-linux-gnu,
+# whose libc.so.6 the sysroot's loader would otherwise load through the
+# host's ld.so.cache; a loader and a libc from different glibc builds hang
+# in pthread_create (any test that starts a thread never returned).
+set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64;-L;${GLINT_AARCH64_SYSROOT};-E;LD_LIBRARY_PATH=${GLINT_AARCH64_SYSROOT}/lib)
