@@ -2,8 +2,14 @@
 # SIMD instruction set.
 
 # Every kernel and the reference must round identically: no FMA contraction
-# (docs/xsimd.md §5).
+# (docs/xsimd.md §5). And a float rounding must stay a rounding: GCC 12's SLP
+# vectorizer folds double -> float -> double pairs away (docs/xsimd.md §5, the
+# round_trip test), so GCC builds go without it; the kernels are explicit
+# xsimd and lose nothing.
 set(GLINT_NUMERIC_FLAGS -ffp-contract=off -fno-fast-math)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND GLINT_NUMERIC_FLAGS -fno-tree-slp-vectorize)
+endif()
 
 add_library(glint STATIC
   src/api.cpp

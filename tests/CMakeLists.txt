@@ -115,6 +115,21 @@ add_test(NAME no_fma.selftest
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_fma.cmake)
 set_tests_properties(no_fma.selftest PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0-9]* fused multiply-add instructions")
 
+# A double -> float -> double round trip is kept: the bounds the Mesh and the
+# index store are measured in double from the floats they store, and the
+# oracles round their inputs the same way (docs/xsimd.md §5) ...
+add_executable(glint_round_trip_probe round_trip_probe.cpp)
+target_compile_options(glint_round_trip_probe PRIVATE ${GLINT_NUMERIC_FLAGS} -O3)
+add_test(NAME round_trip COMMAND glint_round_trip_probe)
+# ... and the probe can fail: with GCC 12.2's default flags it is folded.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_EQUAL 12.2
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_executable(glint_round_trip_folded round_trip_probe.cpp)
+  target_compile_options(glint_round_trip_folded PRIVATE -O3)
+  add_test(NAME round_trip.selftest COMMAND glint_round_trip_folded)
+  set_tests_properties(round_trip.selftest PROPERTIES WILL_FAIL TRUE)
+endif()
+
 # The command-line tool, run as a user would.
 if(GLINT_BUILD_TOOLS)
   find_package(nlohmann_json REQUIRED CONFIG)

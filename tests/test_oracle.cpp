@@ -7,11 +7,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 #include <random>
 
 #include "support/generators.hpp"
+#include "support/mesh_oracle.hpp"
 #include "support/oracle.hpp"
 
 using glint::test::inside_double;
@@ -367,3 +370,123 @@ TEST_CASE("adversarial H: each kind lands where it says, 0.5 deg to 30 deg") {
 }
 
 }  // TEST_SUITE("generators")
+
+// ---------------------------------------------------------------------------
+// tests/support/mesh_oracle.hpp: the angular distance from H to a spherical
+// triangle, which glint::Mesh's checks (and its fuzz target) trust.
+// ---------------------------------------------------------------------------
+
+namespace {
+
+using glm::dvec3;
+
+// An independent answer: the distance to the positive hull of a, b, c by
+// dense sampling of its barycentric simplex (an upper bound that converges),
+// and 0 when the long-double solve finds non-negative coefficients.
+double sampled_distance(dvec3 a, dvec3 b, dvec3 c, dvec3 h) {
+  double best = 4.0;
+  constexpr int n = 400;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; i + j <= n; ++j) {
+      const dvec3 p = glm::normalize(double(n - i - j) * a + double(i) * b + double(j) * c);
+      best = std::min(best, std::atan2(glm::length(glm::cross(p, h)), glm::dot(p, h)));
+    }
+  return best;
+}
+
+// H = k0 a + k1 b + k2 c by Cramer's rule in long double.
+std::array<long double, 3> solve_coefficients_d(dvec3 a, dvec3 b, dvec3 c, dvec3 h) {
+  auto det = [](dvec3 p, dvec3 q, dvec3 r) {
+    const long double px = p.x, py = p.y, pz = p.z, qx = q.x, qy = q.y, qz = q.z, rx = r.x, ry = r.y, rz = r.z;
+    return px * (qy * rz - qz * ry) - py * (qx * rz - qz * rx) + pz * (qx * ry - qy * rx);
+  };
+  const long double d = det(a, b, c);
+  return {det(h, b, c) / d, det(a, h, c) / d, det(a, b, h) / d};
+}
+
+double oracle_distance(V a, V b, V c, dvec3 h) {
+  return glint::test::distance_to_spherical_triangle(glm::normalize(dvec3(a)), glm::normalize(dvec3(b)),
+                                                     glm::normalize(dvec3(c)), glm::normalize(h));
+}
+
+}  // namespace
+
+TEST_CASE("mesh oracle: a sliver of coplanar normals is not 'inside' for an H on its great circle") {
+  // Found by fuzz_kernels (tests/fuzz/regressions/kernels/): three vertex
+  // normals within rounding of the great circle y = z, and an H on that
+  // circle 117° from one end. The three triple products round to 0; read as
+  // "inside" they made a correct 0 bit of glint::Mesh look like a miss.
+  auto hex = [](const char* s) { return static_cast<float>(std::strtod(s, nullptr)); };
+  const V a(hex("0x1.b8b8b8p+57"), hex("0x1.b8b8b8p+57"), hex("0x1.b8b8b8p+57"));
+  const V b(hex("0x1.b8b8bp+57"), hex("0x1.b8b8b8p+57"), hex("0x1.b8b8b8p+57"));
+  const V c(hex("0x1.b8b8b8p+57"), hex("0x1.b8b8b8p-113"), hex("0x1.3fcp-131"));
+  const dvec3 h(-0.45970084, 0.62796303, 0.62796303);
+  const double d = oracle_distance(a, b, c, h);
+  CHECK(d > 1.0);  // about 62.6°, to the end (1, 1, 1)/√3
+  CHECK(d == doctest::Approx(std::acos(glm::dot(glm::normalize(dvec3(a)), glm::normalize(h)))).epsilon(1e-6));
+  // The same sliver's own directions are inside (distance ~0), and so is a
+  // blend of its ends.
+  CHECK(oracle_distance(a, b, c, dvec3(c)) < 1e-12);
+  CHECK(oracle_distance(a, b, c, dvec3(a) + dvec3(c)) < 1e-12);
+  // Exactly coplanar, H on the far side: the arcs decide.
+  CHECK(oracle_distance(V(1, 0, 0), V(0, 1, 0), V(1, 1, 0), dvec3(-1, -1, 0)) ==
+        doctest::Approx(3.14159265358979323846 * 0.75));
+}
+
+TEST_CASE("mesh oracle: thin and ordinary triangles agree with an independent answer, H inside, outside, antipodal") {
+  // Outside, the arc distances are checked against dense sampling of the
+  // hull (an upper bound: sampling only overestimates, by about its step);
+  // inside (distance 0), against the long-double solve: H is a non-negative
+  // combination of the corners.
+  std::mt19937 rng(20261215);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto random_unit = [&] {
+    const double x = g(rng), y = g(rng), z = g(rng);  // in this order, whatever the compiler
+    return glm::normalize(dvec3(x, y, z));
+  };
+  std::size_t inside_seen = 0, outside_seen = 0, slivers_below_threshold = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const dvec3 a = random_unit();
+    dvec3 b = random_unit(), c = random_unit();
+    // Every third triangle a sliver: c pulled towards the a-b arc, down to
+    // widths near float's resolution.
+    if (trial % 3 == 0) {
+      const double t = u(rng), width = std::pow(10.0, -3.0 - 12.0 * u(rng));
+      c = glm::normalize(glm::normalize((1 - t) * a + t * b) + width * glm::normalize(glm::cross(a, b)));
+    }
+    V fa(a), fb(b), fc(c);
+    // Every third, from the next: the corners exactly on the great circle
+    // y = z (det 0 in float and in double), as the fuzzer's were.
+    if (trial % 3 == 1)
+      for (V* p : {&fa, &fb, &fc}) p->z = p->y;
+    // The float corners' own directions, as the oracle sees them.
+    const dvec3 A = glm::normalize(dvec3(fa)), B = glm::normalize(dvec3(fb)), C = glm::normalize(dvec3(fc));
+    slivers_below_threshold += std::fabs(glm::dot(glm::cross(A, B), C)) <= 1e-12;
+    const dvec3 inside = u(rng) * A + u(rng) * B + u(rng) * C;
+    CAPTURE(trial);
+    CHECK(oracle_distance(fa, fb, fc, inside) < 1e-9);
+    for (const dvec3& h : {-A, -B, -C, -inside, random_unit(), random_unit(), inside}) {
+      const double got = oracle_distance(fa, fb, fc, h);
+      if (got == 0.0) {
+        ++inside_seen;
+        if (std::fabs(glm::dot(glm::cross(A, B), C)) > 1e-12) {
+          const auto k = solve_coefficients_d(A, B, C, glm::normalize(h));
+          CHECK(std::min({k[0], k[1], k[2]}) >= -1e-9L);
+        } else {
+          CHECK(sampled_distance(A, B, C, h) < 0.03);  // on the arc the hull has shrunk to
+        }
+      } else {
+        ++outside_seen;
+        const double want = sampled_distance(A, B, C, h);
+        CHECK(got <= want + 1e-12);
+        // Small triangles sample finely; a large one's hull is sparse where
+        // its blends are short, but an outside H is nearest its edges.
+        CHECK(got >= want - 0.02);
+      }
+    }
+  }
+  CHECK(inside_seen > 300);
+  CHECK(outside_seen > 1000);
+  CHECK(slivers_below_threshold >= 100);
+}

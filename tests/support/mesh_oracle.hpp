@@ -46,10 +46,22 @@ inline std::optional<glm::dvec3> halfway_at(const SourceD& light, const SourceD&
 }
 
 // Angular distance from unit H to the spherical triangle of a, b, c (unit).
+//
+// Inside (distance 0) when H is a non-negative combination of a, b, c: the
+// three triple products (a x b) . H etc. share the sign of det. Each has an
+// absolute rounding error of a few 1e-16, so the test means something only
+// when |det| is well above that: for a triangle thinner than 1e-12 (its
+// normals coplanar to within rounding), an H on their common great circle
+// gets three products that round to 0, and would read as inside even on the
+// far side of the sphere (a fuzzer found exactly that). Such a sliver is
+// within ~|det| of its edges, so the arc distances alone measure it. Above
+// the threshold, an H within rounding of all three edge planes is within
+// rounding of a vertex or its antipode, where the third product is about
+// +-det and decides correctly.
 inline double distance_to_spherical_triangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                                              const glm::dvec3& H) {
   const double det = glm::dot(glm::cross(a, b), c);
-  if (det != 0.0) {
+  if (std::fabs(det) > 1e-12) {
     const double s = det > 0 ? 1.0 : -1.0;
     if (s * glm::dot(glm::cross(a, b), H) >= 0 && s * glm::dot(glm::cross(b, c), H) >= 0 &&
         s * glm::dot(glm::cross(c, a), H) >= 0)
