@@ -16,18 +16,17 @@ faces.
 import argparse
 import json
 import pathlib
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
-import meshio  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 import glint  # noqa: E402
+from mesh_file import load  # noqa: E402  (examples/python/mesh_file.py, next to this script)
 
 COLOURS = {  # by glint.Placement
     glint.Placement.outside: (0.62, 0.64, 0.68),
@@ -43,28 +42,6 @@ def vector(text):
     if len(values) != 3:
         raise argparse.ArgumentTypeError(f"expected X,Y,Z, got {text!r}")
     return np.array(values)
-
-
-def load(path):
-    """Positions (v, 3), vertex normals (v, 3), triangles (t, 3) of a mesh file."""
-    mesh = meshio.read(path)
-    faces = mesh.cells_dict.get("triangle")
-    if faces is None or len(faces) == 0:
-        sys.exit(f"{path}: no triangles (cells: {', '.join(mesh.cells_dict) or 'none'})")
-    positions = np.asarray(mesh.points, dtype=np.float64)[:, :3]
-    data = mesh.point_data
-    if "obj:vn" in data:
-        normals = np.asarray(data["obj:vn"], dtype=np.float64)
-    elif all(k in data for k in ("nx", "ny", "nz")):
-        normals = np.stack([data["nx"], data["ny"], data["nz"]], axis=1).astype(np.float64)
-    else:
-        print(f"{path}: no vertex normals; area-weighted ones from the faces", file=sys.stderr)
-        p = positions[faces]
-        face_normals = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])  # length = twice the area
-        normals = np.zeros_like(positions)
-        for corner in range(3):
-            np.add.at(normals, faces[:, corner], face_normals)
-    return positions, normals, faces
 
 
 def main():
