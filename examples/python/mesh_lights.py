@@ -26,15 +26,12 @@ import json
 import pathlib
 import time
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")  # files only, no display
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
-
-import glint  # noqa: E402
-from mesh_file import load  # noqa: E402  (examples/python/mesh_file.py, next to this script)
+import glint
+import mesh_figure  # examples/python/mesh_figure.py and mesh_file.py, next to this script
+from mesh_file import load
+from mesh_figure import plt
 
 
 def ring_of_lights(count, centre, radius):
@@ -115,21 +112,11 @@ def main():
     dropped_lit = int(np.count_nonzero(lit & ~kept))
     terms = popcount(masks)
 
-    corners = positions[faces]
-    figure = plt.figure(figsize=(6.4, 6.4), dpi=100)
-    axes = figure.add_subplot(projection="3d")
-    colours = plt.get_cmap("viridis")(terms / args.lights)
-    axes.add_collection3d(Poly3DCollection(corners, facecolors=colours, edgecolors=colours, linewidths=0.3))
     span = 1.05 * radius  # the mesh fills the frame; the lights in it are drawn
+    colours = plt.get_cmap("viridis")(terms / args.lights)
+    figure, axes = mesh_figure.draw(positions[faces], colours, centre, span, eye - centre, zoom=1.2)
     near = np.all(np.abs(lights - centre) <= span, axis=1)
     axes.scatter(*lights[near].T, color="orange", edgecolors="black", s=40, depthshade=False)
-    for axis, set_limits in enumerate((axes.set_xlim, axes.set_ylim, axes.set_zlim)):
-        set_limits(centre[axis] - span, centre[axis] + span)
-    view = (eye - centre) / np.linalg.norm(eye - centre)
-    axes.view_init(elev=np.degrees(np.arcsin(view[1])), azim=np.degrees(np.arctan2(view[0], view[2])),
-                   vertical_axis="y")
-    axes.set_box_aspect((1, 1, 1), zoom=1.2)
-    axes.set_axis_off()
     mappable = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(0, args.lights))
     figure.colorbar(mappable, ax=axes, shrink=0.6, label="specular terms evaluated per triangle")
     skipped = 1 - terms.sum() / (len(faces) * args.lights)
@@ -137,8 +124,7 @@ def main():
                    f"({np.count_nonzero(near)} in the frame, orange), "
                    f"shininess {args.shininess:g}\nspecular terms skipped: {skipped:.0%}", fontsize=9)
     out = pathlib.Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(out)
+    mesh_figure.save(figure, out)
     if args.masks:
         np.save(args.masks, masks)
 

@@ -17,16 +17,12 @@ import argparse
 import json
 import pathlib
 
-import matplotlib
+import numpy as np
+from matplotlib.patches import Patch
 
-matplotlib.use("Agg")  # files only, no display
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Patch  # noqa: E402
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
-
-import glint  # noqa: E402
-from mesh_file import load  # noqa: E402  (examples/python/mesh_file.py, next to this script)
+import glint
+import mesh_figure  # examples/python/mesh_figure.py and mesh_file.py, next to this script
+from mesh_file import load
 
 COLOURS = {  # by glint.Placement
     glint.Placement.outside: (0.62, 0.64, 0.68),
@@ -73,28 +69,14 @@ def main():
     outside = codes == glint.Placement.outside
     colours[outside] *= (0.55 + 0.45 * lambert[outside])[:, None]
 
-    figure = plt.figure(figsize=(6.4, 6.4), dpi=100)
-    axes = figure.add_subplot(projection="3d")
-    # Edges in the face colour hide the antialiasing seams between triangles.
-    axes.add_collection3d(Poly3DCollection(corners, facecolors=colours, edgecolors=colours, linewidths=0.3))
     lo, hi = positions.min(axis=0), positions.max(axis=0)
-    middle, half = (lo + hi) / 2, (hi - lo).max() / 2
-    axes.set_xlim(middle[0] - half, middle[0] + half)
-    axes.set_ylim(middle[1] - half, middle[1] + half)
-    axes.set_zlim(middle[2] - half, middle[2] + half)
-    eye = args.eye / np.linalg.norm(args.eye)
-    # vertical_axis="y": elevation from the y axis' plane, azimuth around y.
-    axes.view_init(elev=np.degrees(np.arcsin(np.clip(eye[1], -1, 1))), azim=np.degrees(np.arctan2(eye[0], eye[2])),
-                   vertical_axis="y")
-    axes.set_box_aspect((1, 1, 1), zoom=1.35)
-    axes.set_axis_off()
+    figure, axes = mesh_figure.draw(corners, colours, (lo + hi) / 2, (hi - lo).max() / 2, args.eye, zoom=1.35)
     figure.legend(handles=[Patch(color=COLOURS[p], label=f"{p.name}: {counts[p.name]}") for p in glint.Placement],
                   loc="lower center", ncol=3, fontsize=8, frameon=False)
     axes.set_title(f"{pathlib.Path(args.mesh).name}: {len(faces)} triangles, shininess {args.shininess:g}, "
                    f"skipped {counts['outside'] / len(faces):.0%}", fontsize=9)
     out = pathlib.Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(out)
+    mesh_figure.save(figure, out)
     if args.codes:
         np.save(args.codes, codes)
     summary = {"mesh": str(args.mesh), "triangles": len(faces), "h": [float(v) for v in h], "counts": counts,
