@@ -428,6 +428,15 @@ TEST_CASE("mesh oracle: a sliver of coplanar normals is not 'inside' for an H on
   // blend of its ends.
   CHECK(oracle_distance(a, b, c, dvec3(c)) < 1e-12);
   CHECK(oracle_distance(a, b, c, dvec3(a) + dvec3(c)) < 1e-12);
+  // A small but fat triangle (edges of 1e-6 rad, det ~ 4e-13) keeps its exact
+  // inside test: H at its centre is at distance 0, not at its edges' 3e-7.
+  const dvec3 centre = glm::normalize(dvec3(1, 2, 3)), e1 = glm::normalize(glm::cross(centre, dvec3(0, 0, 1))),
+              e2 = glm::cross(centre, e1);
+  const auto corner = [&](double angle) {
+    return V(glm::normalize(centre + 1e-6 / std::sqrt(3.0) * (std::cos(angle) * e1 + std::sin(angle) * e2)));
+  };
+  CHECK(oracle_distance(corner(0), corner(2.0944), corner(4.18879), centre) == 0.0);
+  CHECK(oracle_distance(corner(0), corner(2.0944), corner(4.18879), -centre) > 3.14);
   // Exactly coplanar, H on the far side: the arcs decide.
   CHECK(oracle_distance(V(1, 0, 0), V(0, 1, 0), V(1, 1, 0), dvec3(-1, -1, 0)) ==
         doctest::Approx(3.14159265358979323846 * 0.75));
@@ -462,7 +471,10 @@ TEST_CASE("mesh oracle: thin and ordinary triangles agree with an independent an
       for (V* p : {&fa, &fb, &fc}) p->z = p->y;
     // The float corners' own directions, as the oracle sees them.
     const dvec3 A = glm::normalize(dvec3(fa)), B = glm::normalize(dvec3(fb)), C = glm::normalize(dvec3(fc));
-    slivers_below_threshold += std::fabs(glm::dot(glm::cross(A, B), C)) <= 1e-12;
+    const bool sliver = std::fabs(glm::dot(glm::cross(A, B), C)) <=
+                        1e-12 * std::max({glm::length(glm::cross(A, B)), glm::length(glm::cross(B, C)),
+                                          glm::length(glm::cross(C, A))});
+    slivers_below_threshold += sliver;
     const dvec3 inside = u(rng) * A + u(rng) * B + u(rng) * C;
     CAPTURE(trial);
     CHECK(oracle_distance(fa, fb, fc, inside) < 1e-9);
@@ -470,7 +482,7 @@ TEST_CASE("mesh oracle: thin and ordinary triangles agree with an independent an
       const double got = oracle_distance(fa, fb, fc, h);
       if (got == 0.0) {
         ++inside_seen;
-        if (std::fabs(glm::dot(glm::cross(A, B), C)) > 1e-12) {
+        if (!sliver) {
           const auto k = solve_coefficients_d(A, B, C, glm::normalize(h));
           CHECK(std::min({k[0], k[1], k[2]}) >= -1e-9L);
         } else {

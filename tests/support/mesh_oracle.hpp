@@ -49,19 +49,23 @@ inline std::optional<glm::dvec3> halfway_at(const SourceD& light, const SourceD&
 //
 // Inside (distance 0) when H is a non-negative combination of a, b, c: the
 // three triple products (a x b) . H etc. share the sign of det. Each has an
-// absolute rounding error of a few 1e-16, so the test means something only
-// when |det| is well above that: for a triangle thinner than 1e-12 (its
-// normals coplanar to within rounding), an H on their common great circle
-// gets three products that round to 0, and would read as inside even on the
-// far side of the sphere (a fuzzer found exactly that). Such a sliver is
-// within ~|det| of its edges, so the arc distances alone measure it. Above
-// the threshold, an H within rounding of all three edge planes is within
-// rounding of a vertex or its antipode, where the third product is about
-// +-det and decides correctly.
+// absolute rounding error of a few 1e-16 (the cross products' own), so the
+// test needs the triangle to be more than rounding away from flat: its
+// smallest height, |det| / the longest |p x q|, above 1e-12 rad. A sliver
+// thinner than that (normals coplanar within rounding: huge components next
+// to subnormal ones, as a fuzzer built) gives an H on its great circle three
+// products that all round to 0, which would read as inside even 117° away.
+// Such a sliver is within its height of its edges, so the arc distances
+// alone measure it. Above the threshold, an H on the great circle of two
+// edges is at least about the height from the third edge's plane, whose
+// product is then far above rounding; and a small but fat triangle (edges of
+// 1e-6 rad) keeps its exact inside test.
 inline double distance_to_spherical_triangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                                              const glm::dvec3& H) {
   const double det = glm::dot(glm::cross(a, b), c);
-  if (std::fabs(det) > 1e-12) {
+  const double longest = std::max({glm::length(glm::cross(a, b)), glm::length(glm::cross(b, c)),
+                                   glm::length(glm::cross(c, a))});
+  if (std::fabs(det) > 1e-12 * longest) {
     const double s = det > 0 ? 1.0 : -1.0;
     if (s * glm::dot(glm::cross(a, b), H) >= 0 && s * glm::dot(glm::cross(b, c), H) >= 0 &&
         s * glm::dot(glm::cross(c, a), H) >= 0)
