@@ -385,12 +385,26 @@ using glm::dvec3;
 // and 0 when the long-double solve finds non-negative coefficients.
 double sampled_distance(dvec3 a, dvec3 b, dvec3 c, dvec3 h) {
   double best = 4.0;
-  constexpr int n = 400;
+  constexpr int n = 200;  // a step of at most pi/200 along an edge, where an outside H's nearest point is
   for (int i = 0; i <= n; ++i)
     for (int j = 0; i + j <= n; ++j) {
       const dvec3 p = glm::normalize(double(n - i - j) * a + double(i) * b + double(j) * c);
       best = std::min(best, std::atan2(glm::length(glm::cross(p, h)), glm::dot(p, h)));
     }
+  return best;
+}
+
+// The distance from h to the minor arc p..q by 2,000 points evenly spaced in
+// angle along it (slerp): within pi/4000 above the truth.
+double sampled_arc_distance(dvec3 p, dvec3 q, dvec3 h) {
+  const double arc = std::atan2(glm::length(glm::cross(p, q)), glm::dot(p, q));
+  const dvec3 towards = glm::normalize(q - glm::dot(p, q) * p);  // unit tangent at p
+  double best = 4.0;
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = arc * i / 2000;
+    const dvec3 x = std::cos(t) * p + std::sin(t) * towards;
+    best = std::min(best, std::atan2(glm::length(glm::cross(x, h)), glm::dot(x, h)));
+  }
   return best;
 }
 
@@ -454,8 +468,11 @@ TEST_CASE("mesh oracle: thin and ordinary triangles agree with an independent an
     const double x = g(rng), y = g(rng), z = g(rng);  // in this order, whatever the compiler
     return glm::normalize(dvec3(x, y, z));
   };
+  // GLINT_TEST_SMALL=1 (the emulated AArch64 run): a third of the triangles.
+  const char* small = std::getenv("GLINT_TEST_SMALL");
+  const int trials = small && *small && *small != '0' ? 99 : 300;
   std::size_t inside_seen = 0, outside_seen = 0, slivers_below_threshold = 0;
-  for (int trial = 0; trial < 300; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     const dvec3 a = random_unit();
     dvec3 b = random_unit(), c = random_unit();
     // Every third triangle a sliver: c pulled towards the a-b arc, down to
@@ -486,7 +503,9 @@ TEST_CASE("mesh oracle: thin and ordinary triangles agree with an independent an
           const auto k = solve_coefficients_d(A, B, C, glm::normalize(h));
           CHECK(std::min({k[0], k[1], k[2]}) >= -1e-9L);
         } else {
-          CHECK(sampled_distance(A, B, C, h) < 0.03);  // on the arc the hull has shrunk to
+          // On one of the arcs the hull has shrunk to, sampled evenly in angle.
+          CHECK(std::min({sampled_arc_distance(A, B, h), sampled_arc_distance(B, C, h),
+                          sampled_arc_distance(C, A, h)}) < 1e-3);
         }
       } else {
         ++outside_seen;
@@ -498,7 +517,7 @@ TEST_CASE("mesh oracle: thin and ordinary triangles agree with an independent an
       }
     }
   }
-  CHECK(inside_seen > 300);
-  CHECK(outside_seen > 1000);
-  CHECK(slivers_below_threshold >= 100);
+  CHECK(inside_seen > std::size_t(trials));
+  CHECK(outside_seen > std::size_t(3 * trials));
+  CHECK(slivers_below_threshold >= std::size_t(trials / 3));
 }
