@@ -121,9 +121,10 @@ set_tests_properties(no_fma.selftest PROPERTIES PASS_REGULAR_EXPRESSION "[1-9][0
 add_executable(glint_round_trip_probe round_trip_probe.cpp)
 target_compile_options(glint_round_trip_probe PRIVATE ${GLINT_NUMERIC_FLAGS} -O3)
 add_test(NAME round_trip COMMAND glint_round_trip_probe)
-# ... and the probe can fail: with GCC 12.2's default flags it is folded.
+# ... and the probe can fail: with GCC 12.2's default flags it is folded
+# (not under the sanitizers, whose instrumentation keeps the vectorizer off it).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_EQUAL 12.2
-   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_executable(glint_round_trip_folded round_trip_probe.cpp)
   target_compile_options(glint_round_trip_folded PRIVATE -O3)
   add_test(NAME round_trip.selftest COMMAND glint_round_trip_folded)
