@@ -130,6 +130,7 @@ void build(benchmark::State& state, Method m, int level) {
   state.counters["largest_cell"] = double(index.largest_cell());
   state.counters["levels"] = double(index.levels());
   state.counters["scan_strategy"] = index.strategy() == IndexStrategy::scan ? 1.0 : 0.0;
+  state.counters["scan_blocks"] = double(index.scan_blocks());
   if (level < 0) state.counters["median_spread_degrees"] = median_spread_degrees(s.tris);
 }
 

@@ -94,6 +94,7 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris) {
   const std::size_t n = tris.count;
   Filings out;
   out.caps.resize(n);
+  out.route.resize(n);
   ChunkForms f;
   for (std::size_t first = 0; first < n; first += kChunk) {
     const std::size_t m = std::min(kChunk, n - first);
@@ -104,6 +105,7 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris) {
     for (std::size_t i = 0; i < m; ++i) {
       const Filing filing = filing_of(method, f, i);
       out.caps[first + i] = store(filing);
+      out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
       if (filing.cap && filing.antipodal)
         out.second.emplace_back(std::uint32_t(first + i), store({filing.antipodal, filing.holds_inside}));
     }

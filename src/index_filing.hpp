@@ -27,6 +27,9 @@ struct Filings {
   // Second caps (exact's second piece near the antipode, docs/index.md §2), by
   // ascending triangle.
   std::vector<std::pair<std::uint32_t, StoredCap>> second;
+  // prepare(method)'s route of each triangle (prepared::Route: main_pass,
+  // to_cone, to_exact), one per triangle.
+  std::vector<std::uint8_t> route;
 };
 
 // The caps of every triangle of `tris` for Method::safe or Method::exact,

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <span>
 #include <string>
@@ -24,6 +25,7 @@
 #include "kernels/margins.hpp"
 #include "kernels/reference/geometry.hpp"
 #include "prepared_frames.hpp"
+#include "scan_blocks.hpp"
 #include "spot_limits.hpp"
 
 namespace glint {
@@ -56,6 +58,12 @@ constexpr double kLevelCost = 512.0;
 // triangles take the fused kernel's extra rungs; cells cost memory latency):
 // cells are kept only where the estimate is a quarter of the scan.
 constexpr double kScanMargin = 4.0;
+// The culled scan's estimate (src/scan_blocks.hpp) is within about 1.5x of
+// its measured cost on the scanned dragon (and up to 3x high on CAD parts):
+// it is chosen over cells where it promises 1/0.8 of their estimate, and
+// over the plain scan where it promises less than the scan alone (the plain
+// scan's query also pays its collection, about a quarter more).
+constexpr double kBlocksMargin = 0.8;
 // Levels join the overflow list only while it stays within 1/kOverflowShare
 // of the mesh.
 constexpr std::size_t kOverflowShare = 256;
@@ -151,7 +159,10 @@ struct NormalIndex::Data {
   AlignedFloats spot_normals;               // filed, but scanned by every query_spot too
   std::vector<std::uint32_t> spot_ids;      // ascending
   std::size_t largest_cell = 0;
-  // IndexStrategy::scan: the scans themselves (overflow_* then hold all triangles).
+  // IndexStrategy::scan: overflow_normals / overflow_ids hold every triangle
+  // in order (query_spot's scan), overflow_prepared holds them in the order
+  // of scan.order, and query runs scan_blocks (src/scan_blocks.hpp).
+  detail::ScanBlocks scan;
 
   TriangleNormalsView overflow_view() const { return view_of(overflow_normals, overflow_ids.size()); }
   TriangleNormalsView spot_view() const { return view_of(spot_normals, spot_ids.size()); }
@@ -244,18 +255,16 @@ void scan(const TriangleNormalsView& v, const std::uint32_t* ids, Run&& run, Kee
 // an AVX-512 frame). docs/index.md §1.
 constexpr std::size_t kScanBlock = 4096;
 
-void scan_prepared(const NormalIndex::Data& d, const float unit_h[3], std::vector<std::uint32_t>& hits) {
+void scan_overflow(const NormalIndex::Data& d, const float unit_h[3], std::vector<std::uint32_t>& hits) {
   const dispatch::Kernels& k = dispatch::active_kernels();
   const std::size_t n = d.overflow_ids.size();
-  const bool renumber = d.strategy == IndexStrategy::cells;  // block positions -> triangle ids
   alignas(64) std::uint8_t bytes[kScanBlock];
   std::uint32_t found[kScanBlock + dispatch::kNonzeroIndicesSlack];
   for (std::size_t first = 0; first < n; first += kScanBlock) {
     const std::size_t m = std::min(kScanBlock, n - first);
     detail::PreparedFrames::detect_range(d.overflow_prepared, unit_h, first, m, bytes);
     const std::size_t kept = k.nonzero_indices(bytes, m, std::uint32_t(first), found);
-    if (renumber)
-      for (std::size_t j = 0; j < kept; ++j) found[j] = d.overflow_ids[found[j]];
+    for (std::size_t j = 0; j < kept; ++j) found[j] = d.overflow_ids[found[j]];
     hits.insert(hits.end(), found, found + kept);
   }
 }
@@ -277,6 +286,23 @@ void keep_for_scans(NormalIndex::Data& d, Method method, const TriangleNormalsVi
   d.overflow_prepared = prepare(method, d.overflow_view());
 }
 
+// IndexStrategy::scan: every triangle's normals in order (query_spot), and
+// prepared in the scan order of `scan`.
+void keep_for_scan_strategy(NormalIndex::Data& d, Method method, const TriangleNormalsView& tris,
+                            detail::ScanBlocks scan) {
+  const std::size_t n = tris.count;
+  d.overflow_normals = AlignedFloats(9, n);
+  const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
+  for (int c = 0; c < 9; ++c) std::copy(src[c], src[c] + n, d.overflow_normals[c]);
+  every_index(n, d.overflow_ids);
+  AlignedFloats ordered(9, n);
+  for (int c = 0; c < 9; ++c)
+    for (std::size_t k = 0; k < n; ++k) ordered[c][k] = src[c][scan.order[k]];
+  d.overflow_prepared = prepare(method, view_of(ordered, n));
+  scan.bind(d.overflow_prepared);
+  d.scan = std::move(scan);
+}
+
 }  // namespace
 
 NormalIndex::NormalIndex() noexcept = default;
@@ -291,6 +317,9 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     throw std::invalid_argument(std::string(who) + ": the index serves Method::safe and Method::exact, not " +
                                 std::string(to_string(method)));
   checks::triangles(tris, who);
+  if (options.resolution != 0 && options.plan != IndexPlan::automatic && options.plan != IndexPlan::cells)
+    throw std::invalid_argument(std::string(who) + ": an explicit resolution builds cells, not " +
+                                (options.plan == IndexPlan::culled_scan ? "a culled scan" : "a plain scan"));
   if (options.resolution > kMaxResolution)
     throw std::invalid_argument(std::string(who) + ": resolution " + std::to_string(options.resolution) +
                                 " is above " + std::to_string(kMaxResolution));
@@ -390,12 +419,29 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     if (folded[l]) level.count = 0;
     if (level.count) query_cost += visit_cost(level);
   }
-  if (options.resolution == 0 && kScanMargin * query_cost > double(n)) {
+  // The strategy (include/glint/index.hpp): the cheapest of cells, the
+  // culled scan and the plain scan by estimated cost in prepared-scan
+  // triangles. Planning the culled scan sorts the triangles: skipped where
+  // the cells cost less than its block tests alone.
+  IndexPlan plan = options.resolution ? IndexPlan::cells : options.plan;
+  std::optional<detail::ScanBlocks> blocks;
+  if (plan == IndexPlan::automatic) {
+    const double cells_cost = kScanMargin * query_cost, plain_cost = double(n);
+    plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
+    if (cells_cost > detail::ScanBlocks::least_cost(method, n)) {
+      blocks = detail::ScanBlocks::plan(filings);
+      const double cost = blocks->estimated_cost(method);
+      if (cost < kBlocksMargin * cells_cost && cost < plain_cost) plan = IndexPlan::culled_scan;
+    }
+  }
+  if (plan == IndexPlan::culled_scan || plan == IndexPlan::plain_scan) {
     d.strategy = IndexStrategy::scan;
     d.levels.clear();
-    std::vector<std::uint32_t> all(n);
-    std::iota(all.begin(), all.end(), 0u);
-    keep_for_scans(d, method, tris, all);
+    if (plan == IndexPlan::plain_scan)
+      blocks = detail::ScanBlocks::plain(n);
+    else if (!blocks)
+      blocks = detail::ScanBlocks::plan(filings);
+    keep_for_scan_strategy(d, method, tris, std::move(*blocks));
     return index;
   }
 
@@ -442,8 +488,11 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
     return hits.size();
   }
   const float unit_h[3] = {unit.n.x, unit.n.y, unit.n.z};
-  scan_prepared(d, unit_h, hits);
-  if (d.strategy == IndexStrategy::scan) return hits.size();
+  if (d.strategy == IndexStrategy::scan) {
+    detail::scan_blocks(d.scan, d.overflow_prepared, unit_h, hits);
+    return hits.size();
+  }
+  scan_overflow(d, unit_h, hits);
   const dispatch::Kernels& k = dispatch::active_kernels();
   auto run = [&](const TriangleNormalsView& v, std::uint8_t* out) { k.detect_uniform(d.method, v, unit_h, out); };
   auto accepted = [](std::uint8_t b) { return b != 0; };
@@ -532,7 +581,7 @@ std::size_t NormalIndex::memory_bytes() const noexcept {
   const std::size_t words = d.ids.size() + d.cell_begin.size() + d.overflow_ids.size() + d.spot_ids.size();
   return sizeof(Data) + d.levels.size() * sizeof(Level) + d.records.size() * sizeof(float) +
          words * sizeof(std::uint32_t) + d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() +
-         d.spot_normals.bytes();
+         d.spot_normals.bytes() + d.scan.bytes();
 }
 
 Method NormalIndex::method() const noexcept { return data_ ? data_->method : Method::safe; }
@@ -546,6 +595,7 @@ std::size_t NormalIndex::filed_entries() const noexcept { return data_ ? data_->
 std::size_t NormalIndex::overflow_count() const noexcept {
   return data_ && data_->strategy == IndexStrategy::cells ? data_->overflow_ids.size() : 0;
 }
+std::size_t NormalIndex::scan_blocks() const noexcept { return data_ ? data_->scan.blocks() : 0; }
 std::size_t NormalIndex::largest_cell() const noexcept { return data_ ? data_->largest_cell : 0; }
 
 }  // namespace glint

@@ -169,8 +169,8 @@ void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std:
 
 }  // namespace
 
-void detail::PreparedFrames::detect_range(const Prepared& p, const float u[3], std::size_t first, std::size_t count,
-                                          std::uint8_t* out) {
+void detail::PreparedFrames::main_range(const Prepared& p, const float u[3], std::size_t first, std::size_t count,
+                                        std::uint8_t* out) {
   const dispatch::Kernels& k = dispatch::active_kernels();
   const Prepared::Data& d = *p.data_;
   if (projected(p.method())) {
@@ -189,17 +189,40 @@ void detail::PreparedFrames::detect_range(const Prepared& p, const float u[3], s
     caps.limit2 += first;
     k.cone_uniform(caps, count, u, out);
   }
-  side_range(d.cone_index, first, count, out, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+}
+
+void detail::PreparedFrames::side_entries(const Prepared& p, std::uint8_t route, const float u[3], std::size_t entry,
+                                          std::size_t count, std::uint8_t* out) {
+  const dispatch::Kernels& k = dispatch::active_kernels();
+  const Prepared::Data& d = *p.data_;
+  if (route == prepared::to_cone) {
     prepared::ConeCaps caps = caps_of(d.cone);
-    for (float*& a : caps.axis) a += j;
-    caps.limit2 += j;
-    k.cone_uniform(caps, m, u, side);
+    for (float*& a : caps.axis) a += entry;
+    caps.limit2 += entry;
+    k.cone_uniform(caps, count, u, out);
+  } else {
+    prepared::ExactPlanes planes = planes_of(d.exact);
+    for (float*& a : planes.normal) a += entry;
+    for (float*& a : planes.tolerance) a += entry;
+    k.exact_uniform(planes, count, u, out);
+  }
+}
+
+std::span<const std::uint32_t> detail::PreparedFrames::side_positions(const Prepared& p, std::uint8_t route) {
+  const Prepared::Data& d = *p.data_;
+  return route == prepared::to_cone ? std::span<const std::uint32_t>(d.cone_index)
+                                    : std::span<const std::uint32_t>(d.exact_index);
+}
+
+void detail::PreparedFrames::detect_range(const Prepared& p, const float u[3], std::size_t first, std::size_t count,
+                                          std::uint8_t* out) {
+  const Prepared::Data& d = *p.data_;
+  main_range(p, u, first, count, out);
+  side_range(d.cone_index, first, count, out, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+    side_entries(p, prepared::to_cone, u, j, m, side);
   });
   side_range(d.exact_index, first, count, out, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
-    prepared::ExactPlanes planes = planes_of(d.exact);
-    for (float*& a : planes.normal) a += j;
-    for (float*& a : planes.tolerance) a += j;
-    k.exact_uniform(planes, m, u, side);
+    side_entries(p, prepared::to_exact, u, j, m, side);
   });
 }
 

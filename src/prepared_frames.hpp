@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "glint/glint.hpp"
 
@@ -16,6 +17,18 @@ struct PreparedFrames {
   // (the caller handles a hostile h); first + count <= p.size().
   static void detect_range(const Prepared& p, const float unit_h[3], std::size_t first, std::size_t count,
                            std::uint8_t* out);
+  // The main frame alone over [first, first + count): detect_range's bytes
+  // for the triangles whose route is prepared::main_pass (the others' bytes
+  // are the main frame's, which their side table would replace).
+  static void main_range(const Prepared& p, const float unit_h[3], std::size_t first, std::size_t count,
+                         std::uint8_t* out);
+  // Entries [entry, entry + count) of side table `route` (prepared::to_cone
+  // or prepared::to_exact): out[e] = the byte of the triangle at
+  // side_positions(p, route)[entry + e].
+  static void side_entries(const Prepared& p, std::uint8_t route, const float unit_h[3], std::size_t entry,
+                           std::size_t count, std::uint8_t* out);
+  // The positions side table `route` holds, ascending.
+  static std::span<const std::uint32_t> side_positions(const Prepared& p, std::uint8_t route);
 };
 
 }  // namespace glint::detail

@@ -57,6 +57,32 @@ Soup bunny() {
   return from_mesh(m.normals, m.indices);
 }
 
+// A scanned-looking sphere: the tiled sphere (20 * 4^level triangles) with
+// each vertex normal turned by up to `jitter` radians at random, as a
+// scan's noise turns them, so that caps mix small and wide ones.
+Soup noisy_sphere(int level, double jitter, std::uint64_t seed) {
+  auto m = glint::tools::bumpy_sphere(level);
+  std::mt19937_64 rng(seed);
+  for (glm::vec3& n : m.normals) {
+    const glm::dvec3 off = glint::test::random_unit_d(rng) * glint::test::uniform(rng, 0, std::tan(jitter));
+    n = glm::vec3(glm::normalize(glm::dvec3(n) + off));
+  }
+  return from_mesh(m.normals, m.indices);
+}
+
+// Flat shading: every corner is its face's normal (degenerate triangles,
+// decided by the prepared data's cone side table).
+Soup flat_sphere(int level) {
+  const auto m = glint::tools::bumpy_sphere(level);
+  Soup s;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+    const glm::vec3 face = glm::normalize(glm::cross(b - a, c - a));
+    s.push(face, face, face);
+  }
+  return s;
+}
+
 // Random triangles from 0.01° to 120° across, a tenth with non-unit corners,
 // plus degenerate ones (repeated, collinear, antipodal corners), flat
 // patches (three equal normals) and a slice of the hostile corpus (NaN, Inf,
@@ -185,17 +211,17 @@ void check_queries(const Soup& soup, Method method, glint::IndexOptions options,
       hits_total += n;
     }
   }
-  MESSAGE(glint::to_string(method) << " R=" << index.resolution() << " entries/triangle="
+  MESSAGE(glint::to_string(method) << " R=" << index.resolution() << " blocks=" << index.scan_blocks() << " entries/triangle="
           << double(index.filed_entries()) / double(std::max<std::size_t>(v.count, 1))
           << " overflow=" << index.overflow_count() << " largest cell=" << index.largest_cell()
           << " probes=" << probes.size() << " mean hits=" << double(hits_total) / double(probes.size()) / double(glint::supported_isas().size()));
 }
 
-void check_spots(const Soup& soup, Method method, int random_count, int rescan) {
+void check_spots(const Soup& soup, Method method, int random_count, int rescan, glint::IndexOptions options = {}) {
   IsaGuard guard;
   const auto v = soup.view();
   glint::reset_isa();
-  const NormalIndex index = NormalIndex::build(method, v);
+  const NormalIndex index = NormalIndex::build(method, v, options);
   const auto probes = probe_directions(soup, index.resolution(), 11, random_count);
   for (float shininess : {8.0f, 64.0f, 512.0f}) {
     const glint::Spot spot{shininess};
@@ -457,3 +483,104 @@ TEST_CASE("index: the scan strategy answers as the scans and says so") {
   CHECK(NormalIndex::build(Method::safe, sphere.view()).strategy() == glint::IndexStrategy::cells);
   CHECK(NormalIndex::build(Method::exact, sphere.view()).strategy() == glint::IndexStrategy::cells);
 }
+
+// The culled scan (IndexPlan::culled_scan, src/scan_blocks.cpp): a block is
+// skipped only when its cap misses dir(h), so the answers are the scan's.
+constexpr glint::IndexOptions kCulled{0, glint::IndexPlan::culled_scan};
+
+TEST_CASE("index: the culled scan equals the detect scan, every ISA") {
+  const Soup noisy = noisy_sphere(5, 0.1, 3), flat = flat_sphere(4), rabbit = bunny(), soup = random_soup(5);
+  for (const Soup* s : {&noisy, &flat, &rabbit, &soup})
+    for (Method m : {Method::safe, Method::exact}) {
+      const NormalIndex index = NormalIndex::build(m, s->view(), kCulled);
+      REQUIRE(index.strategy() == glint::IndexStrategy::scan);
+      REQUIRE(index.scan_blocks() >= s->size() / 2 / 64);  // most triangles in blocks
+      check_queries(*s, m, kCulled, 600, 16);
+    }
+}
+
+// Every triangle accepts h at its own corners, which lie on its cap's edge
+// or inside: the probes that find a block's cap too small. On the noisy
+// sphere the blocks are tight (a few degrees) and their members' corners
+// reach their edges: dropping a member's own radius from the block's, or
+// quartering the block's radius, misses triangles here.
+TEST_CASE("index: the culled scan finds triangles at their own corners") {
+  IsaGuard guard;
+  const Soup s = noisy_sphere(5, 0.05, 9);
+  const auto v = s.view();
+  const std::size_t stride = small() ? 97 : 7;
+  for (Method m : {Method::safe, Method::exact}) {
+    CAPTURE(glint::to_string(m));
+    glint::reset_isa();
+    const NormalIndex index = NormalIndex::build(m, v, kCulled);
+    REQUIRE(index.scan_blocks() > v.count / 64 * 9 / 10);
+    for (glint::Isa isa : glint::supported_isas()) {
+      glint::force_isa(isa);
+      CAPTURE(glint::to_string(isa));
+      std::vector<std::uint32_t> hits;
+      std::size_t probed = 0, found = 0;
+      for (std::size_t t = 0; t < v.count; t += stride)
+        for (int k = 0; k < 3; ++k) {
+          const glm::vec3 h = s.corner(t, k);
+          index.query(h, hits);
+          // t's own answer, by the fused kernel on t alone.
+          const glint::TriangleNormalsView one{v.ax + t, v.ay + t, v.az + t, v.bx + t, v.by + t,
+                                               v.bz + t, v.cx + t, v.cy + t, v.cz + t, 1};
+          std::uint8_t accepted = 0;
+          glint::detect(m, one, h, std::span<std::uint8_t>(&accepted, 1));
+          CAPTURE(t);
+          CAPTURE(k);
+          REQUIRE(bool(accepted) == std::binary_search(hits.begin(), hits.end(), std::uint32_t(t)));
+          probed += 1, found += accepted;
+          if (t % (stride * 64) == 0) REQUIRE(hits == detect_scan(m, v, h));
+        }
+      CHECK(found > probed * 9 / 10);  // the corners are accepted: the probes test what they should
+    }
+  }
+}
+
+TEST_CASE("index: query_spot with the culled scan equals the place scan") {
+  check_spots(noisy_sphere(4, 0.1, 5), Method::safe, 150, 16, kCulled);
+}
+
+TEST_CASE("index: plans and the automatic rule") {
+  const Soup noisy = noisy_sphere(5, 0.3, 3), sphere = tiled_sphere();
+  for (Method m : {Method::safe, Method::exact}) {
+    CAPTURE(glint::to_string(m));
+    // The noisy sphere (normals turned up to 17 degrees): cells cannot pay
+    // off, the culled scan can.
+    const NormalIndex automatic = NormalIndex::build(m, noisy.view());
+    CHECK(automatic.strategy() == glint::IndexStrategy::scan);
+    CHECK(automatic.scan_blocks() > 0);
+    CHECK(automatic.resolution() == 0);
+    // The smooth tiled sphere keeps cells, and no blocks.
+    const NormalIndex cells = NormalIndex::build(m, sphere.view());
+    CHECK(cells.strategy() == glint::IndexStrategy::cells);
+    CHECK(cells.scan_blocks() == 0);
+    // Forced plans.
+    const NormalIndex plain = NormalIndex::build(m, noisy.view(), {0, glint::IndexPlan::plain_scan});
+    CHECK(plain.strategy() == glint::IndexStrategy::scan);
+    CHECK(plain.scan_blocks() == 0);
+    const NormalIndex forced = NormalIndex::build(m, noisy.view(), {0, glint::IndexPlan::cells});
+    CHECK(forced.strategy() == glint::IndexStrategy::cells);
+    CHECK(forced.resolution() > 0);
+    CHECK_THROWS_AS(NormalIndex::build(m, noisy.view(), {8, glint::IndexPlan::culled_scan}), std::invalid_argument);
+    CHECK_THROWS_AS(NormalIndex::build(m, noisy.view(), {8, glint::IndexPlan::plain_scan}), std::invalid_argument);
+    CHECK(NormalIndex::build(m, noisy.view(), {8, glint::IndexPlan::cells}).resolution() == 8);
+    // An empty mesh and a single triangle, culled.
+    const Soup empty;
+    CHECK(NormalIndex::build(m, empty.view(), kCulled).size() == 0);
+    Soup one;
+    one.push(glm::vec3(0, 0, 1), glm::normalize(glm::vec3(0.1f, 0, 1)), glm::normalize(glm::vec3(0, 0.1f, 1)));
+    const NormalIndex single = NormalIndex::build(m, one.view(), kCulled);
+    std::vector<std::uint32_t> hits;
+    CHECK(single.query(glm::vec3(0.02f, 0.02f, 1), hits) == 1);
+    CHECK(single.query(glm::vec3(0, 0, -1), hits) == 0);
+    CHECK(single.query(glm::vec3(0.0f), hits) == 1);  // a hostile h rules nothing out
+    // Memory: the prepared data, the normals and the scan order.
+    const glint::Prepared p = glint::prepare(m, noisy.view());
+    CHECK(automatic.memory_bytes() > p.memory_bytes() + noisy.size() * 40);
+    CHECK(automatic.memory_bytes() < p.memory_bytes() + noisy.size() * 45);
+  }
+}
+

@@ -3,7 +3,8 @@
 // label under ThreadSanitizer, so a data race fails CI, not only a wrong byte):
 // - the automatic ISA choice, resolved by many threads at once on first use;
 // - detect (fused, both forms of h), place, prepare and detect(Prepared), and
-//   NormalIndex::query/query_spot from several threads at once, each thread
+//   NormalIndex::query/query_spot (cells and the culled scan) from several
+//   threads at once, each thread
 //   checking its bytes against a single-threaded run;
 // - force_isa/reset_isa switching the path while those calls run: each call
 //   runs wholly on one path and every path writes the same bytes, so the
@@ -91,25 +92,29 @@ TEST_CASE("threads: detect, place, prepare and prepared detect from several thre
 
 TEST_CASE("threads: NormalIndex queries from several threads at once") {
   const Soa& s = corpus();
-  const glint::NormalIndex index = glint::NormalIndex::build(Method::safe, s.view());
-  std::vector<glm::vec3> probes;
-  for (std::size_t i = 0; i < 200; ++i) probes.push_back(s.h(i * 7 % s.size()));
-  std::vector<std::vector<std::uint32_t>> hits(probes.size()), lit(probes.size());
-  for (std::size_t p = 0; p < probes.size(); ++p) {
-    index.query(probes[p], hits[p]);
-    index.query_spot(probes[p], kSpot, lit[p]);
-  }
-  std::vector<int> differ(kThreads, 0);
-  on_threads([&](int t) {
-    std::vector<std::uint32_t> h, l;
-    for (std::size_t k = 0; k < probes.size(); ++k) {
-      const std::size_t p = (k + std::size_t(t) * 53) % probes.size();
-      index.query(probes[p], h);
-      index.query_spot(probes[p], kSpot, l);
-      differ[std::size_t(t)] += h != hits[p] || l != lit[p];
+  // Cells or the rule's choice, and the culled scan, whose hits are sorted
+  // in a per-thread bitmap.
+  for (const glint::IndexPlan plan : {glint::IndexPlan::automatic, glint::IndexPlan::culled_scan}) {
+    const glint::NormalIndex index = glint::NormalIndex::build(Method::safe, s.view(), {0, plan});
+    std::vector<glm::vec3> probes;
+    for (std::size_t i = 0; i < 200; ++i) probes.push_back(s.h(i * 7 % s.size()));
+    std::vector<std::vector<std::uint32_t>> hits(probes.size()), lit(probes.size());
+    for (std::size_t p = 0; p < probes.size(); ++p) {
+      index.query(probes[p], hits[p]);
+      index.query_spot(probes[p], kSpot, lit[p]);
     }
-  });
-  for (int d : differ) CHECK(d == 0);
+    std::vector<int> differ(kThreads, 0);
+    on_threads([&](int t) {
+      std::vector<std::uint32_t> h, l;
+      for (std::size_t k = 0; k < probes.size(); ++k) {
+        const std::size_t p = (k + std::size_t(t) * 53) % probes.size();
+        index.query(probes[p], h);
+        index.query_spot(probes[p], kSpot, l);
+        differ[std::size_t(t)] += h != hits[p] || l != lit[p];
+      }
+    });
+    for (int d : differ) CHECK(d == 0);
+  }
 }
 
 TEST_CASE("threads: force_isa and reset_isa racing with running calls") {

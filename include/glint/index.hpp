@@ -30,18 +30,33 @@ namespace glint {
 // prepared form: triangles whose region cannot be bounded by a cap of at
 // most ~80 degrees (hostile normals, very wide or ill-conditioned triangles).
 //
-// Strategy. Where cells cannot beat the scan (small meshes, or normals so
-// spread that most triangles are wide), build() keeps the prepared scan
-// instead and query() runs it: strategy() == IndexStrategy::scan. The rule,
-// with resolution 0 (the default): estimate a query's cost in prepared-scan
-// triangles as the triangles filed in the cells it visits at each level
-// (about 9 / (6 R^2) of that level's triangles, each costing 12 for safe and
-// 4 for exact: the fused kernel on staged normals against a prepared
-// triangle), plus 512 per level holding triangles, plus the overflow list;
-// keep cells when four times that estimate is at most the triangle count
-// (the estimate runs up to ~3x low on scanned meshes), else scan. A level
-// whose triangles cost less to scan than to visit joins the overflow list.
-// An explicit resolution always builds cells.
+// The culled scan. Where cells cannot pay off (noisy scans, CAD parts with
+// wide smooth facets, small meshes: a tail of wide caps forces the cells
+// coarse), the index keeps every triangle prepared in an order where
+// neighbours have similar caps (grouped by prepared route, then by cap
+// radius in octaves, then by the cap centre's cube face and Morton code),
+// cut into blocks of 64 with one bounding cap each; a query tests the
+// blocks' caps against h (a double dot product each), scans only the
+// blocks whose cap holds h, plus a tail of the triangles with no single cap,
+// and sorts the hits. strategy() == IndexStrategy::scan, scan_blocks() > 0.
+// The plain scan (scan_blocks() == 0) scans every triangle in order.
+//
+// The rule (IndexPlan::automatic, resolution 0): estimate a query's cost in
+// prepared-scan triangles, for uniform h, three ways:
+// - cells: the triangles filed in the cells it visits at each level (about
+//   9 / (6 R^2) of that level's triangles, each costing 12 for safe and 4
+//   for exact: the fused kernel on staged normals against a prepared
+//   triangle), plus 512 per level holding triangles, plus the overflow list,
+//   all times four (the sum runs up to ~3x low on scanned meshes);
+// - the culled scan: over 128 fixed directions, 1.5 per triangle in a
+//   scanned block, 200 (safe) or 100 (exact) per run of neighbouring
+//   scanned blocks, 2.5 or 1.2 per block test, 1 per tail triangle;
+// - the plain scan: the triangle count.
+// The culled scan is kept where its estimate is below the plain scan's and
+// below 0.8 of the cells'; else the cheaper of cells and the plain scan. The
+// culled scan is planned only where the cells' estimate exceeds its block
+// tests alone (smooth meshes skip the sort). A level whose triangles cost
+// less to scan than to visit joins the overflow list.
 //
 // Exactness: the filing region of each triangle is a cap proven to contain
 // every direction for which the float kernels can accept it (the rounding of
@@ -49,10 +64,29 @@ namespace glint {
 //   query(h)          == { i : detect(method, tris, h)[i] == 1 }
 //   query_spot(h, s)  == { i : place(tris, h, s)[i] != Placement::outside }
 // for every h, on every ISA, byte for byte the same decisions as the scans,
-// with either strategy.
+// with every strategy: a block is skipped only when its cap, which holds
+// every member's cap, misses dir(h).
 //
 // The index copies what it needs: the view may be destroyed after build().
-// const members are safe to call from many threads at once.
+// const members are safe to call from many threads at once (the culled
+// scan sorts its hits in a per-thread bitmap that grows to the largest
+// index the thread has queried: n / 8 bytes).
+
+// How queries are answered (see above).
+enum class IndexStrategy : std::uint8_t {
+  cells,  // the multi-level cells and the overflow list
+  scan,   // the prepared scan of every triangle, culled by blocks or plain
+          // (scan_blocks()), and place() over every triangle for query_spot
+};
+
+// What build() makes: the rule above, or one of its outcomes forced (to
+// measure them, or where a caller knows better).
+enum class IndexPlan : std::uint8_t {
+  automatic,    // the rule above
+  cells,        // cells at IndexOptions::resolution (0: the default resolution)
+  culled_scan,  // IndexStrategy::scan with blocks
+  plain_scan,   // IndexStrategy::scan without blocks
+};
 
 struct IndexOptions {
   // Cells per cube-face side of the finest level, R in [1, 4096]; coarser
@@ -60,14 +94,10 @@ struct IndexOptions {
   // that a quarter of the caps fit the finest level, coarse enough that the
   // cells' offsets cost about a byte per triangle), and the strategy too.
   // Each of the ~8 R^2 cells of all levels costs 4 bytes (and the build 4
-  // more while it runs): R = 4096 is 537 MB.
+  // more while it runs): R = 4096 is 537 MB. A nonzero resolution means
+  // IndexPlan::cells (another plan with it throws std::invalid_argument).
   std::uint32_t resolution = 0;
-};
-
-// How queries are answered (see above).
-enum class IndexStrategy : std::uint8_t {
-  cells,  // the multi-level cells and the overflow list
-  scan,   // the prepared scan of every triangle (and place() for query_spot)
+  IndexPlan plan = IndexPlan::automatic;
 };
 
 class NormalIndex {
@@ -80,8 +110,9 @@ class NormalIndex {
   ~NormalIndex();
 
   // Method::safe or Method::exact; any other method throws
-  // std::invalid_argument, as do a null array with count > 0 and a
-  // resolution above 4096; more than 2^32 - 1 triangles: std::length_error.
+  // std::invalid_argument, as do a null array with count > 0, a resolution
+  // above 4096 and a resolution with a plan other than automatic or cells;
+  // more than 2^32 - 1 triangles: std::length_error.
   static NormalIndex build(Method, const TriangleNormalsView&, IndexOptions = {});
 
   // hits = the ascending indices i with detect(method, tris, h)[i] == 1
@@ -94,7 +125,9 @@ class NormalIndex {
   std::size_t query_spot(const glm::vec3& h, Spot spot, std::vector<std::uint32_t>& lit) const;
 
   // All bytes the index holds (records, indices, offsets, overflow; for
-  // IndexStrategy::scan the prepared data and a copy of the normals).
+  // IndexStrategy::scan the prepared data, a copy of the normals, the scan
+  // order and the blocks: about 2.5x the prepared data for safe, 1.9x for
+  // exact).
   std::size_t memory_bytes() const noexcept;
   Method method() const noexcept;
   std::size_t size() const noexcept;              // triangles indexed
@@ -104,6 +137,7 @@ class NormalIndex {
   std::size_t filed_entries() const noexcept;     // records in cells (a sliver's two caps: two)
   std::size_t overflow_count() const noexcept;    // triangles every query scans besides its cells
   std::size_t largest_cell() const noexcept;      // most triangles in one cell
+  std::size_t scan_blocks() const noexcept;       // IndexStrategy::scan: blocks it may skip (0: plain scan)
 
   struct Data;  // internal
 

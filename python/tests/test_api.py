@@ -79,3 +79,29 @@ def test_every_function_is_documented():
         assert len(getattr(glint, name).__doc__) > 60, name
     assert "asfortranarray" in glint.__doc__ and "GIL" in glint.__doc__
     assert glint.Prepared.__doc__ and glint.NormalIndex.__doc__ and glint.NormalIndex.build.__doc__
+
+
+def test_index_plans_answer_as_the_scan():
+    import corpus as cp
+    rng = np.random.default_rng(5)
+    tris = np.asfortranarray(cp.random_triangles(rng, 4000))
+    hs = cp.random_units(rng, 24).astype(np.float32)
+    expected = {m: [np.flatnonzero(glint.detect(m, tris, h)) for h in hs] for m in ("safe", "exact")}
+    for plan, strategy in (("automatic", None), ("cells", "cells"), ("culled_scan", "scan"), ("plain_scan", "scan")):
+        for m in ("safe", "exact"):
+            index = glint.NormalIndex.build(m, tris, plan=plan)
+            if strategy:
+                assert index.strategy == strategy, (plan, m)
+            assert (index.scan_blocks > 0) == (plan == "culled_scan" or (plan == "automatic" and index.scan_blocks > 0))
+            if plan == "culled_scan":
+                assert "culled scan" in repr(index) and index.resolution == 0 and index.levels == 0
+            if plan == "plain_scan":
+                assert repr(index).endswith("plain scan>") and index.scan_blocks == 0
+            for h, want in zip(hs, expected[m]):
+                np.testing.assert_array_equal(index.query(h), want)
+    with pytest.raises(ValueError, match="plan 'bogus'"):
+        glint.NormalIndex.build("safe", tris, plan="bogus")
+    with pytest.raises(TypeError, match="plan must be a str"):
+        glint.NormalIndex.build("safe", tris, plan=3)
+    with pytest.raises(ValueError, match="explicit resolution"):
+        glint.NormalIndex.build("safe", tris, resolution=3, plan="culled_scan")

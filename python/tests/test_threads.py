@@ -22,7 +22,7 @@ def data():
     positions = rng.normal(size=(N, 3)).astype(np.float32)
     faces = rng.integers(0, N, size=(N, 3)).astype(np.uint32)
     return dict(tris=tris, h=h, positions=positions, faces=faces, prepared=glint.prepare("safe", tris),
-                index=glint.NormalIndex.build("exact", tris), mesh=glint.Mesh.build(positions, positions, faces))
+                index=glint.NormalIndex.build("exact", tris, plan="plain_scan"), mesh=glint.Mesh.build(positions, positions, faces))
 
 
 def calls(d):

@@ -1,0 +1,68 @@
+// The culled scan of NormalIndex's IndexStrategy::scan (docs/index.md §1,
+// "The scan's blocks"; the proof in docs/index.md §2): every triangle prepared in an order
+// where neighbours have similar filing caps, cut into blocks with one
+// bounding cap each, so that a query scans only the blocks whose cap holds
+// dir(h), and the tail of triangles that have no single cap.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "glint/glint.hpp"
+#include "index_filing.hpp"
+
+namespace glint::detail {
+
+// Triangles per block: four AVX-512 frame steps, and a block's test (a
+// double dot product) costs about a triangle's scan.
+inline constexpr std::size_t kScanBlockSize = 64;
+
+struct ScanBlocks {
+  // order[k] is the triangle at scan position k. Positions [0, blocked)
+  // are the blocks; [blocked, order.size()) the tail, ascending triangles.
+  std::vector<std::uint32_t> order;
+  std::size_t blocked = 0;
+  // Block b holds positions [first[b], first[b + 1]) (first has one entry
+  // more), all of one route (prepared::Route); a side route's block is
+  // entries [side_entry[b], + its size) of that side table. Its cap: a unit
+  // centre (x, y, z) and the cosine of its widened radius (-2: every h
+  // passes); the query scans the block when dot(dir(h), centre) >= cos_limit.
+  std::vector<std::uint32_t> first;
+  std::vector<std::uint8_t> route;
+  std::vector<std::uint32_t> side_entry;
+  std::vector<double> x, y, z, cos_limit;
+
+  std::size_t blocks() const { return route.size(); }
+  std::size_t bytes() const;
+
+  // The scan order and blocks for the triangles of `filings`: those with one
+  // cap grouped by route, sorted by the cap's radius (octaves), then by where
+  // its centre lies (cube face, Morton order on a 1024 x 1024 grid), cut into
+  // blocks within each route; the rest (no cap, or exact's two pieces) is the
+  // tail.
+  static ScanBlocks plan(const Filings& filings);
+  // Every triangle in scan order, as the tail alone (a plain scan).
+  static ScanBlocks plain(std::size_t n);
+  // After prepare() of the triangles in scan order: each side block's first
+  // entry. Throws std::logic_error unless the side tables hold exactly the
+  // side blocks' positions besides the tail's (the same kernels route the
+  // same floats the same way; the query relies on it).
+  void bind(const Prepared& prepared);
+  // A query's estimated cost in prepared-scan triangles of `method`, over a
+  // fixed set of 256 directions spread evenly on the sphere.
+  double estimated_cost(Method method) const;
+  // A lower bound of estimated_cost for n triangles: the block tests alone.
+  static double least_cost(Method method, std::size_t n);
+};
+
+// hits = the ascending triangles whose prepared byte (prepared: the
+// triangles in blocks.order) is nonzero for the unit h; the blocks whose cap
+// misses dir(h) are skipped, so the answer equals the full scan's.
+void scan_blocks(const ScanBlocks& blocks, const Prepared& prepared, const float unit_h[3],
+                 std::vector<std::uint32_t>& hits);
+
+// Sorts distinct indices below n (a two-level bitmap, per thread).
+void sort_by_bitmap(std::size_t n, std::vector<std::uint32_t>& hits);
+
+}  // namespace glint::detail
