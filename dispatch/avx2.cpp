@@ -1,6 +1,7 @@
 // The avx2 path: glint's SIMD kernels instantiated for xsimd::avx2, compiled
 // with this ISA's flags (cmake/GlintKernels.cmake) inside its own namespace.
 #define GLINT_ISA_NAMESPACE isa_avx2
+#include "kernels/simd/chords.hpp"
 #include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
@@ -20,7 +21,8 @@ const Kernels& avx2_kernels() {
                                  &P::exact_varying,     &P::cone_uniform,      &P::cone_varying,
                                  &S::place_uniform,     &S::place_varying,
                                  &G::cluster_masks,     &G::place,             &G::masks,
-                                 &isa_avx2::IndexKernel::nonzero_indices};
+                                 &isa_avx2::IndexKernel::nonzero_indices,
+                                 &isa_avx2::ChordKernel<xsimd::avx2>::chord_tests};
   return table;
 }
 

@@ -53,6 +53,12 @@ struct Kernels {
   // time, and entries past the returned count are scratch.
   std::size_t (*nonzero_indices)(const std::uint8_t* bytes, std::size_t n, std::uint32_t first,
                                  std::uint32_t* out);
+  // The culled scan's block tests (src/scan_blocks.cpp): bits[i / 64] bit
+  // i % 64 set when (x[i] - h[0])^2 + (y[i] - h[1])^2 + (z[i] - h[2])^2,
+  // summed in that order in float, is <= limit2[i], for i < n; the last
+  // word's bits past n are zero. bits has (n + 63) / 64 words.
+  void (*chord_tests)(const float* x, const float* y, const float* z, const float* limit2, std::size_t n,
+                      const float h[3], std::uint64_t* bits);
 };
 inline constexpr std::size_t kNonzeroIndicesSlack = 8;
 

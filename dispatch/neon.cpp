@@ -2,6 +2,7 @@
 // xsimd::neon64, compiled inside its own namespace. NEON is baseline on
 // AArch64, so this TU needs no -m flags (cmake/GlintKernels.cmake).
 #define GLINT_ISA_NAMESPACE isa_neon
+#include "kernels/simd/chords.hpp"
 #include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
@@ -21,7 +22,8 @@ const Kernels& neon_kernels() {
                                  &P::exact_varying,     &P::cone_uniform,      &P::cone_varying,
                                  &S::place_uniform,     &S::place_varying,
                                  &G::cluster_masks,     &G::place,             &G::masks,
-                                 &isa_neon::IndexKernel::nonzero_indices};
+                                 &isa_neon::IndexKernel::nonzero_indices,
+                                 &isa_neon::ChordKernel<xsimd::neon64>::chord_tests};
   return table;
 }
 

@@ -32,7 +32,8 @@ const Kernels& scalar_kernels() {
                                  &r::exact_varying,     &r::cone_uniform,      &r::cone_varying,
                                  &place_uniform,        &place_varying,
                                  &r::mesh_cluster_masks, &r::mesh_place,       &r::mesh_masks,
-                                 &r::nonzero_indices};
+                                 &r::nonzero_indices,
+                                 &r::chord_tests};
   return table;
 }
 

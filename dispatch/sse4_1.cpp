@@ -1,6 +1,7 @@
 // The sse4_1 path: glint's SIMD kernels instantiated for xsimd::sse4_1, compiled
 // with this ISA's flags (cmake/GlintKernels.cmake) inside its own namespace.
 #define GLINT_ISA_NAMESPACE isa_sse4_1
+#include "kernels/simd/chords.hpp"
 #include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
@@ -20,7 +21,8 @@ const Kernels& sse4_1_kernels() {
                                  &P::exact_varying,     &P::cone_uniform,      &P::cone_varying,
                                  &S::place_uniform,     &S::place_varying,
                                  &G::cluster_masks,     &G::place,             &G::masks,
-                                 &isa_sse4_1::IndexKernel::nonzero_indices};
+                                 &isa_sse4_1::IndexKernel::nonzero_indices,
+                                 &isa_sse4_1::ChordKernel<xsimd::sse4_1>::chord_tests};
   return table;
 }
 

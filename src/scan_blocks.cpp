@@ -12,22 +12,23 @@
 
 #include "cube_map.hpp"
 #include "dispatch/kernels.hpp"
+#include "kernels/reference/reference.hpp"
 #include "prepared_frames.hpp"
 
 namespace glint::detail {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// The slack added to a block's radius, as the cells' query adds to a
-// level's (src/normal_index.cpp): it covers the doubles' rounding of the
-// angles, the normalizations and the query's dot product (~1e-15) with
-// room, since every radius is at least 5e-7 (StoredCap::widened), so
-// cos(R) - cos(R + 2e-6) > 1e-12.
-constexpr double kBlockSlack = 2e-6;
+// A block's chord limit over its radius's chord 2 sin(R/2): the float test
+// sees h and the centre each within 5.2e-7 of their double directions and
+// rounds the squared chord by at most 6 units of 2^-24 (docs/index.md §2,
+// "Why skipping a block is exact"): 1e-6 absolute and 1e-5 relative cover
+// them twice over.
+constexpr double kChordPad = 1e-6, kChordScale = 1 + 1e-5;
 // Positions a kernel call covers (a stack buffer of bytes and indices).
 constexpr std::size_t kRun = 4096;
-// Blocks tested at a time (a loop the compiler vectorizes).
-constexpr std::size_t kTestChunk = 1024;
+// Blocks tested at a time (a word of bits per 64).
+constexpr std::size_t kTestChunk = 4096;
 
 // Cost model of estimated_cost, in prepared-scan triangles (measured on the
 // Stanford dragon at 11K-871K triangles, AVX-512; docs/index.md §1): a
@@ -37,7 +38,7 @@ constexpr std::size_t kTestChunk = 1024;
 // a block's test 2.5 and 1.2, a tail triangle 1.
 constexpr double kRunTriangleCost = 1.5;
 constexpr double kRunCost[2] = {200.0, 100.0};   // safe, exact
-constexpr double kTestCost[2] = {2.5, 1.2};      // safe, exact
+constexpr double kTestCost[2] = {0.2, 0.1};      // safe, exact
 constexpr int kCostDirections = 128;
 
 // The scan order's key of a cap centre: its cube face, then a Morton code
@@ -63,8 +64,8 @@ glm::dvec3 centre_of(const Cap& c) { return {c.centre[0], c.centre[1], c.centre[
 }  // namespace
 
 std::size_t ScanBlocks::bytes() const {
-  return (order.size() + first.size() + side_entry.size()) * sizeof(std::uint32_t) + route.size() +
-         (x.size() + y.size() + z.size() + cos_limit.size()) * sizeof(double);
+  return (order.size() + first.size()) * sizeof(std::uint32_t) + groups.size() * sizeof(Group) +
+         (x.size() + y.size() + z.size() + limit2.size()) * sizeof(float);
 }
 
 ScanBlocks ScanBlocks::plain(std::size_t n) {
@@ -100,22 +101,24 @@ ScanBlocks ScanBlocks::plan(const Filings& filings) {
   s.order.resize(n);
   for (std::size_t k = 0; k < keyed.size(); ++k) s.order[k] = keyed[k].second;
   std::copy(tail.begin(), tail.end(), s.order.begin() + std::ptrdiff_t(s.blocked));
-  // Blocks of kScanBlockSize positions, cut where the route changes.
+  // Blocks of kScanBlockSize positions, in groups of one route.
   for (std::size_t k = 0; k < s.blocked;) {
     const std::uint8_t route = filings.route[s.order[k]];
+    if (s.groups.empty() || s.groups.back().route != route)
+      s.groups.push_back({route, std::uint32_t(s.first.size()), std::uint32_t(s.first.size()), 0});
     std::size_t end = k + 1;
     while (end < s.blocked && end - k < kScanBlockSize && filings.route[s.order[end]] == route) ++end;
     s.first.push_back(std::uint32_t(k));
-    s.route.push_back(route);
+    s.groups.back().end_block = std::uint32_t(s.first.size());
     k = end;
   }
   s.first.push_back(std::uint32_t(s.blocked));
-  s.side_entry.assign(s.blocks(), 0);
 
   // A block's cap: the centre is the normalized sum of its caps' centres,
-  // the radius R the largest angle(centre, c_i) + rho_i; docs/index.md §2.
-  const std::size_t blocks = s.blocks();
-  s.x.resize(blocks), s.y.resize(blocks), s.z.resize(blocks), s.cos_limit.resize(blocks);
+  // the radius R the largest angle(centre, c_i) + rho_i, kept as the chord
+  // limit 2 sin(R/2) padded, squared; docs/index.md §2.
+  const std::size_t blocks = s.first.size() - 1;
+  s.x.resize(blocks), s.y.resize(blocks), s.z.resize(blocks), s.limit2.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b) {
     glm::dvec3 sum(0.0);
     for (std::size_t k = s.first[b]; k < s.first[b + 1]; ++k) sum += centre_of(filings.caps[s.order[k]].widened());
@@ -131,33 +134,37 @@ ScanBlocks ScanBlocks::plan(const Filings& filings) {
         radius = std::max(radius, angle + c.radius);
       }
     }
-    const double limit = radius + kBlockSlack;
-    s.x[b] = centre.x, s.y[b] = centre.y, s.z[b] = centre.z;
-    s.cos_limit[b] = limit >= kPi - 1e-6 ? -2.0 : std::cos(limit);
+    s.x[b] = float(centre.x), s.y[b] = float(centre.y), s.z[b] = float(centre.z);
+    if (radius >= kPi - 1e-6) {
+      s.limit2[b] = INFINITY;
+    } else {
+      const double chord = 2 * std::sin(radius / 2) + kChordPad, limit2 = chord * chord * kChordScale;
+      float f = float(limit2);
+      if (double(f) < limit2) f = std::nextafter(f, INFINITY);
+      s.limit2[b] = f;
+    }
   }
   return s;
 }
 
 void ScanBlocks::bind(const Prepared& prepared) {
-  std::size_t side_in_blocks = 0;
+  std::size_t side_in_blocks = 0, side_blocked = 0;
   for (const std::uint8_t route : {std::uint8_t(prepared::to_cone), std::uint8_t(prepared::to_exact)}) {
     const std::span<const std::uint32_t> positions = PreparedFrames::side_positions(prepared, route);
     side_in_blocks += std::size_t(std::lower_bound(positions.begin(), positions.end(), std::uint32_t(blocked)) -
                                   positions.begin());
-    for (std::size_t b = 0; b < blocks(); ++b) {
-      if (this->route[b] != route) continue;
-      const auto at = std::lower_bound(positions.begin(), positions.end(), first[b]);
-      const std::size_t entry = std::size_t(at - positions.begin()), size = first[b + 1] - first[b];
-      if (entry + size > positions.size() || positions[entry] != first[b] ||
-          positions[entry + size - 1] != first[b + 1] - 1)
-        throw std::logic_error("glint::NormalIndex::build: a scan block's side table entries are not its triangles");
-      side_entry[b] = std::uint32_t(entry);
+    for (Group& g : groups) {
+      if (g.route != route) continue;
+      const std::uint32_t begin = first[g.first_block], end = first[g.end_block];
+      const auto at = std::lower_bound(positions.begin(), positions.end(), begin);
+      const std::size_t entry = std::size_t(at - positions.begin()), size = end - begin;
+      if (entry + size > positions.size() || positions[entry] != begin || positions[entry + size - 1] != end - 1)
+        throw std::logic_error("glint::NormalIndex::build: a scan group's side table entries are not its triangles");
+      g.entry = std::uint32_t(entry);
+      side_blocked += size;
     }
   }
-  std::size_t side_blocks = 0;
-  for (std::size_t b = 0; b < blocks(); ++b)
-    if (route[b] != prepared::main_pass) side_blocks += first[b + 1] - first[b];
-  if (side_in_blocks != side_blocks)
+  if (side_in_blocks != side_blocked)
     throw std::logic_error("glint::NormalIndex::build: a side-table triangle in a main scan block");
 }
 
@@ -168,17 +175,21 @@ double ScanBlocks::least_cost(Method method, std::size_t n) {
 double ScanBlocks::estimated_cost(Method method) const {
   const int m = method == Method::exact;
   double scanned = 0, runs = 0;
+  std::vector<std::uint64_t> bits((blocks() + 63) / 64);
   for (int i = 0; i < kCostDirections; ++i) {
     // A Fibonacci spiral: directions spread evenly in area.
     const double hz = 1 - (2 * i + 1) / double(kCostDirections), r = std::sqrt(1 - hz * hz);
     const double phi = double(i) * kPi * (3 - std::sqrt(5.0));
-    const double h[3] = {r * std::cos(phi), r * std::sin(phi), hz};
-    bool previous = false;
-    for (std::size_t b = 0; b < blocks(); ++b) {
-      const bool pass = x[b] * h[0] + y[b] * h[1] + z[b] * h[2] >= cos_limit[b];
-      if (pass) scanned += first[b + 1] - first[b];
-      if (pass && (!previous || route[b] != route[b - 1])) runs += 1;
-      previous = pass;
+    const float h[3] = {float(r * std::cos(phi)), float(r * std::sin(phi)), float(hz)};
+    reference::chord_tests(x.data(), y.data(), z.data(), limit2.data(), blocks(), h, bits.data());
+    for (const Group& g : groups) {
+      bool previous = false;
+      for (std::size_t b = g.first_block; b < g.end_block; ++b) {
+        const bool pass = bits[b / 64] >> (b % 64) & 1;
+        if (pass) scanned += first[b + 1] - first[b];
+        runs += pass && !previous;
+        previous = pass;
+      }
     }
   }
   scanned /= kCostDirections, runs /= kCostDirections;
@@ -198,35 +209,42 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
     for (std::size_t j = 0; j < kept; ++j) found[j] = s.order[found[j]];
     hits.insert(hits.end(), found, found + kept);
   };
-  // Blocks [b, e): contiguous positions of one route.
-  const auto scan_run = [&](std::size_t b, std::size_t e) {
-    const std::size_t begin = s.first[b], end = s.first[e];
+  // Blocks [b, e) of group g: its consecutive positions.
+  const auto scan_run = [&](const ScanBlocks::Group& g, std::size_t b, std::size_t e) {
+    const std::size_t begin = s.first[b], end = s.first[e], group_begin = s.first[g.first_block];
     for (std::size_t at = begin; at < end; at += kRun) {
       const std::size_t count = std::min(kRun, end - at);
-      if (s.route[b] == prepared::main_pass)
+      if (g.route == prepared::main_pass)
         PreparedFrames::main_range(prepared, unit_h, at, count, bytes);
       else
-        PreparedFrames::side_entries(prepared, s.route[b], unit_h, s.side_entry[b] + (at - begin), count, bytes);
+        PreparedFrames::side_entries(prepared, g.route, unit_h, g.entry + (at - group_begin), count, bytes);
       collect(at, count);
     }
   };
 
-  const glm::dvec3 c = glm::normalize(glm::dvec3(unit_h[0], unit_h[1], unit_h[2]));
-  std::uint8_t pass[kTestChunk];
-  for (std::size_t b0 = 0; b0 < s.blocks(); b0 += kTestChunk) {
-    const std::size_t m = std::min(kTestChunk, s.blocks() - b0);
-    const double *x = s.x.data() + b0, *y = s.y.data() + b0, *z = s.z.data() + b0, *limit = s.cos_limit.data() + b0;
-    for (std::size_t b = 0; b < m; ++b) pass[b] = x[b] * c.x + y[b] * c.y + z[b] * c.z >= limit[b];
-    for (std::size_t b = 0; b < m;) {
-      if (!pass[b]) {
-        ++b;
-        continue;
-      }
-      std::size_t e = b + 1;
-      while (e < m && pass[e] && s.route[b0 + e] == s.route[b0 + b]) ++e;
-      scan_run(b0 + b, b0 + e);
-      b = e;
+  // Runs of passing blocks within each group, from the test bits: a run
+  // starts at a set bit and ends at the next clear one, across words.
+  std::uint64_t bits[kTestChunk / 64];
+  for (const ScanBlocks::Group& g : s.groups) {
+    std::size_t run = 0, run_end = 0;  // the pending run [run, run_end)
+    for (std::size_t b0 = g.first_block; b0 < g.end_block; b0 += kTestChunk) {
+      const std::size_t m = std::min<std::size_t>(kTestChunk, g.end_block - b0);
+      k.chord_tests(s.x.data() + b0, s.y.data() + b0, s.z.data() + b0, s.limit2.data() + b0, m, unit_h, bits);
+      for (std::size_t w = 0; 64 * w < m; ++w)
+        for (std::uint64_t word = bits[w]; word;) {
+          const int begin = __builtin_ctzll(word);
+          const std::uint64_t rest = ~(word >> begin);  // zero bits where the run continues
+          const int length = rest ? __builtin_ctzll(rest) : 64 - begin;
+          const std::size_t from = b0 + 64 * w + std::size_t(begin), to = from + std::size_t(length);
+          if (from != run_end) {
+            if (run_end > run) scan_run(g, run, run_end);
+            run = from;
+          }
+          run_end = to;
+          word = begin + length >= 64 ? 0 : word & (~std::uint64_t{0} << (begin + length));
+        }
     }
+    if (run_end > run) scan_run(g, run, run_end);
   }
   const std::size_t from_blocks = hits.size();
   for (std::size_t at = s.blocked; at < s.order.size(); at += kRun) {

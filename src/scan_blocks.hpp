@@ -24,16 +24,21 @@ struct ScanBlocks {
   std::vector<std::uint32_t> order;
   std::size_t blocked = 0;
   // Block b holds positions [first[b], first[b + 1]) (first has one entry
-  // more), all of one route (prepared::Route); a side route's block is
-  // entries [side_entry[b], + its size) of that side table. Its cap: a unit
-  // centre (x, y, z) and the cosine of its widened radius (-2: every h
-  // passes); the query scans the block when dot(dir(h), centre) >= cos_limit.
+  // more). Blocks come in groups of one prepared route (prepared::Route),
+  // consecutive: a side route's group holds consecutive entries of that side
+  // table from group_entry. Each block's cap: a float centre (x, y, z) and
+  // the square of its chord limit (limit2, +inf: every h passes); the query
+  // scans the block when |h - centre|^2 <= limit2 (dispatch's chord_tests).
   std::vector<std::uint32_t> first;
-  std::vector<std::uint8_t> route;
-  std::vector<std::uint32_t> side_entry;
-  std::vector<double> x, y, z, cos_limit;
+  struct Group {
+    std::uint8_t route;
+    std::uint32_t first_block, end_block;
+    std::uint32_t entry;  // side routes: the side table entry of its first position
+  };
+  std::vector<Group> groups;
+  std::vector<float> x, y, z, limit2;
 
-  std::size_t blocks() const { return route.size(); }
+  std::size_t blocks() const { return limit2.size(); }
   std::size_t bytes() const;
 
   // The scan order and blocks for the triangles of `filings`: those with one
@@ -44,7 +49,7 @@ struct ScanBlocks {
   static ScanBlocks plan(const Filings& filings);
   // Every triangle in scan order, as the tail alone (a plain scan).
   static ScanBlocks plain(std::size_t n);
-  // After prepare() of the triangles in scan order: each side block's first
+  // After prepare() of the triangles in scan order: each side group's first
   // entry. Throws std::logic_error unless the side tables hold exactly the
   // side blocks' positions besides the tail's (the same kernels route the
   // same floats the same way; the query relies on it).

@@ -140,6 +140,16 @@ void cone_varying(const prepared::ConeCaps& d, std::size_t n, const VectorsView&
   frame_cone(d, n, VaryingH{h}, o);
 }
 
+void chord_tests(const float* x, const float* y, const float* z, const float* limit2, std::size_t n,
+                 const float h[3], std::uint64_t* bits) {
+  for (std::size_t w = 0; 64 * w < n; ++w) bits[w] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    // The chord from the cap's centre to h, squared, in float, in this order.
+    const float dx = x[i] - h[0], dy = y[i] - h[1], dz = z[i] - h[2];
+    if ((dx * dx + dy * dy) + dz * dz <= limit2[i]) bits[i / 64] |= std::uint64_t{1} << (i % 64);
+  }
+}
+
 std::size_t nonzero_indices(const std::uint8_t* bytes, std::size_t n, std::uint32_t first, std::uint32_t* out) {
   std::size_t kept = 0;
   for (std::size_t i = 0; i < n; ++i)

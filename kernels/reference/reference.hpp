@@ -123,5 +123,7 @@ void cone_varying(const prepared::ConeCaps&, std::size_t, const VectorsView&, st
 // The accepting triangles of a frame's bytes: first + i for every i < n with
 // bytes[i] != 0, ascending, into out (room for n); returns how many.
 std::size_t nonzero_indices(const std::uint8_t* bytes, std::size_t n, std::uint32_t first, std::uint32_t* out);
+void chord_tests(const float* x, const float* y, const float* z, const float* limit2, std::size_t n,
+                 const float h[3], std::uint64_t* bits);
 
 }  // namespace glint::reference
