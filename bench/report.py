@@ -196,15 +196,26 @@ def index_targets(md, rows, isas, best):
     md.append("- **Memory ≤ 1.5× for `safe`.** Each filed triangle is one 36-byte record of its normals (`query_spot` "
               "needs them: the index copies what it needs) and a 4-byte id: 40 bytes against prepared `safe`'s 26, "
               "1.54× before the cell offsets. No guest entries remain.")
-    md.append("- **Real meshes.** Scanned meshes have many thin or noisy triangles whose proven caps are wide or "
-              "cannot be bounded (the overflow list, scanned every query) and hundreds of hits per h, each read "
-              "through the fused kernel (about 12 prepared triangles' time for `safe`); where the estimate says the "
-              "cells cannot win, `build` keeps the scan (strategy `scan`).")
-    md.append("- **≥ 0.9× with the scan strategy, `safe`, small meshes.** The query runs the very same prepared "
-              "scan and then turns its bytes into ascending indices (SSE2 masks, two passes); against the "
-              "AVX-512 `safe` frame, which is at the memory roofline, that collection is a visible share. The "
-              "`scan` benchmark only writes the bytes. A frame kernel that wrote bit masks would remove it.")
+    md.append("- **Real meshes.** Where cells cannot pay off (scans: many thin or noisy triangles with wide caps "
+              "force the cells coarse; CAD parts: a few wide smooth facets), `build` keeps the culled scan "
+              "(docs/index.md §1, \"The scan's blocks\"): 64-triangle blocks of similar caps, skipped when their "
+              "cap misses h. What a query still pays there: the tail of triangles without one cap (scanned whole), "
+              "about 1.5× a streaming scan per triangle in the blocks it scans (short runs far apart), about 100 ns "
+              "per run of blocks, and sorting its hits. The culled scan keeps the prepared data and a copy of the "
+              "normals: about 2.5× the prepared data for `safe`, 1.9× for `exact`.")
+    md.append("- **≥ 0.9× with the plain scan, small meshes.** The query runs the very same prepared "
+              "scan and then turns its bytes into ascending indices (`nonzero_indices`, block by block while they "
+              "are in L1); against the AVX-512 `safe` frame, at the memory roofline, that collection is a visible "
+              "share. The `scan` benchmark only writes the bytes. A frame kernel that wrote bit masks would "
+              "remove it.")
     md.append("")
+
+
+def strategy_name(b):
+    if not b.get("scan_strategy"):
+        return "cells"
+    blocks = b.get("scan_blocks", 0)
+    return f"culled scan, {blocks:,.0f} blocks" if blocks else "plain scan"
 
 
 def mesh_rows(rows, m, isa):
@@ -225,7 +236,8 @@ def mesh_section(md, rows, isas, out_png):
     md.append("### Real meshes\n")
     md.append("The scanned bunny and the teapot of `tests/data`, and the meshes `bench/report` fetched for this run "
               f"(not committed: `GLINT_BENCH_MESHES`), {best}, random uniform h. Spread: the median over triangles of "
-              "the largest angle between two corner normals. Strategy: what `build` chose.\n")
+              "the largest angle between two corner normals. Strategy: what `build` chose (cells; the culled scan "
+              "and its blocks; the plain scan).\n")
     md.append("| method | mesh | triangles | spread | strategy | finest R | overflow | hits | query µs | scan µs | "
               "query ÷ scan | build ms | memory ÷ prepared |")
     md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -235,7 +247,7 @@ def mesh_section(md, rows, isas, out_png):
             speed = real_us(sc) / real_us(q)
             b = b or {}
             md.append(f"| {m} | {name} | {b.get('triangles', 0):,.0f} | {b.get('median_spread_degrees', 0):.1f}° | "
-                      f"{'scan' if b.get('scan_strategy') else 'cells'} | {b.get('resolution', 0):.0f} | "
+                      f"{strategy_name(b)} | {b.get('resolution', 0):.0f} | "
                       f"{b.get('overflow', 0):.0f} | {q.get('hits_per_query', 0):.1f} | {real_us(q):.1f} | "
                       f"{real_us(sc):.1f} | {speed:.2f}× | {real_us(b) / 1e3 if b else 0:.1f} | "
                       f"{b.get('memory_ratio', 0):.2f}× |")

@@ -429,7 +429,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const double cells_cost = kScanMargin * query_cost, plain_cost = double(n);
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
     if (cells_cost > detail::ScanBlocks::least_cost(method, n)) {
-      blocks = detail::ScanBlocks::plan(filings);
+      blocks = detail::ScanBlocks::plan(method, filings);
       const double cost = blocks->estimated_cost(method);
       if (cost < kBlocksMargin * cells_cost && cost < plain_cost) plan = IndexPlan::culled_scan;
     }
@@ -440,7 +440,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     if (plan == IndexPlan::plain_scan)
       blocks = detail::ScanBlocks::plain(n);
     else if (!blocks)
-      blocks = detail::ScanBlocks::plan(filings);
+      blocks = detail::ScanBlocks::plan(method, filings);
     keep_for_scan_strategy(d, method, tris, std::move(*blocks));
     return index;
   }
@@ -593,7 +593,9 @@ std::uint32_t NormalIndex::resolution() const noexcept {
 std::size_t NormalIndex::levels() const noexcept { return data_ ? data_->levels.size() : 0; }
 std::size_t NormalIndex::filed_entries() const noexcept { return data_ ? data_->ids.size() : 0; }
 std::size_t NormalIndex::overflow_count() const noexcept {
-  return data_ && data_->strategy == IndexStrategy::cells ? data_->overflow_ids.size() : 0;
+  if (!data_) return 0;
+  if (data_->strategy == IndexStrategy::cells) return data_->overflow_ids.size();
+  return data_->count - data_->scan.blocked;  // the tail (everything for the plain scan)
 }
 std::size_t NormalIndex::scan_blocks() const noexcept { return data_ ? data_->scan.blocks() : 0; }
 std::size_t NormalIndex::largest_cell() const noexcept { return data_ ? data_->largest_cell : 0; }

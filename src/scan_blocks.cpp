@@ -76,10 +76,15 @@ ScanBlocks ScanBlocks::plain(std::size_t n) {
   return s;
 }
 
-ScanBlocks ScanBlocks::plan(const Filings& filings) {
+ScanBlocks ScanBlocks::plan(Method method, const Filings& filings) {
   const std::size_t n = filings.caps.size();
+  // A second cap matters to query when it is exact's second piece of the
+  // region its kernel tests: method exact, or safe's exact side table. For
+  // safe's main pass, safe's own region is one piece, which the first cap
+  // holds (the second serves query_spot alone, which does not use blocks).
   std::vector<bool> two_pieces(n, false);
-  for (const auto& second : filings.second) two_pieces[second.first] = true;
+  for (const auto& second : filings.second)
+    two_pieces[second.first] = method == Method::exact || filings.route[second.first] != prepared::main_pass;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;  // (key, triangle)
   std::vector<std::uint32_t> tail;
   keyed.reserve(n);

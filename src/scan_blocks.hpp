@@ -41,12 +41,12 @@ struct ScanBlocks {
   std::size_t blocks() const { return limit2.size(); }
   std::size_t bytes() const;
 
-  // The scan order and blocks for the triangles of `filings`: those with one
-  // cap grouped by route, sorted by the cap's radius (octaves), then by where
+  // The scan order and blocks for the triangles of `filings` (filed for
+  // `method`): those with one cap grouped by route, sorted by the cap's radius (octaves), then by where
   // its centre lies (cube face, Morton order on a 1024 x 1024 grid), cut into
-  // blocks within each route; the rest (no cap, or exact's two pieces) is the
-  // tail.
-  static ScanBlocks plan(const Filings& filings);
+  // blocks within each route; the rest (no cap, or two pieces of the region
+  // its kernel tests) is the tail.
+  static ScanBlocks plan(Method method, const Filings& filings);
   // Every triangle in scan order, as the tail alone (a plain scan).
   static ScanBlocks plain(std::size_t n);
   // After prepare() of the triangles in scan order: each side group's first

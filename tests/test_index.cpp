@@ -264,13 +264,44 @@ TEST_CASE("index: query equals the detect scan on random soups with wide, degene
   }
 }
 
+
+// Random slivers (two corners 1e-4 to 1 rad apart, the third off their
+// arc's midpoint by 1e-7 to 1e-2 of that) whose exact region reaches their
+// antipode, as detect(exact) says: about 4% of such slivers.
+void push_antipodal_slivers(Soup& out, std::vector<glm::vec3>& antipodes, std::size_t count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  while (antipodes.size() < count) {
+    Soup candidates;
+    std::vector<float> ax, ay, az;
+    for (int i = 0; i < 4096; ++i) {
+      const glm::dvec3 a = glint::test::random_unit_d(rng);
+      const glm::dvec3 t = glm::normalize(glm::cross(a, glint::test::random_unit_d(rng)));
+      const double length = glint::test::log_uniform(rng, 1e-4, 1.0);
+      const glm::dvec3 b = glm::normalize(a * std::cos(length) + t * std::sin(length));
+      const double off = length * glint::test::log_uniform(rng, 1e-7, 1e-2);
+      const glm::dvec3 c = glm::normalize(glm::normalize(a + b) + glm::normalize(glm::cross(a, b)) * off);
+      candidates.push(glm::vec3(a), glm::vec3(b), glm::vec3(c));
+      const glm::vec3 anti = -glm::vec3(glm::normalize(a + b + c));
+      ax.push_back(anti.x), ay.push_back(anti.y), az.push_back(anti.z);
+    }
+    std::vector<std::uint8_t> accepts(candidates.size());
+    glint::detect(Method::exact, candidates.view(), glint::VectorsView{ax.data(), ay.data(), az.data(), ax.size()},
+                  accepts);
+    for (std::size_t i = 0; i < candidates.size() && antipodes.size() < count; ++i)
+      if (accepts[i]) {
+        out.push(candidates.corner(i, 0), candidates.corner(i, 1), candidates.corner(i, 2));
+        antipodes.push_back({ax[i], ay[i], az[i]});
+      }
+  }
+}
+
 // Thin slivers of a finely tessellated mesh whose exact tolerances admit
 // h near the antipode of the triangle: their exact region has two pieces,
 // filed under two antipodal caps. Probes: the antipodes and their
 // neighbourhoods, where only that second piece can make a triangle count.
 // Since exact's near-form tolerance (docs/margins.md) such slivers are rare:
 // 1 of the level-7 sphere's 327,680 triangles (138 before); it still takes
-// the two-cap path.
+// the two-cap path, and so do 200 random slivers that accept their antipode.
 TEST_CASE("index: slivers whose exact region reaches the antipode") {
   const auto m = glint::tools::bumpy_sphere(7);
   Soup all = from_mesh(m.normals, m.indices);
@@ -290,6 +321,8 @@ TEST_CASE("index: slivers whose exact region reaches the antipode") {
     }
   MESSAGE(slivers.size() << " of " << all.size() << " triangles accept their antipode under exact");
   REQUIRE(slivers.size() >= 1);
+  // And random slivers that do, many of them (the sphere has one or two).
+  push_antipodal_slivers(slivers, antipodes, small() ? 20 : 200, 41);
   // Some ordinary triangles too, so cells are shared.
   for (std::size_t i = 0; i < all.size(); i += 97) slivers.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
   std::mt19937_64 rng(23);
@@ -299,23 +332,27 @@ TEST_CASE("index: slivers whose exact region reaches the antipode") {
     for (int k = 0; k < 3; ++k) probes.push_back(glint::test::random_in_cap(rng, a, 0.02));
   }
   IsaGuard guard;
-  for (Method method : {Method::exact, Method::safe}) {
-    glint::reset_isa();
-    const NormalIndex index = NormalIndex::build(method, slivers.view());
-    CHECK(index.overflow_count() * 4 < slivers.size());
-    for (glint::Isa isa : glint::supported_isas()) {
-      glint::force_isa(isa);
-      std::vector<std::uint32_t> hits;
-      std::size_t found = 0;
-      for (glm::vec3 h : probes) {
-        index.query(h, hits);
-        const auto expected = detect_scan(method, slivers.view(), h);
-        REQUIRE(hits == expected);
-        found += hits.size();
-        index.query_spot(h, glint::Spot{512.0f}, hits);
-        REQUIRE(hits == place_scan(slivers.view(), h, glint::Spot{512.0f}));
+  // Cells file both pieces (few overflow); the culled scan keeps exact's
+  // two-piece slivers in its tail, safe's main-pass ones in blocks.
+  for (const glint::IndexPlan plan : {glint::IndexPlan::cells, glint::IndexPlan::culled_scan}) {
+    for (Method method : {Method::exact, Method::safe}) {
+      glint::reset_isa();
+      const NormalIndex index = NormalIndex::build(method, slivers.view(), {0, plan});
+      if (plan == glint::IndexPlan::cells) CHECK(index.overflow_count() * 4 < slivers.size());
+      for (glint::Isa isa : glint::supported_isas()) {
+        glint::force_isa(isa);
+        std::vector<std::uint32_t> hits;
+        std::size_t found = 0;
+        for (glm::vec3 h : probes) {
+          index.query(h, hits);
+          const auto expected = detect_scan(method, slivers.view(), h);
+          REQUIRE(hits == expected);
+          found += hits.size();
+          index.query_spot(h, glint::Spot{512.0f}, hits);
+          REQUIRE(hits == place_scan(slivers.view(), h, glint::Spot{512.0f}));
+        }
+        if (method == Method::exact) CHECK(found >= antipodes.size());  // the antipodes are hits
       }
-      if (method == Method::exact) CHECK(found >= antipodes.size());  // the antipodes are hits
     }
   }
 }
@@ -464,7 +501,8 @@ TEST_CASE("index: the scan strategy answers as the scans and says so") {
     CHECK(index.resolution() == 0);
     CHECK(index.levels() == 0);
     CHECK(index.filed_entries() == 0);
-    CHECK(index.overflow_count() == 0);
+    CHECK(index.scan_blocks() == 0);  // the plain scan: every triangle, every query
+    CHECK(index.overflow_count() == v.count);
     const auto probes = probe_directions(s, 7, 17, 200);
     for (glint::Isa isa : glint::supported_isas()) {
       glint::force_isa(isa);

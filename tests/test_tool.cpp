@@ -125,6 +125,9 @@ TEST_CASE("detect --index answers like the scan and reports both timings") {
       CHECK(ix["build_milliseconds"].get<double>() > 0);
       CHECK(ix["prepared_scan_microseconds"].get<double>() > 0);
       CHECK(ix["memory_bytes"].get<double>() > 0);
+      const std::string strategy = ix["strategy"];
+      CHECK((strategy == "cells" || strategy == "culled scan" || strategy == "plain scan"));
+      CHECK((ix["scan_blocks"].get<std::size_t>() > 0) == (strategy == "culled scan"));
     }
   }
   const Run text = run("detect " + bunny + " --index");

@@ -137,6 +137,8 @@ struct IndexReport {
   double build_seconds = 0, query_seconds = 0, prepared_scan_seconds = 0;
   std::size_t hits = 0, memory_bytes = 0, prepared_bytes = 0, entries = 0, overflow = 0;
   std::uint32_t resolution = 0;
+  std::string strategy;  // "cells", "culled scan" or "plain scan"
+  std::size_t scan_blocks = 0;
   bool agrees = false;  // the same triangles as the fused scan
 };
 
@@ -174,6 +176,10 @@ IndexReport run_index(Method method, const Prepared& p, const std::vector<std::u
   r.entries = index.filed_entries();
   r.overflow = index.overflow_count();
   r.resolution = index.resolution();
+  r.scan_blocks = index.scan_blocks();
+  r.strategy = index.strategy() == glint::IndexStrategy::cells ? "cells"
+               : r.scan_blocks                                  ? "culled scan"
+                                                                : "plain scan";
   return r;
 }
 
@@ -211,6 +217,8 @@ int run_detect(const DetectArgs& args) {
                     {"fused_scan_microseconds", seconds * 1e6},
                     {"hits", ix.hits},
                     {"agrees_with_scan", ix.agrees},
+                    {"strategy", ix.strategy},
+                    {"scan_blocks", ix.scan_blocks},
                     {"resolution", ix.resolution},
                     {"memory_bytes", ix.memory_bytes},
                     {"prepared_bytes", ix.prepared_bytes},
@@ -224,9 +232,13 @@ int run_detect(const DetectArgs& args) {
     std::printf("flagged    %zu (%.4f%%) may hold the highlight centre\n", flagged,
                 100.0 * double(flagged) / double(out.size()));
     if (args.index) {
-      std::printf("index      R = %u, %.2f entries per triangle, %zu in overflow, %.1f MB (prepared: %.1f MB)\n",
-                  ix.resolution, double(ix.entries) / double(std::max<std::size_t>(p.tris.size(), 1)), ix.overflow,
-                  double(ix.memory_bytes) / 1e6, double(ix.prepared_bytes) / 1e6);
+      if (ix.strategy == "cells")
+        std::printf("index      cells, R = %u, %.2f entries per triangle, %zu in overflow, %.1f MB (prepared: %.1f MB)\n",
+                    ix.resolution, double(ix.entries) / double(std::max<std::size_t>(p.tris.size(), 1)), ix.overflow,
+                    double(ix.memory_bytes) / 1e6, double(ix.prepared_bytes) / 1e6);
+      else
+        std::printf("index      %s, %zu blocks, %.1f MB (prepared: %.1f MB)\n", ix.strategy.c_str(), ix.scan_blocks,
+                    double(ix.memory_bytes) / 1e6, double(ix.prepared_bytes) / 1e6);
       std::printf("  build    %.3f ms\n", ix.build_seconds * 1e3);
       std::printf("  query    %.3f us: %zu triangles, %s the scan\n", ix.query_seconds * 1e6, ix.hits,
                   ix.agrees ? "the same as" : "DIFFERENT FROM");

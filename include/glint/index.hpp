@@ -135,7 +135,8 @@ class NormalIndex {
   std::uint32_t resolution() const noexcept;      // R of the finest level (0: empty or scan)
   std::size_t levels() const noexcept;            // levels of cells (0: empty or scan)
   std::size_t filed_entries() const noexcept;     // records in cells (a sliver's two caps: two)
-  std::size_t overflow_count() const noexcept;    // triangles every query scans besides its cells
+  std::size_t overflow_count() const noexcept;    // triangles every query scans, whatever h (the
+                                                  // overflow list; the culled scan's tail; all)
   std::size_t largest_cell() const noexcept;      // most triangles in one cell
   std::size_t scan_blocks() const noexcept;       // IndexStrategy::scan: blocks it may skip (0: plain scan)
 

@@ -104,7 +104,8 @@ triangles.)")
                              "Cells per cube-face side of the finest level (0 when empty or for the scans).")
       .def_property_readonly("filed_entries", &NormalIndex::filed_entries,
                              "Sum over cells of their triangle counts.")
-      .def_property_readonly("overflow_count", &NormalIndex::overflow_count, "Triangles every query scans.")
+      .def_property_readonly("overflow_count", &NormalIndex::overflow_count,
+                             "Triangles every query scans whatever h (the overflow list; the culled scan's tail; all).")
       .def_property_readonly("largest_cell", &NormalIndex::largest_cell, "Most triangles in one cell.")
       .def("__repr__", [](const NormalIndex& i) {
         return "<glint.NormalIndex " + std::string(to_string(i.method())) + ", " + std::to_string(i.size()) +
