@@ -64,6 +64,11 @@ constexpr double kScanMargin = 4.0;
 // over the plain scan where it promises less than the scan alone (the plain
 // scan's query also pays its collection, about a quarter more).
 constexpr double kBlocksMargin = 0.8;
+// Where the cells' estimate is below 1/32 of the scan (smooth meshes), the
+// culled scan cannot win by that margin: its n/64 block tests and a few runs
+// alone cost about as much (on the default scene at 983K and 7.9M triangles
+// it measured 2x and 6x slower than the cells), so it is not planned.
+constexpr double kPlanFloor = 32.0;
 // Levels join the overflow list only while it stays within 1/kOverflowShare
 // of the mesh.
 constexpr std::size_t kOverflowShare = 256;
@@ -422,13 +427,13 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   // The strategy (include/glint/index.hpp): the cheapest of cells, the
   // culled scan and the plain scan by estimated cost in prepared-scan
   // triangles. Planning the culled scan sorts the triangles: skipped where
-  // the cells cost less than its block tests alone.
+  // the cells promise less than 1/kPlanFloor of the scan.
   IndexPlan plan = options.resolution ? IndexPlan::cells : options.plan;
   std::optional<detail::ScanBlocks> blocks;
   if (plan == IndexPlan::automatic) {
     const double cells_cost = kScanMargin * query_cost, plain_cost = double(n);
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
-    if (cells_cost > detail::ScanBlocks::least_cost(method, n)) {
+    if (cells_cost * kPlanFloor > plain_cost) {
       blocks = detail::ScanBlocks::plan(method, filings);
       const double cost = blocks->estimated_cost(method);
       if (cost < kBlocksMargin * cells_cost && cost < plain_cost) plan = IndexPlan::culled_scan;

@@ -173,10 +173,6 @@ void ScanBlocks::bind(const Prepared& prepared) {
     throw std::logic_error("glint::NormalIndex::build: a side-table triangle in a main scan block");
 }
 
-double ScanBlocks::least_cost(Method method, std::size_t n) {
-  return kTestCost[method == Method::exact] * double(n) / double(kScanBlockSize);
-}
-
 double ScanBlocks::estimated_cost(Method method) const {
   const int m = method == Method::exact;
   double scanned = 0, runs = 0;

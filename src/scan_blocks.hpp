@@ -57,8 +57,6 @@ struct ScanBlocks {
   // A query's estimated cost in prepared-scan triangles of `method`, over a
   // fixed set of 256 directions spread evenly on the sphere.
   double estimated_cost(Method method) const;
-  // A lower bound of estimated_cost for n triangles: the block tests alone.
-  static double least_cost(Method method, std::size_t n);
 };
 
 // hits = the ascending triangles whose prepared byte (prepared: the

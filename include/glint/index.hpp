@@ -54,8 +54,8 @@ namespace glint {
 // - the plain scan: the triangle count.
 // The culled scan is kept where its estimate is below the plain scan's and
 // below 0.8 of the cells'; else the cheaper of cells and the plain scan. The
-// culled scan is planned only where the cells' estimate exceeds its block
-// tests alone (smooth meshes skip the sort). A level whose triangles cost
+// culled scan is planned only where the cells' estimate is above 1/32 of the
+// plain scan's (smooth meshes, where cells win, skip the sort). A level whose triangles cost
 // less to scan than to visit joins the overflow list.
 //
 // Exactness: the filing region of each triangle is a cap proven to contain
