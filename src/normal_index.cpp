@@ -59,11 +59,14 @@ constexpr double kLevelCost = 512.0;
 // cells are kept only where the estimate is a quarter of the scan.
 constexpr double kScanMargin = 4.0;
 // The culled scan's estimate (src/scan_blocks.hpp) is within about 1.5x of
-// its measured cost on the scanned dragon (and up to 3x high on CAD parts):
-// it is chosen over cells where it promises 1/0.8 of their estimate, and
-// over the plain scan where it promises less than the scan alone (the plain
-// scan's query also pays its collection, about a quarter more).
-constexpr double kBlocksMargin = 0.8;
+// its measured cost on the scanned dragon (and up to 3x high on CAD parts).
+// It keeps the prepared data and the normals, about 1.7x the cells' memory
+// for safe: it is chosen over cells only where it promises half their
+// estimate (on the default scene at 61K triangles it promised 0.74 of them
+// and measured the same speed), and over the plain scan where it promises
+// less than the scan alone (the plain scan's query also pays its
+// collection, about a quarter more).
+constexpr double kBlocksMargin = 0.5;
 // Where the cells' estimate is below 1/32 of the scan (smooth meshes), the
 // culled scan cannot win by that margin: its n/64 block tests and a few runs
 // alone cost about as much (on the default scene at 983K and 7.9M triangles

@@ -53,7 +53,8 @@ namespace glint {
 //   scanned blocks, 2.5 or 1.2 per block test, 1 per tail triangle;
 // - the plain scan: the triangle count.
 // The culled scan is kept where its estimate is below the plain scan's and
-// below 0.8 of the cells'; else the cheaper of cells and the plain scan. The
+// below half the cells' (it holds more memory than cells); else the cheaper
+// of cells and the plain scan. The
 // culled scan is planned only where the cells' estimate is above 1/32 of the
 // plain scan's (smooth meshes, where cells win, skip the sort). A level whose triangles cost
 // less to scan than to visit joins the overflow list.
