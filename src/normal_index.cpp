@@ -256,8 +256,8 @@ void scan(const TriangleNormalsView& v, const std::uint32_t* ids, Run&& run, Kee
   }
 }
 
-// The prepared scan of the overflow (or, for IndexStrategy::scan, every)
-// triangle, kScanBlock triangles at a time: the frame writes a block's bytes,
+// The prepared scan of the cells' overflow list (IndexStrategy::scan runs
+// scan_blocks instead), kScanBlock triangles at a time: the frame writes a block's bytes,
 // and the dispatched kernel turns them into indices while they are still in
 // L1 (one pass; no byte buffer the size of the list, no SSE2 fallback under
 // an AVX-512 frame). docs/index.md §1.
@@ -282,8 +282,8 @@ void every_index(std::size_t n, std::vector<std::uint32_t>& out) {
   std::iota(out.begin(), out.end(), 0u);
 }
 
-// The overflow (or, for IndexStrategy::scan, every) triangle as normals for
-// query_spot and prepared for query.
+// The cells' overflow triangles as normals for query_spot and prepared for
+// query.
 void keep_for_scans(NormalIndex::Data& d, Method method, const TriangleNormalsView& tris,
                     const std::vector<std::uint32_t>& which) {
   d.overflow_normals = AlignedFloats(9, which.size());
@@ -303,10 +303,14 @@ void keep_for_scan_strategy(NormalIndex::Data& d, Method method, const TriangleN
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
   for (int c = 0; c < 9; ++c) std::copy(src[c], src[c] + n, d.overflow_normals[c]);
   every_index(n, d.overflow_ids);
-  AlignedFloats ordered(9, n);
-  for (int c = 0; c < 9; ++c)
-    for (std::size_t k = 0; k < n; ++k) ordered[c][k] = src[c][scan.order[k]];
-  d.overflow_prepared = prepare(method, view_of(ordered, n));
+  if (scan.blocks() == 0) {  // the plain scan: triangle order
+    d.overflow_prepared = prepare(method, d.overflow_view());
+  } else {
+    AlignedFloats ordered(9, n);
+    for (int c = 0; c < 9; ++c)
+      for (std::size_t k = 0; k < n; ++k) ordered[c][k] = src[c][scan.order[k]];
+    d.overflow_prepared = prepare(method, view_of(ordered, n));
+  }
   scan.bind(d.overflow_prepared);
   d.scan = std::move(scan);
 }
