@@ -35,7 +35,7 @@ constexpr std::size_t kTestChunk = 4096;
 // triangle read in a block run costs about 1.5 (short runs far apart defeat
 // the hardware prefetchers), a run about 200 for safe and 100 for exact (its
 // kernel calls and first cache misses; exact's triangle costs twice safe's),
-// a block's test 2.5 and 1.2, a tail triangle 1.
+// a block's test 0.2 and 0.1 (the dispatched chord_tests), a tail triangle 1.
 constexpr double kRunTriangleCost = 1.5;
 constexpr double kRunCost[2] = {200.0, 100.0};   // safe, exact
 constexpr double kTestCost[2] = {0.2, 0.1};      // safe, exact
