@@ -208,6 +208,31 @@ void detail::PreparedFrames::side_entries(const Prepared& p, std::uint8_t route,
   }
 }
 
+namespace {
+
+// Every cache line of a[first, first + count).
+template <class T>
+void prefetch_lines(const T* a, std::size_t first, std::size_t count) {
+  constexpr std::size_t line = 64;
+  const char* begin = reinterpret_cast<const char*>(a + first);
+  const char* end = reinterpret_cast<const char*>(a + first + count);
+  for (const char* at = begin; at < end; at += line) __builtin_prefetch(at);
+  __builtin_prefetch(end - 1);  // the last line, when begin is not line-aligned
+}
+
+}  // namespace
+
+void detail::PreparedFrames::prefetch(const Prepared& p, std::uint8_t route, std::size_t at, std::size_t count) {
+  if (count == 0) return;
+  const Prepared::Data& d = *p.data_;
+  const bool main = route == prepared::main_pass;
+  const AlignedFloats& f = main ? d.main : route == prepared::to_cone ? d.cone : d.exact;
+  const bool lines = main && projected(p.method());
+  const int arrays = lines ? 6 : main && p.method() == Method::cone ? 4 : route == prepared::to_cone ? 4 : 12;
+  for (int c = 0; c < arrays; ++c) prefetch_lines(f[c], at, count);
+  if (lines) prefetch_lines(d.flags.data(), at, count);
+}
+
 std::span<const std::uint32_t> detail::PreparedFrames::side_positions(const Prepared& p, std::uint8_t route) {
   const Prepared::Data& d = *p.data_;
   return route == prepared::to_cone ? std::span<const std::uint32_t>(d.cone_index)

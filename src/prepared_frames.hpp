@@ -27,6 +27,12 @@ struct PreparedFrames {
   // side_positions(p, route)[entry + e].
   static void side_entries(const Prepared& p, std::uint8_t route, const float unit_h[3], std::size_t entry,
                            std::size_t count, std::uint8_t* out);
+  // Asks the memory system for the data main_range (route prepared::main_pass,
+  // from position `at`) or side_entries (a side route, from entry `at`) will
+  // read for `count` triangles, without waiting for it: the culled scan's
+  // runs are short and far apart, so the hardware prefetchers never see
+  // them coming (docs/index.md §1, "The scan's blocks").
+  static void prefetch(const Prepared& p, std::uint8_t route, std::size_t at, std::size_t count);
   // The positions side table `route` holds, ascending.
   static std::span<const std::uint32_t> side_positions(const Prepared& p, std::uint8_t route);
 };

@@ -29,6 +29,10 @@ constexpr double kChordPad = 1e-6, kChordScale = 1 + 1e-5;
 constexpr std::size_t kRun = 4096;
 // Blocks tested at a time (a word of bits per 64).
 constexpr std::size_t kTestChunk = 4096;
+// The culled scan asks for the data of the run kPrefetchRuns ahead of the
+// one it scans, its first kPrefetchBlocks blocks (for safe's main pass, 26
+// cache lines a block).
+constexpr std::size_t kPrefetchRuns = 2, kPrefetchBlocks = 2;
 
 // Cost model of estimated_cost, in prepared-scan triangles (measured on the
 // Stanford dragon at 11K-871K triangles, AVX-512; docs/index.md §1): a
@@ -224,7 +228,17 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
   };
 
   // Runs of passing blocks within each group, from the test bits: a run
-  // starts at a set bit and ends at the next clear one, across words.
+  // starts at a set bit and ends at the next clear one, across words. All
+  // runs are found first, so that while one is scanned the data of the ones
+  // after it is already on its way (PreparedFrames::prefetch): a run is a
+  // few blocks somewhere in the mesh, and waiting for its first cache lines
+  // was most of its cost (docs/index.md §1, "The scan's blocks").
+  struct Run {
+    const ScanBlocks::Group* group;
+    std::uint32_t begin, end;  // blocks
+  };
+  thread_local std::vector<Run> runs;
+  runs.clear();
   std::uint64_t bits[kTestChunk / 64];
   for (const ScanBlocks::Group& g : s.groups) {
     std::size_t run = 0, run_end = 0;  // the pending run [run, run_end)
@@ -238,14 +252,28 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
           const int length = rest ? __builtin_ctzll(rest) : 64 - begin;
           const std::size_t from = b0 + 64 * w + std::size_t(begin), to = from + std::size_t(length);
           if (from != run_end) {
-            if (run_end > run) scan_run(g, run, run_end);
+            if (run_end > run) runs.push_back({&g, std::uint32_t(run), std::uint32_t(run_end)});
             run = from;
           }
           run_end = to;
           word = begin + length >= 64 ? 0 : word & (~std::uint64_t{0} << (begin + length));
         }
     }
-    if (run_end > run) scan_run(g, run, run_end);
+    if (run_end > run) runs.push_back({&g, std::uint32_t(run), std::uint32_t(run_end)});
+  }
+  // The first kPrefetchBlocks blocks of a run (a run longer than that
+  // streams, and the hardware prefetchers take over).
+  const auto prefetch = [&](const Run& r) {
+    const ScanBlocks::Group& g = *r.group;
+    const std::size_t begin = s.first[r.begin];
+    const std::size_t count = s.first[std::min<std::size_t>(r.end, r.begin + kPrefetchBlocks)] - begin;
+    const std::size_t at = g.route == prepared::main_pass ? begin : g.entry + (begin - s.first[g.first_block]);
+    PreparedFrames::prefetch(prepared, g.route, at, count);
+  };
+  for (std::size_t r = 0; r < runs.size() && r < kPrefetchRuns; ++r) prefetch(runs[r]);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (r + kPrefetchRuns < runs.size()) prefetch(runs[r + kPrefetchRuns]);
+    scan_run(*runs[r].group, runs[r].begin, runs[r].end);
   }
   const std::size_t from_blocks = hits.size();
   for (std::size_t at = s.blocked; at < s.order.size(); at += kRun) {

@@ -60,6 +60,31 @@ struct IndexKernel {
 #endif
   }
 
+  // Whether any of b[0..256) is nonzero: the OR of the stretch's registers
+  // and one test, so that an empty stretch (most of them: hits come in runs)
+  // costs four to sixteen loads and no mask arithmetic.
+  static bool any_nonzero256(const std::uint8_t* b) {
+#if defined(__AVX512BW__)
+    const auto load = [&](int q) { return _mm512_loadu_si512(b + 64 * q); };
+    const __m512i v = _mm512_or_si512(_mm512_or_si512(load(0), load(1)), _mm512_or_si512(load(2), load(3)));
+    return _mm512_test_epi8_mask(v, v) != 0;
+#elif defined(__AVX2__)
+    const auto load = [&](int q) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b + 32 * q)); };
+    __m256i v = load(0);
+    for (int q = 1; q < 8; ++q) v = _mm256_or_si256(v, load(q));
+    return !_mm256_testz_si256(v, v);
+#elif defined(__aarch64__)
+    uint8x16_t v = vld1q_u8(b);
+    for (int q = 1; q < 16; ++q) v = vorrq_u8(v, vld1q_u8(b + 16 * q));
+    return vmaxvq_u8(v) != 0;
+#else
+    const auto load = [&](int q) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + 16 * q)); };
+    __m128i v = load(0);
+    for (int q = 1; q < 16; ++q) v = _mm_or_si128(v, load(q));
+    return _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128())) != 0xffff;
+#endif
+  }
+
   // Writes base + i for every set bit i of `mask`, ascending; returns the end.
   // Four at a time, the first four unconditionally: a mask with a few bits
   // (a scanned mesh's hits are spread thin, ~1.4 per nonzero mask on the
@@ -105,11 +130,10 @@ struct IndexKernel {
     // triangles are ordered along the surface), so most such stretches are
     // empty and cost one predictable branch instead of four.
     for (; i + 256 <= n; i += 256) {
-      std::uint64_t mask[4];
-      for (int q = 0; q < 4; ++q) mask[q] = nonzero_mask64(bytes + i + 64 * q);
-      if (!(mask[0] | mask[1] | mask[2] | mask[3])) continue;
+      if (!any_nonzero256(bytes + i)) continue;
       for (int q = 0; q < 4; ++q)
-        if (mask[q]) to = write_bits(mask[q], first + std::uint32_t(i + 64 * q), to);
+        if (const std::uint64_t mask = nonzero_mask64(bytes + i + 64 * q))
+          to = write_bits(mask, first + std::uint32_t(i + 64 * q), to);
     }
     for (; i + 64 <= n; i += 64) {
       const std::uint64_t mask = nonzero_mask64(bytes + i);
