@@ -58,10 +58,13 @@ inline constexpr float cone_hemisphere = 1.99f;
 inline constexpr float safe_min_axis = 0.25f;
 // safe: each line's intercept is pushed out by
 //   mu = safe_absolute + safe_per_bisector / min(|A+B|, |B+C|, |C+A|)
-// in projected coordinates (the bisector normalize(A+B) loses accuracy as
-// |A+B| shrinks; everything else is at the unit-vector floor; docs/margins.md §4).
-inline constexpr float safe_absolute = 54.0f * u;
-inline constexpr float safe_per_bisector = 43.0f * u;
+// in projected coordinates. It covers the errors of the one hull point that
+// sets b (a far corner, at most 18.8u + 4.8u/|A+B|: its bisector's
+// normalization and the corners' direction errors, which the bisector
+// divides by |A+B|), of g(h') (8.2u) and of b - mu (u): a bound of
+// 27.9u + 4.8u/|A+B|, times 1.11 and 1.25 (docs/margins.md §4).
+inline constexpr float safe_absolute = 31.0f * u;
+inline constexpr float safe_per_bisector = 6.0f * u;
 
 }  // namespace glint::margins
 

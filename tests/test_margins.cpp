@@ -98,7 +98,11 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // margins (exact_corner, exact_edge, degenerate_area, exact_length_slack) and
 // glint::Mesh's turn_absolute, turn_relative and limit_relative.
 // The others are held at the level the search reaches today, below the goal
-// (docs/margins.md §7): a margin loosened past that still fails.
+// (docs/margins.md §7): a margin loosened past that still fails. safe's
+// margin gets its teeth from its proof instead (test_safe_enclosure.cpp): the
+// closeness of safe_line is h's rounding over what the hull's leaves of the
+// margin, and one normalization and one intercept never round more than ~3.3u
+// of the 8.2u the proof must allow them.
 double required(Check check) {
   switch (check) {
     case Check::exact_edge:
@@ -111,7 +115,7 @@ double required(Check check) {
     case Check::cone: return 0.12;
     case Check::spot_corner: return 0.09;
     case Check::cap_exact: return 0.08;
-    case Check::safe_line: return 0.025;
+    case Check::safe_line: return 0.08;
     default: return 0.045;  // spot_arc, spot_between, cap_projected, cap_cone
   }
 }

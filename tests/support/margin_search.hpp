@@ -121,6 +121,80 @@ inline Tri start_triangle(std::mt19937_64& rng) {
   return t;
 }
 
+// A float with its last 4 significand bits cleared, so that 3x .. 15x are exact.
+inline float short_significand(float x) {
+  const int e = std::ilogb(x);
+  const float quantum = std::ldexp(1.0f, e - 19);
+  return std::isfinite(x) && x != 0.0f ? std::round(x / quantum) * quantum : x;
+}
+inline glm::vec3 short_significand(glm::vec3 v) {
+  return {short_significand(v.x), short_significand(v.y), short_significand(v.z)};
+}
+
+// safe_line's worst case, built as docs/margins.md §4 says the errors add up:
+// a triangle of 1e-5..1e-4 rad near a direction n whose projection has
+// |n_p| ~ |n_s| (so that g of a unit vector is near its largest, 2/sqrt 3),
+// edge ab's projected chord perpendicular to n' (slope ~ +-1: a vector's
+// scaling by its normalization's rounding moves g the most), the third corner
+// on the side that keeps the other edges' parallelograms inside the line, and
+// h exactly at a corner (an odd multiple of its input: the same direction,
+// normalized with other roundings) or on edge ab. The climb then finds the
+// roundings that lift the corner and lower h.
+inline Case start_safe_aligned(std::mt19937_64& rng) {
+  dvec3 n;
+  for (int i = 0; i < 3; ++i) n[i] = (uniform01(rng) < 0.5 ? -1 : 1) * uniform(rng, 0.85, 1.15);
+  n = glm::normalize(n);
+  int w = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::fabs(n[i]) > std::fabs(n[w])) w = i;
+  dvec3 axis(0.0);
+  axis[w] = 1.0;
+  const dvec3 t = glm::normalize(glm::cross(axis, n));  // t_w = 0, t' perpendicular to n'
+  const dvec3 across = glm::cross(n, t);
+  // (across)' . n' = -across_w n_w: the side of the chord n' points to.
+  const double towards_n = -across[w] * n[w] > 0 ? 1.0 : -1.0;
+  const double side = uniform01(rng) < 0.8 ? towards_n : -towards_n;
+  const double L = log_uniform(rng, 1e-5, 1e-4);
+  const auto corner = [&](dvec3 d) {
+    const double scale = uniform01(rng) < 0.5 ? 1.0 : log_uniform(rng, 1e-3, 1e3);
+    return short_significand(to_f(glm::normalize(d) * scale));
+  };
+  Case k;
+  k.a = corner(n - 0.5 * L * t);
+  k.b = corner(n + 0.5 * L * t);
+  k.c = corner(n + uniform(rng, -0.5, 0.5) * L * t + side * uniform(rng, 0.5, 1.0) * L * across);
+  const double pick = uniform01(rng);
+  const float odd = float(3 + 2 * uniform_int(rng, 7));
+  if (pick < 0.7) {
+    k.h = (pick < 0.35 ? k.a : k.b) * odd;
+    // Each vector's rounding, reshuffled at once: the best of 48 rescalings
+    // of each corner (h following its corner) and of h's odd multiple.
+    const int at = pick < 0.35 ? 0 : 1;
+    auto value = closeness(Check::safe_line, k);
+    for (int round = 0; round < 2; ++round)
+      for (int v = 0; v < 4; ++v)
+        for (int i = 0; i < 48; ++i) {
+          Case next = k;
+          glm::vec3* vs[4] = {&next.a, &next.b, &next.c, &next.h};
+          if (v == 3) {
+            next.h = (at == 0 ? next.a : next.b) * float(3 + 2 * uniform_int(rng, 7));
+          } else {
+            *vs[v] = short_significand(to_f(test::detail::to_d(*vs[v]) * log_uniform(rng, 0.5, 2.0)));
+            if (v == at) next.h = *vs[v] * odd;
+          }
+          const auto c = closeness(Check::safe_line, next);
+          if (c && (!value || *c > *value)) k = next, value = c;
+        }
+  } else {
+    const dvec3 A = test::detail::unit_d(k.a), B = test::detail::unit_d(k.b);
+    const dvec3 C = test::detail::unit_d(k.c);
+    const dvec3 F = glm::normalize(A + uniform01(rng) * (B - A));
+    k.h = to_f((F + log_uniform(rng, 1e-12, 1e-9) * test::detail::inward_normal(A, B, C)) *
+               (uniform01(rng) < 0.5 ? 1.0 : log_uniform(rng, 1e-3, 1e3)));
+  }
+  return k;
+}
+
 // h placed where `check`'s margin is needed, a hair inside (or, for the
 // caps, outside: they bound what the kernel accepts).
 inline Case start_case(std::mt19937_64& rng, Check check) {
@@ -148,6 +222,7 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
     k.h = to_f(dir * uniform(rng, 0.05, 2.0));
     return k;
   }
+  if (check == Check::safe_line && uniform01(rng) < 0.5) return start_safe_aligned(rng);
   const Tri t = start_triangle(rng);
   if (check == Check::mesh_beyond) {
     // dir(w_f) a hair inside the cap's radius plus the spot's chord reach.
