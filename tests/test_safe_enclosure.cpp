@@ -18,7 +18,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -152,10 +154,13 @@ Worst worst_at(const glm::vec3 corner[3], glm::vec3 h, std::mt19937_64& rng) {
 
 TEST_CASE("safe's margin covers the worst rounding its proof allows, and a quarter of it does not") {
   using namespace glint::test;
+  // Under emulation (GLINT_TEST_SMALL, as test_margins.cpp) a fifth of the inputs.
+  const char* small = std::getenv("GLINT_TEST_SMALL");
+  const int wanted = small && *small && std::string(small) != "0" ? 300 : 1500;
   std::mt19937_64 rng(20261216);
   Worst worst;
   int inputs = 0;
-  for (int i = 0; inputs < 1500 && i < 100000; ++i) {
+  for (int i = 0; inputs < wanted && i < 100000; ++i) {
     const Tri tri = random_triangle(rng, log_uniform(rng, 1e-4, 1.2), i % 3 == 0);
     const glm::vec3 corner[3] = {tri.a, tri.b, tri.c};
     const ref::SphericalTriangle t = ref::analyse(tri.a, tri.b, tri.c);
@@ -168,7 +173,7 @@ TEST_CASE("safe's margin covers the worst rounding its proof allows, and a quart
     const Worst w = worst_at(corner, h, rng);
     if (w.ratio > worst.ratio) worst = w;
   }
-  REQUIRE(inputs == 1500);
+  REQUIRE(inputs == wanted);
   MESSAGE("safe's margin at the worst input: " << double(worst.mu / kU) << "u; its rounding can need "
                                                << double(worst.needed / kU) << "u");
   CHECK(worst.ratio <= 1);
