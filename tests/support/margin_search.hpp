@@ -18,6 +18,7 @@
 
 #include "generators.hpp"
 #include "margin_checks.hpp"
+#include "rounding_starts.hpp"
 
 namespace glint::test::margins {
 
@@ -148,6 +149,10 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
     k.h = to_f(dir * uniform(rng, 0.05, 2.0));
     return k;
   }
+  // Half the cone and spot_corner starts: the worst roundings of normalize()
+  // chosen and aimed along the chord (rounding_starts.hpp).
+  if (check == Check::cone && uniform01(rng) < 0.5) return rounding::cone(rng);
+  if (check == Check::spot_corner && uniform01(rng) < 0.5) return rounding::spot_corner(rng);
   const Tri t = start_triangle(rng);
   if (check == Check::mesh_beyond) {
     // dir(w_f) a hair inside the cap's radius plus the spot's chord reach.

@@ -1,0 +1,144 @@
+// Starts built from the worst roundings of normalize() (docs/margins.md §1)
+// for the checks whose margin covers the normalization of two inputs compared
+// as a chord: cone (h against the farthest corner) and spot_corner (h against
+// a corner). normalize() of a float vector depends only on its exact
+// direction (the pre-scale makes it scale-free), so the roundings to choose
+// from are those of the float directions next to the wanted one: every float
+// vector of a box of ulps around it is tried and the one that pushes the
+// compared chord furthest is kept (the corner inwards, h outwards), h exactly
+// where the exact side allows it (on the farthest corner's rim, the spot's rim
+// tuned to the pair). Triangles and spots go down to a few u, where the
+// disagreement of the two lengths (a rounding across the chord) counts too.
+// margin_search.hpp draws on these in those checks' branches only.
+#pragma once
+
+#include <cmath>
+#include <optional>
+#include <random>
+
+#include "generators.hpp"
+#include "glint/glint.hpp"
+#include "margin_case.hpp"
+#include "margin_checks.hpp"
+
+namespace glint::test::margins::rounding {
+
+using glm::dvec3;
+
+inline float ulps_from(float x, int steps) {
+  for (int i = 0, n = std::abs(steps); i < n; ++i) x = std::nextafter(x, steps > 0 ? INFINITY : -INFINITY);
+  return x;
+}
+
+// Replaces the vector `which` (0..3: a, b, c, h) of k by the float vector of
+// the box of `radius` ulps around it that maximises score(k) (nullopt: out of
+// the domain); keeps k if none scores.
+template <class Score>
+std::optional<double> best_in_box(Case& k, int which, int radius, Score score) {
+  glm::vec3* v[4] = {&k.a, &k.b, &k.c, &k.h};
+  const glm::vec3 centre = *v[which];
+  std::optional<double> best;
+  glm::vec3 kept = centre;
+  for (int dx = -radius; dx <= radius; ++dx)
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dz = -radius; dz <= radius; ++dz) {
+        *v[which] = {ulps_from(centre.x, dx), ulps_from(centre.y, dy), ulps_from(centre.z, dz)};
+        const auto s = score(k);
+        if (s && (!best || *s > *best)) best = s, kept = *v[which];
+      }
+  *v[which] = kept;
+  return best;
+}
+
+inline glm::vec3 at(std::mt19937_64& rng, dvec3 unit) {
+  return test::detail::to_f(unit * log_uniform(rng, 0.5, 2.0));
+}
+
+// cone: a triangle of chord 1e-8..1e-4 about its axis whose corner a is the
+// farthest; the corners the float directions of their boxes whose computed
+// chord to the kernel's axis falls shortest of the exact one (that shrinks
+// the limit: the case a cut margin misses) or, half the time, longest (the
+// share of the margin the rounding uses, h then on a), then h the float
+// direction of a's box, truly inside, that reads farthest beyond it.
+inline Case cone(std::mt19937_64& rng, int force = -1, double smallest = 1e-8, double largest = 1e-4) {
+  Case k;
+  const dvec3 A = random_unit_d(rng);
+  dvec3 e1, e2;
+  test::detail::frame(A, e1, e2);
+  const double phi = uniform(rng, 0, 2 * test::detail::pi);
+  const dvec3 out = std::cos(phi) * e1 + std::sin(phi) * e2;  // from the axis towards A
+  const double D = log_uniform(rng, smallest, largest);
+  const dvec3 X0 = glm::normalize(A - D * out);
+  const dvec3 side = glm::normalize(glm::cross(X0, out));
+  const double r = D * uniform(rng, 0.5, 0.9), s = std::sqrt(0.75), w = uniform(rng, -0.3, 0.3);
+  k.a = at(rng, A);
+  k.b = at(rng, glm::normalize(X0 + r * ((-0.5 + w) * out + s * side)));
+  k.c = at(rng, glm::normalize(X0 + r * ((-0.5 - w) * out - s * side)));
+  k.h = k.a;
+  const auto limit_excess = [](const Case& x) -> std::optional<double> {
+    const reference::ConeCap cap = reference::cone_cap(reference::analyse(x.a, x.b, x.c));
+    if (!std::isfinite(cap.limit2)) return std::nullopt;
+    const truth::V axis = truth::unit(truth::of(cap.axis));
+    const truth::real farthest = std::max({truth::length(truth::direction(x.a) - axis),
+                                           truth::length(truth::direction(x.b) - axis),
+                                           truth::length(truth::direction(x.c) - axis)});
+    return -double(std::sqrt(truth::real(cap.limit2)) - farthest);
+  };
+  const bool pull_in = force >= 0 ? force == 1 : uniform01(rng) < 0.5;
+  const auto aim = [&](const Case& x) {
+    const auto e = limit_excess(x);
+    return e && !pull_in ? std::optional<double>(-*e) : e;
+  };
+  // a, then b and c (they move the axis's length), then a again.
+  for (int which : {0, 1, 2, 0}) best_in_box(k, which, 3, aim);
+  k.h = k.a;
+  best_in_box(k, 3, 6, [](const Case& x) { return closeness(Check::cone, x); });
+  return k;
+}
+
+// The shininess (for the given cutoff) whose spot chord is the least float
+// step at or above D (the spot's rim just beyond |ĥ - â|).
+inline float shininess_for_chord(double D, float cutoff) {
+  const double rho = 2 * std::asin(D / 2);
+  const double cosine = std::cos(rho);
+  float n = cosine < 1 ? float(std::log(double(cutoff)) / std::log(cosine) * (1 + 1e-5))
+                       : float(std::log(1 / double(cutoff)) * 2 / (rho * rho) * (1 + 1e-5));
+  const auto chord = [&](float x) { return 2.0 * std::sin(glint::spot_radius({x, cutoff}) / 2.0); };
+  for (int i = 0; i < 1024 && chord(n) < D; ++i) n = std::nextafter(n, 0.0f);
+  return n;
+}
+
+// spot_corner: h at 1e-7..1 rad from the corner a (from a few u, where the
+// lengths' disagreement counts, up); a and h each the float direction of its
+// box whose rounding lengthens the kernel's chord most, then the spot's rim
+// just beyond their exact chord.
+inline Case spot_corner(std::mt19937_64& rng) {
+  Case k;
+  const dvec3 A = random_unit_d(rng);
+  dvec3 e1, e2;
+  test::detail::frame(A, e1, e2);
+  const double phi = uniform(rng, 0, 2 * test::detail::pi);
+  const dvec3 towards = std::cos(phi) * e1 + std::sin(phi) * e2;
+  const double angle = uniform01(rng) < 0.5 ? log_uniform(rng, 1e-8, 1e-6) : log_uniform(rng, 1e-6, 1.0);
+  k.cutoff = uniform01(rng) < 0.5 ? 1.0f / 255.0f : float(log_uniform(rng, 1e-4, 0.5));
+  k.a = at(rng, A);
+  k.b = test::detail::to_f(glm::normalize(A + 0.1 * e1));
+  k.c = test::detail::to_f(glm::normalize(A + 0.1 * e2));
+  k.h = at(rng, std::cos(angle) * A + std::sin(angle) * towards);
+  // What the rounding adds to the chord (the kernel's, as place_one computes
+  // it, against the exact one), for a and then h; the rim is tuned after.
+  const auto excess = [](const Case& x) -> std::optional<double> {
+    const reference::Unit h = reference::normalize(x.h), a = reference::normalize(x.a);
+    const glm::vec3 d = h.n - a.n;
+    return double(std::sqrt(truth::real(reference::dot(d, d))) -
+                  truth::length(truth::direction(x.h) - truth::direction(x.a)));
+  };
+  best_in_box(k, 0, 3, excess);
+  best_in_box(k, 3, 3, excess);
+  const double D = double(truth::length(truth::direction(k.h) - truth::direction(k.a)));
+  if (!(D > 0)) return k;  // the same direction: out of the domain, the next attempt
+  k.shininess = shininess_for_chord(D, k.cutoff);
+  return k;
+}
+
+}  // namespace glint::test::margins::rounding
