@@ -108,7 +108,7 @@ inline float shininess_for_chord(double D, float cutoff) {
   return n;
 }
 
-// spot_corner: h at 1e-7..1 rad from the corner a (from a few u, where the
+// spot_corner: h at 1e-8..1 rad from the corner a (from a few u, where the
 // lengths' disagreement counts, up); a and h each the float direction of its
 // box whose rounding lengthens the kernel's chord most, then the spot's rim
 // just beyond their exact chord.
