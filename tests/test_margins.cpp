@@ -109,7 +109,7 @@ double required(Check check) {
     case Check::mesh_beyond: return 0.24;
     case Check::mesh_cluster: return 0.1;
     case Check::cone: return 0.25;
-    case Check::spot_corner: return 0.12;
+    case Check::spot_corner: return 0.14;
     case Check::cap_exact: return 0.08;
     case Check::safe_line: return 0.025;
     default: return 0.045;  // spot_arc, spot_between, cap_projected, cap_cone

@@ -133,8 +133,9 @@ inline Case spot_corner(std::mt19937_64& rng) {
     return double(std::sqrt(truth::real(reference::dot(d, d))) -
                   truth::length(truth::direction(x.h) - truth::direction(x.a)));
   };
-  best_in_box(k, 0, 3, excess);
-  best_in_box(k, 3, 3, excess);
+  const int radius = angle < 1e-6 ? 8 : 3;  // the lengths' disagreement: the wider, the rarer extremes
+  best_in_box(k, 0, radius, excess);
+  best_in_box(k, 3, radius, excess);
   const double D = double(truth::length(truth::direction(k.h) - truth::direction(k.a)));
   if (!(D > 0)) return k;  // the same direction: out of the domain, the next attempt
   k.shininess = shininess_for_chord(D, k.cutoff);
