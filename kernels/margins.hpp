@@ -128,12 +128,13 @@ inline constexpr float cluster_max_turn = 0.5f;
 // Triangle level, before the placement test: the triangle's cone cap (the
 // cone rule's, radius `limit` about X) holds its spherical triangle, so no
 // normal is within the widened reach of h when |h - X| > (limit + reach) *
-// (1 + beyond_relative) + beyond_absolute: h's and X's lengths (3.5u, 4.5u)
+// (1 + beyond_relative) + beyond_absolute: h's and X's lengths (3.5u each)
 // count half, relative (the chord meets them at half its angle), the
-// subtraction, dot product, sum, products and the square 6u relative (10u
-// in all); h's direction (u) and the two lengths' disagreement, which can
-// only lengthen the chord sideways (1.6u), absolute (2.6u).
+// subtraction, dot product, sum, products and the square 6u relative (9.5u
+// in all; 12u, 1.26x, since 1 + 11u is no float); h's direction (u) and the
+// two lengths' disagreement, which can only lengthen the chord sideways
+// (1.2u), absolute (2.2u; 3u, 1.38x).
 inline constexpr float beyond_relative = 12.0f * u;
-inline constexpr float beyond_absolute = 4.0f * u;
+inline constexpr float beyond_absolute = 3.0f * u;
 
 }  // namespace glint::margins

@@ -1,7 +1,7 @@
 // Proven filing caps of the normal index (src/region_caps.hpp). All in
 // double from the kernels' own floats. Notation: h is the float unit vector
 // the kernels use (reference::normalize: each component within 4.5u of the
-// true direction, so |h| = 1 +- 5e-7), dir(h) = h / |h| what the index's cell
+// true direction, |h| = 1 +- 3.5u), dir(h) = h / |h| what the index's cell
 // lookup sees, u = 2^-24.
 #include "region_caps.hpp"
 
@@ -85,10 +85,11 @@ std::optional<PushedCone> pushed_cone(const float normal[9], const float toleran
 
 }  // namespace
 
-// The kernel accepts when fl(n.h) >= -tau. The dot product's rounding is at
-// most gamma_3 sum |n_i h_i| <= 1.8e-7 |n|_1 (|h_i| <= 1 + 3e-7), and
-// dividing by |h| scales by at most 1 + 6e-7, so every accepted h has
-//   n_e . dir(h) >= -delta_e,  delta_e = tau_e (1 + 1e-5) + 4e-7 |n_e|_1.
+// The kernel accepts when fl(n.h) >= -tau. The dot product's last rounding
+// is relative to its result (near -tau), the others cost 2u sum |n_i h_i|,
+// and dividing by |h| scales by at most 1 + 3.5u, so every accepted h has
+//   n_e . dir(h) >= -delta_e,  delta_e = tau_e (1 + tau_relative) + dot_rounding |n_e|_1
+// (src/region_caps.hpp, docs/index.md §2).
 // That set is (x0 + K) on the sphere: K = {x : n_e.x >= 0} the simplicial
 // cone spanned by w_e = n_f x n_g (cyclic, signed by det), and x0 the
 // apex with n_e.x0 = -delta_e. Its corners p_e = x0 + t_e w_e/|w_e| (t_e > 0,
@@ -147,10 +148,11 @@ std::optional<CapPair> exact_region_pieces(const float normal[9], const float to
 
 // The kernel accepts when h is on the triangle's side of the projection
 // plane and, for each line, f = fl(fl(primary - fl(k*secondary)) - b) is on
-// the kept side. The rounding of f is at most gamma_3 (|primary| + |k
-// secondary| + |b|) <= 1.8e-7 (1 + |k| + |b|), and dividing h by |h| moves
-// primary - k*secondary by at most 6e-7 (1 + |k|): every accepted h has its
-// projection dir(h)' within delta = 1e-6 (1 + |k| + |b|) of each kept side.
+// the kept side. The last subtraction keeps the sign, the one before costs
+// u |b|, the product u |k|, and dividing h by |h| scales primary -
+// k*secondary (within those of b) by 1 +- 3.5u: every accepted h has its
+// projection dir(h)' within delta = line_rounding (|k| + 4 |b|) of each kept
+// side (docs/index.md §2).
 // Those three pushed half-planes meet in a triangle Q (checked: each vertex
 // strictly inside the third) that must lie inside the unit disc; the
 // accepted directions are then lifts L(x') = (x', side*sqrt(1 - |x'|^2)) of
@@ -171,7 +173,7 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
   for (int l = 0; l < 3; ++l) {
     const double kl = k[l], bl = b[l];
     if (!finite(kl) || !finite(bl)) return std::nullopt;
-    const double delta = filing::line_rounding * (1 + std::fabs(kl) + std::fabs(bl));
+    const double delta = filing::line_rounding * (std::fabs(kl) + 4 * std::fabs(bl));
     const bool steep = !(flags & prepared::line_not_steep(l));
     const double sigma = (flags & prepared::line_negative(l)) ? -1.0 : 1.0;
     // f = sigma*primary - k'*secondary - b', primary = y (x when steep).
@@ -200,8 +202,10 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
 }
 
 // The kernel accepts when fl(|h - axis|^2) <= limit2: then |h - axis| <=
-// sqrt(limit2) (1 + 2e-7), and dir(h), dir(axis) are each within 5e-7 of
-// h, axis (axis is a float unit vector too).
+// sqrt(limit2) (1 + 2.5u) (+ 2^-75 sqrt(3) for underflowed squares), and the
+// chord between dir(h) and dir(axis) is at most |h - axis| / (1 - 3.5u): their
+// lengths (3.5u each, axis is a normalize() result too) meet it at half its
+// angle (docs/index.md §2).
 std::optional<Cap> cone_region(const float axis[3], float limit2) {
   const dvec3 a(axis[0], axis[1], axis[2]);
   if (!finite(limit2) || !finite(a.x) || !finite(a.y) || !finite(a.z)) return std::nullopt;

@@ -95,8 +95,9 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // The least worst-case closeness each check's corpus must show. The goal is
 // 0.25 for every margin (none more than 4x looser than a case the search can
 // construct, so that cutting it to a quarter fails here): met by exact's
-// margins (exact_corner, exact_edge, degenerate_area, exact_length_slack) and
-// glint::Mesh's turn_absolute, turn_relative and limit_relative.
+// margins (exact_corner, exact_edge, degenerate_area, exact_length_slack),
+// glint::Mesh's turn_absolute, turn_relative, limit_relative and beyond_*,
+// and the index's filing allowances (src/region_caps.hpp).
 // The others are held at the level the search reaches today, below the goal
 // (docs/margins.md §7): a margin loosened past that still fails.
 double required(Check check) {
@@ -105,14 +106,16 @@ double required(Check check) {
     case Check::exact_det:
     case Check::mesh_turn_absolute:
     case Check::mesh_turn_relative:
-    case Check::mesh_limit: return 0.25;
-    case Check::mesh_beyond: return 0.24;
+    case Check::mesh_limit:
+    case Check::mesh_beyond:
+    case Check::cap_exact:
+    case Check::cap_projected:
+    case Check::cap_cone: return 0.25;
     case Check::mesh_cluster: return 0.1;
     case Check::cone: return 0.12;
     case Check::spot_corner: return 0.09;
-    case Check::cap_exact: return 0.08;
     case Check::safe_line: return 0.025;
-    default: return 0.045;  // spot_arc, spot_between, cap_projected, cap_cone
+    default: return 0.045;  // spot_arc, spot_between
   }
 }
 

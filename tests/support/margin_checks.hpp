@@ -287,7 +287,7 @@ inline std::optional<double> cap_projected(const Case& k) {
     const ref::Line& line = lines.line[l];
     const real s = lines.keep_positive[l] ? 1 : -1;
     const real g = (line.steep ? x - line.k * y : y - line.k * x) - line.b;
-    const real allowance = glint::detail::filing::line_rounding * (1 + std::fabs(line.k) + std::fabs(line.b));
+    const real allowance = glint::detail::filing::line_rounding * (std::fabs(line.k) + 4 * std::fabs(line.b));
     worst = best(worst, -s * g / allowance);
   }
   return worst;
