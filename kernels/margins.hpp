@@ -47,9 +47,15 @@ inline constexpr float convex_cap_chord = 1.4f;
 // cone: accept iff |H - X|^2 <= lim^2, lim = dmax * (1 + cone_relative) + cone_absolute,
 // X = normalize(Na+Nb+Nc), dmax = max |Ni - X|. lim^2 >= cone_hemisphere means
 // the cap is no longer convex (half-angle ~90°): accept everything
-// (docs/margins.md §3).
+// (docs/margins.md §3). cone_relative: the lengths of h, X and the farthest
+// corner, the float chord, dmax and lim (14.5u); cone_absolute: the direction
+// errors of h and that corner (1.70u each) and, for a cap of a few u (a nearly
+// degenerate triangle, which exact and place hand to the cone), the
+// disagreement of h's and X's lengths (up to 6.5u) across the chord: at most
+// 7.34u. Each about 1.1x (16u, 8.5u; cone_absolute was 5u, from a proof that
+// left the crossing term out).
 inline constexpr float cone_relative = 16.0f * u;
-inline constexpr float cone_absolute = 5.0f * u;
+inline constexpr float cone_absolute = 8.5f * u;
 inline constexpr float cone_hemisphere = 1.99f;
 
 // safe: a triangle is decided in projection only if all three normals have
@@ -59,11 +65,11 @@ inline constexpr float safe_min_axis = 0.25f;
 // safe: each line's intercept is pushed out by
 //   mu = safe_absolute + safe_per_bisector / min(|A+B|, |B+C|, |C+A|)
 // in projected coordinates. It covers the errors of the one hull point that
-// sets b (a far corner, at most 18.8u + 4.8u/|A+B|: its bisector's
+// sets b (a far corner, at most 20.3u + 4.8u/|A+B|: its bisector's
 // normalization and the corners' direction errors, which the bisector
-// divides by |A+B|), of g(h') (8.2u) and of b - mu (u): a bound of
-// 27.9u + 4.8u/|A+B|, times 1.11 and 1.25 (docs/margins.md §4).
-inline constexpr float safe_absolute = 31.0f * u;
+// divides by |A+B|), of g(h') (8.8u) and of b - mu (u): a bound of
+// 30.2u + 4.8u/|A+B|, times 1.13 and 1.25 (docs/margins.md §4).
+inline constexpr float safe_absolute = 34.0f * u;
 inline constexpr float safe_per_bisector = 6.0f * u;
 
 }  // namespace glint::margins
