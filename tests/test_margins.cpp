@@ -115,10 +115,10 @@ double required(Check check) {
     case Check::cap_projected:
     case Check::cap_cone: return 0.25;
     case Check::mesh_cluster: return 0.1;
-    // cone_absolute 8.5u and the caps it widens: the search reaches 0.2425 and
-    // 0.249 (docs/margins.md §3, §7).
-    case Check::cone:
-    case Check::mesh_beyond: return 0.24;
+    case Check::mesh_beyond: return 0.25;
+    // cone_absolute 8.5u (docs/margins.md §3): the search reaches 0.2425; its
+    // teeth come from its proof too (test_cone_enclosure.cpp).
+    case Check::cone: return 0.24;
     case Check::spot_corner: return 0.14;
     case Check::safe_line: return 0.08;
     default: return 0.045;  // spot_arc, spot_between
