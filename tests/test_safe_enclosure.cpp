@@ -28,46 +28,16 @@
 #include "kernels/margins.hpp"
 #include "kernels/reference/reference.hpp"
 #include "support/generators.hpp"
+#include "support/rounding_model.hpp"
 
 namespace {
 
-using real = long double;
+using namespace glint::test::rounding_model;
 namespace ref = glint::reference;
-constexpr real kU = 0x1p-24L;
 
-// The rounding of each operation in evaluation order: x (1 + sign u), or
-// exact when there are no signs.
-struct Rounding {
-  const std::vector<int>* signs = nullptr;
-  std::size_t next = 0;
-  real operator()(real x) {
-    const std::size_t i = next++;
-    return signs ? x * (1 + real((*signs)[i]) * kU) : x;
-  }
-};
-
-struct R3 {
-  real v[3];
-};
 struct R2 {
   real x, y;
 };
-
-// normalize(): divide by the largest |component| (exact for that one, and
-// its square is 1), sum the squares, take the square root, divide.
-R3 normalized(const R3& in, Rounding& r) {
-  int big = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::fabs(in.v[i]) > std::fabs(in.v[big])) big = i;
-  const real m = std::fabs(in.v[big]);
-  R3 s, sq, n;
-  for (int i = 0; i < 3; ++i) s.v[i] = i == big ? in.v[i] / m : r(in.v[i] / m);
-  for (int i = 0; i < 3; ++i) sq.v[i] = i == big ? real(1) : r(s.v[i] * s.v[i]);
-  const real length = r(std::sqrt(r(r(sq.v[0] + sq.v[1]) + sq.v[2])));
-  for (int i = 0; i < 3; ++i) n.v[i] = r(s.v[i] / length);
-  return n;
-}
-R3 of(glm::vec3 v) { return {{v.x, v.y, v.z}}; }
 R2 project(const R3& v, int axis) { return {v.v[(axis + 1) % 3], v.v[(axis + 2) % 3]}; }
 // intercept_through(): primary - k secondary.
 real intercept(const R2& p, const ref::Line& line, Rounding& r) {
@@ -121,8 +91,7 @@ struct Worst {
 };
 
 // The most rounding can need of the margin at one input: for each line, the
-// signs chosen one operation at a time (the error is linear in them to first
-// order, so two passes reach the worst choice).
+// worst signs (rounding_model.hpp's worst_signs).
 Worst worst_at(const glm::vec3 corner[3], glm::vec3 h, std::mt19937_64& rng) {
   const ref::SphericalTriangle t = ref::analyse(corner[0], corner[1], corner[2]);
   const ref::Projection p = ref::dominant_projection(t);
@@ -135,16 +104,12 @@ Worst worst_at(const glm::vec3 corner[3], glm::vec3 h, std::mt19937_64& rng) {
     int J = 0;
     for (int j = 1; j < 9; ++j)
       if (s * exact.hull[l][j] < s * exact.hull[l][J]) J = j;
-    std::vector<int> signs(exact.operations);
-    for (int& x : signs) x = rng() & 1 ? 1 : -1;
-    real best = needed(exact, evaluate(corner, h, p, lines, &signs), l, J, s, mu);
-    for (int pass = 0; pass < 2; ++pass)
-      for (std::size_t i = 0; i < signs.size(); ++i) {
-        signs[i] = -signs[i];
-        const real v = needed(exact, evaluate(corner, h, p, lines, &signs), l, J, s, mu);
-        if (v > best) best = v;
-        else signs[i] = -signs[i];
-      }
+    const real best = worst_signs(
+        exact.operations,
+        [&](const std::vector<int>& signs) {
+          return needed(exact, evaluate(corner, h, p, lines, &signs), l, J, s, mu);
+        },
+        rng);
     if (best / mu > w.ratio) w = {best / mu, best, mu};
   }
   return w;
