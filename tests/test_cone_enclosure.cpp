@@ -7,7 +7,7 @@
 // |h - X|^2 <= lim^2 the wrong way for an h truly inside. What that uses of
 // the absolute margin is need = |h - X| - dmax (1 + cone_relative), both as
 // computed (the roundings of lim and lim^2 are relative, counted in
-// cone_relative). §3's crossing term, the lengths of h and X disagreeing
+// cone_relative). docs/margins.md §3's crossing term, the lengths of h and X disagreeing
 // across the chord, matters on caps of a few u, so the domain is chiefly the
 // nearly degenerate caps the margin search builds (1e-8..1e-4 rad), with
 // ordinary triangles too. The margin must cover the worst need (else the

@@ -1,5 +1,5 @@
-// Teeth for place()'s corner-reach margins from their proof (docs/margins.md
-// §5 and §7, "Enclosures"), as test_cone_enclosure.cpp gives cone's: the
+// Teeth for place()'s corner-reach margins from their proof
+// (docs/margins.md §5 and docs/margins.md §7, "Enclosures"), as test_cone_enclosure.cpp gives cone's: the
 // corner test of kernels/reference/placement.cpp, dot(h - n, h - n) <=
 // reach_chord2 with h and the corner n normalized by the kernel (normalize()
 // of geometry.hpp), is re-evaluated in long double from the same float
@@ -12,7 +12,7 @@
 // spot_absolute): the computed chord less the limit's share that is not the
 // absolute margin, chord(rho) (1 + spot_relative) up to the limit's own
 // roundings; the test accepts the corner exactly when need <= spot_absolute.
-// §5's crossing term, the lengths of h and n disagreeing across the chord,
+// docs/margins.md §5's crossing term, the lengths of h and n disagreeing across the chord,
 // is the whole chord for a spot narrower than a few u, so the domain is the
 // margin search's spot_corner start (1e-8..1 rad, the rim just beyond the
 // exact chord). The margin must cover the worst need (else the count is

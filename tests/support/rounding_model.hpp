@@ -1,5 +1,5 @@
-// The per-operation rounding model of the enclosure tests (docs/margins.md
-// §7, "Enclosures"): a kernel's float construction re-evaluated in long double
+// The per-operation rounding model of the enclosure tests
+// (docs/margins.md §7, "Enclosures"): a kernel's float construction re-evaluated in long double
 // from the same float inputs, every rounding replaced by a chosen relative
 // error of exactly +u or -u of that operation's result (or none, for the
 // exact value). Unlike an interval enclosure this keeps the errors'
