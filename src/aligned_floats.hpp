@@ -57,6 +57,7 @@ class AlignedFloats {
   }
   float* operator[](std::size_t array) const noexcept { return data_.get() + array * stride_; }
   std::size_t bytes() const noexcept { return stride_ * arrays_ * sizeof(float); }
+  std::size_t arrays() const noexcept { return arrays_; }
 
  private:
   std::unique_ptr<float, FreeAligned> data_;

@@ -227,10 +227,8 @@ void detail::PreparedFrames::prefetch(const Prepared& p, std::uint8_t route, std
   const Prepared::Data& d = *p.data_;
   const bool main = route == prepared::main_pass;
   const AlignedFloats& f = main ? d.main : route == prepared::to_cone ? d.cone : d.exact;
-  const bool lines = main && projected(p.method());
-  const int arrays = lines ? 6 : main && p.method() == Method::cone ? 4 : route == prepared::to_cone ? 4 : 12;
-  for (int c = 0; c < arrays; ++c) prefetch_lines(f[c], at, count);
-  if (lines) prefetch_lines(d.flags.data(), at, count);
+  for (std::size_t c = 0; c < f.arrays(); ++c) prefetch_lines(f[c], at, count);
+  if (main && projected(p.method())) prefetch_lines(d.flags.data(), at, count);
 }
 
 std::span<const std::uint32_t> detail::PreparedFrames::side_positions(const Prepared& p, std::uint8_t route) {
