@@ -85,20 +85,28 @@ inline constexpr float spot_edge = 12.0f * u;
 // place(): the spot is the cap of angular radius rho around h. A corner or
 // edge counts as reached by the spot when it is within rho plus rounding, so
 // "outside" (no point of the spot on the triangle) is never claimed wrongly.
-// Chord and sine limits are widened by spot_relative and spot_absolute;
+// Chord and sine limits are widened by spot_relative and spot_absolute:
+// the corner test |h - n|^2 <= reach_chord2 errs by 6.25u relative (the
+// mean length of h and n, the subtraction, the dot product, the limit's
+// rounding) and 7.34u absolute (the two turns, 1.70u each, and h's and n's
+// lengths disagreeing across the chord, which is the whole chord of a spot
+// narrower than a rounding); with glint::Mesh's h (w_f * (1 / |w_f|)) 6.875u
+// and 7.96u. 8u (1.16x; 1 + 8u + limit_relative must be a float) and 9u
+// (1.13x). The near test needs 2 spot_absolute >= 13.9u;
 // the great-circle distance test gets exact's tolerance with the actual
 // distances |h - corner| plus sin(rho) * (spot_normal + spot_normal_per_length
 // * |edge|) for the error of |edge normal| (~2 delta absolute: the corners'
 // rounding turns a short chord's direction by up to 2 delta / |edge|);
 // the "foot between the corners" test, (p x h).n >= 0, errs towards
-// "between" by spot_between * (|n| + |h - p|): the plain cross product's
-// rounding times |n|, plus the error of n times |p x h| <= |h - p|
-// (docs/margins.md §5).
-inline constexpr float spot_relative = 16.0f * u;
-inline constexpr float spot_absolute = 16.0f * u;
+// "between" by spot_between * (|n| + |h - p|): the turns of p, q and h
+// (3.4u (|n| + |h - p|)), the cross products' and the dot product's
+// roundings (sqrt2 u |n| + 2.41u |q - p| |h - p| + 4u |n| |h - p|): at most
+// 9.17u (|n| + |h - p|) over every arc and h; 11u, 1.2x (docs/margins.md §5).
+inline constexpr float spot_relative = 8.0f * u;
+inline constexpr float spot_absolute = 9.0f * u;
 inline constexpr float spot_normal = 16.0f * u;
 inline constexpr float spot_normal_per_length = 10.0f * u;
-inline constexpr float spot_between = 24.0f * u;
+inline constexpr float spot_between = 11.0f * u;
 
 }  // namespace glint::margins
 
@@ -142,7 +150,8 @@ inline constexpr float cluster_max_turn = 0.5f;
 // subtraction, dot product, sum, products and the square 6u relative (9.5u
 // in all; 12u, 1.26x, since 1 + 11u is no float); h's direction (u) and the
 // two lengths' disagreement, which can only lengthen the chord sideways
-// (1.2u), absolute (2.2u; 3u, 1.38x).
+// (1.4u: S >= spot_absolute + cone_absolute = 17.5u), absolute (2.4u; 3u,
+// 1.25x).
 inline constexpr float beyond_relative = 12.0f * u;
 inline constexpr float beyond_absolute = 3.0f * u;
 

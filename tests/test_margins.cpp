@@ -96,7 +96,7 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // 0.25 for every margin (none more than 4x looser than a case the search can
 // construct, so that cutting it to a quarter fails here): met by exact's
 // margins (exact_corner, exact_edge, degenerate_area, exact_length_slack),
-// glint::Mesh's turn_absolute, turn_relative, limit_relative and beyond_*,
+// place's corner margins (spot_relative, spot_absolute), glint::Mesh's turn_absolute, turn_relative, limit_relative and beyond_*,
 // and the index's filing allowances (src/region_caps.hpp).
 // The others are held at the level the search reaches today, below the goal
 // (docs/margins.md §7): a margin loosened past that still fails. safe's
@@ -119,9 +119,14 @@ double required(Check check) {
     // cone_absolute 8.5u (docs/margins.md §3): the search reaches 0.2425; its
     // teeth come from its proof too (test_cone_enclosure.cpp).
     case Check::cone: return 0.24;
-    case Check::spot_corner: return 0.14;
     case Check::safe_line: return 0.08;
-    default: return 0.045;  // spot_arc, spot_between
+    // spot_corner: spot_relative 8u, spot_absolute 9u (docs/margins.md §5),
+    // the search reaches 0.276. spot_between 11u: 0.12 (the model of
+    // test_spot_enclosure.cpp, 6.3u). spot_arc: the great-circle test's
+    // terms overlap (docs/margins.md §7), 0.058.
+    case Check::spot_corner: return 0.25;
+    case Check::spot_between: return 0.1;
+    default: return 0.045;  // spot_arc
   }
 }
 

@@ -55,6 +55,22 @@ inline real dot(const R3& a, const R3& b, Rounding& r) {
   return r(r(r(a.v[0] * b.v[0]) + r(a.v[1] * b.v[1])) + r(a.v[2] * b.v[2]));
 }
 
+// cross() of geometry.hpp: a.y b.z - a.z b.y, ..., each product and the
+// difference rounded.
+inline R3 cross(const R3& a, const R3& b, Rounding& r) {
+  R3 c;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    c.v[i] = r(r(a.v[j] * b.v[k]) - r(a.v[k] * b.v[j]));
+  }
+  return c;
+}
+
+// a - b, each component rounded.
+inline R3 minus(const R3& a, const R3& b, Rounding& r) {
+  return {{r(a.v[0] - b.v[0]), r(a.v[1] - b.v[1]), r(a.v[2] - b.v[2])}};
+}
+
 // The worst rounding the model allows at one input: the largest need(signs)
 // over the signs of `operations` roundings, from a random start, each sign
 // flipped in turn when that raises the need (the need is linear in them to
