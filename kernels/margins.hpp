@@ -76,11 +76,15 @@ inline constexpr float safe_per_bisector = 6.0f * u;
 
 namespace glint::margins {
 
-// place()'s great-circle distance test keeps the tolerance exact had before
-// its proof was tightened (docs/margins.md §5): h is not inside there,
-// so the near form's compensation does not apply.
+// place()'s great-circle distance test: the far form of exact's tolerance
+// (docs/margins.md §5; h is not inside there, so the near form's compensation
+// does not apply). spot_corner pays the turns of p, q and h (1.70u each
+// times |h - q|, |h - p|, |q - p|: 7.5u, exact's constant before its near
+// form, kept for tiny triangles, whose computed chords are a few u off);
+// spot_edge the arithmetic of q - p, the cross and the dot product
+// ((5.16 + |h - p|) u |q - p| <= 7.16u |q - p|; 8u, 1.12x).
 inline constexpr float spot_corner = 7.5f * u;
-inline constexpr float spot_edge = 12.0f * u;
+inline constexpr float spot_edge = 8.0f * u;
 
 // place(): the spot is the cap of angular radius rho around h. A corner or
 // edge counts as reached by the spot when it is within rho plus rounding, so
@@ -92,7 +96,8 @@ inline constexpr float spot_edge = 12.0f * u;
 // lengths disagreeing across the chord, which is the whole chord of a spot
 // narrower than a rounding); with glint::Mesh's h (w_f * (1 / |w_f|)) 6.875u
 // and 7.96u. 8u (1.16x; 1 + 8u + limit_relative must be a float) and 9u
-// (1.13x). The near test needs 2 spot_absolute >= 13.9u;
+// (1.13x). The near test needs 2 spot_absolute >= 13.9u; the sine limit
+// takes spot_relative only (its absolute errors are the tolerance's);
 // the great-circle distance test gets exact's tolerance with the actual
 // distances |h - corner| plus sin(rho) * (spot_normal + spot_normal_per_length
 // * |edge|) for the error of |edge normal| (~2 delta absolute: the corners'

@@ -21,7 +21,9 @@ inline placement::SpotLimits spot_limits(Spot spot) {
   const double reach = chord * rel + abs;
   s.reach_chord = float(reach);
   s.reach_chord2 = float(reach * reach);
-  s.reach_sine = float(std::sin(rho) * rel + abs);
+  // The sine needs no absolute part: the great-circle test's own tolerance
+  // pays every absolute error there (docs/margins.md §5).
+  s.reach_sine = float(std::sin(rho) * rel);
   return s;
 }
 

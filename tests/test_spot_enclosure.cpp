@@ -210,10 +210,14 @@ TEST_CASE("place's between margin covers the worst rounding its proof allows (en
 // margins' terms: spot_corner's and spot_edge's ((|h - p| + |h - q|) + |q -
 // p|) spot_corner + |q - p| spot_edge, spot_normal's reach_sine (spot_normal
 // + |q - p| spot_normal_per_length), and reach_sine |n|, which carries
-// spot_relative and spot_absolute. What the rounding uses of one group is
-// its share (computed |n.h| - the rest of the computed limit) / its term:
-// the comparison holds while the share is at most 1, and with the group cut
-// to a quarter only while it is at most about 1/4.
+// spot_relative. What the rounding uses of one group is its share
+// (computed |n.h| - the rest of the computed limit) / its term: the
+// comparison holds while the share is at most 1, and with the group cut to
+// a quarter only while it is at most about 1/4. spot_corner's and
+// spot_edge's must exceed 1/4 (docs/margins.md §5: the arithmetic, 7.16u
+// |q - p| of spot_edge's 8u, is theirs alone). spot_normal's is only
+// reported: at the rim the error of |n| it pays for appears on both sides
+// and cancels, so no rounding needs it (docs/margins.md §7).
 namespace {
 
 struct ArcShares {
@@ -242,7 +246,7 @@ ArcShares arc_shares(glm::vec3 p_in, glm::vec3 q_in, glm::vec3 h_in, real reach_
 
 }  // namespace
 
-TEST_CASE("place's great-circle margins cover the worst rounding their proof allows (enclosure)") {
+TEST_CASE("place's great-circle margins cover the worst rounding their proof allows (enclosure), and a quarter of spot_corner and spot_edge does not") {
   using namespace glint::test;
   const char* small = std::getenv("GLINT_TEST_SMALL");
   const int wanted = small && *small && std::string(small) != "0" ? 200 : 1000;
@@ -291,5 +295,6 @@ TEST_CASE("place's great-circle margins cover the worst rounding their proof all
                                                     << " of spot_corner's and spot_edge's terms and "
                                                     << double(worst_normal) << " of spot_normal's");
   CHECK(worst_great_circle <= 1);
+  CHECK(worst_great_circle > 0.25);
   CHECK(worst_normal <= 1);
 }

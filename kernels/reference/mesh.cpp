@@ -58,7 +58,7 @@ placement::SpotLimits widened_spot(const mesh::SpotShape& spot, float turn) {
   placement::SpotLimits s;
   s.reach_chord = (spot.chord + turn_chord) * widen + margins::spot_absolute;
   s.reach_chord2 = s.reach_chord * s.reach_chord;
-  s.reach_sine = (spot.sine + spot.cosine * turn) * widen + margins::spot_absolute;
+  s.reach_sine = (spot.sine + spot.cosine * turn) * widen;  // no absolute part (docs/margins.md §5)
   // Covering: every corner within the spot of every h(p).
   const float cover = spot.chord - turn_chord;
   s.cover_chord2 = cover > 0.0f ? cover * cover : -1.0f;

@@ -69,7 +69,7 @@ struct MeshKernel {
     Limits s;
     s.reach_chord = (F(spot.chord) + turn_chord) * widen + F(margins::spot_absolute);
     s.reach_chord2 = s.reach_chord * s.reach_chord;
-    s.reach_sine = (F(spot.sine) + F(spot.cosine) * turn) * widen + F(margins::spot_absolute);
+    s.reach_sine = (F(spot.sine) + F(spot.cosine) * turn) * widen;
     const F cover = F(spot.chord) - turn_chord;
     s.cover_chord2 = xsimd::select(cover > F(0.0f), cover * cover, F(-1.0f));
     return s;

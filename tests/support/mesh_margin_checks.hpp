@@ -92,7 +92,7 @@ inline std::optional<glint::mesh::SpotShape> shape(const Case& k) {
 
 // limit_relative: widened_spot()'s chord and sine limits are at least
 // (chord + K(sigma)) (1 + spot_relative) + spot_absolute and (sine + cosine
-// sigma) (1 + spot_relative) + spot_absolute, exactly, for the float spot and
+// sigma) (1 + spot_relative), exactly, for the float spot and
 // sigma; the share of the margin between the same float evaluation without
 // limit_relative and the kernel's.
 inline std::optional<double> limit(const Case& k) {
@@ -103,9 +103,9 @@ inline std::optional<double> limit(const Case& k) {
   const float plain = 1.0f + glint::margins::spot_relative;
   const real widen = 1 + real(glint::margins::spot_relative), absolute = glint::margins::spot_absolute;
   const float chord_plain = (spot->chord + ref::chord_of_turn(turn)) * plain + glint::margins::spot_absolute;
-  const float sine_plain = (spot->sine + spot->cosine * turn) * plain + glint::margins::spot_absolute;
+  const float sine_plain = (spot->sine + spot->cosine * turn) * plain;
   const real chord_need = (real(spot->chord) + chord_bound(turn)) * widen + absolute;
-  const real sine_need = (real(spot->sine) + real(spot->cosine) * turn) * widen + absolute;
+  const real sine_need = (real(spot->sine) + real(spot->cosine) * turn) * widen;
   return double(std::max((chord_need - chord_plain) / (real(s.reach_chord) - chord_plain),
                          (sine_need - sine_plain) / (real(s.reach_sine) - sine_plain)));
 }
