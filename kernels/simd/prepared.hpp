@@ -91,12 +91,28 @@ struct PreparedKernel {
 
   // ---- frame --------------------------------------------------------------
 
+  // The blocks of [0, count): full ones, then the tail. The full blocks get
+  // n as a constant (width), so their loads and stores are one instruction
+  // each with no test of n left in the loop. Callers pass a block that
+  // captures local copies of its arrays and h: the output is bytes, whose
+  // stores may alias any memory the compiler cannot prove local, so
+  // anything read through a caller's reference would be reloaded per block.
+  template <class Block>
+  [[gnu::always_inline]] static void for_each_block(std::size_t count, const Block& block) {
+    std::size_t i = 0;
+    for (; i + width <= count; i += width) block(i, std::integral_constant<std::size_t, width>{});
+    if (i < count) block(i, count - i);
+  }
+
   // h for lanes [i, i+n): a uniform unit h, or loaded and normalized.
   struct UniformH {
+    static constexpr bool uniform = true;
     V3<F> h;
+    float unit[3];  // h's components, for tables built once per frame
     void at(std::size_t, std::size_t, V3<F>& out, M& ok) const { out = h, ok = F(0.0f) == F(0.0f); }
   };
   struct VaryingH {
+    static constexpr bool uniform = false;
     VectorsView v;
     void at(std::size_t i, std::size_t n, V3<F>& out, M& ok) const {
       const Unit<F> u = normalize(K::load3(v.x, v.y, v.z, i, n));
@@ -107,22 +123,32 @@ struct PreparedKernel {
   // The projected frame on the folded code (kernels/prepared_layout.hpp).
   // With one h for all lanes and a per-lane table lookup (AVX2, AVX-512),
   // sigma*p, s and sigma_h*h_a are looked up in T1 and T2; otherwise they
-  // are chosen by masks: X = h_u, Y = h_v and h_a by the axis bits, p and s
-  // from X, Y by the line's steepness, sigma by a sign flip. Both give the
-  // same floats (table entries are copies of h's components, negated or not),
-  // so the same bytes; the arithmetic after them is one expression.
+  // are chosen by masks: X = h_u, Y = h_v by the axis bits, p from X, Y by
+  // the line's steepness, s the other one (p ^ X ^ Y, bit for bit), sigma
+  // by a sign flip (an xor), and the hemisphere test from a table of its 8
+  // outcomes where the ISA has a sign-bit lookup (SSE4.1: pshufb), else from
+  // h_a chosen by the axis bits. All give the same floats (table entries are
+  // copies of h's components, negated or not) and the same comparisons, so
+  // the same bytes; the arithmetic after them is one expression.
   static M line_passes(const F& signed_primary, const F& secondary, const prepared::ProjectedLines& d, int l,
                        std::size_t i, std::size_t n) {
     return (signed_primary - L::load(d.k[l] + i, n) * secondary) - L::load(d.b[l] + i, n) >= F(0.0f);
   }
 
-  static void frame_projected_lookup(const prepared::ProjectedLines& d, std::size_t count, const float h[3],
+  // T1 of kernels/prepared_layout.hpp: sigma*p and sigma_h*h_a by index.
+  static void signed_components(const float h[3], float (&t1)[8]) {
+    const float t[8] = {h[0], -h[0], h[1], -h[1], h[2], -h[2], 1.0f, 1.0f};
+    std::copy(t, t + 8, t1);
+  }
+
+  static void frame_projected_lookup(const prepared::ProjectedLines& lines, std::size_t count, const float h[3],
                                      std::uint8_t* out) {
-    const float t1v[8] = {h[0], -h[0], h[1], -h[1], h[2], -h[2], 1.0f, 1.0f};
+    const prepared::ProjectedLines d = lines;
+    float t1v[8];
+    signed_components(h, t1v);
     const float t2v[8] = {h[1], h[2], h[0], 0.0f, h[2], h[0], h[1], 0.0f};
     const F t1 = L::table8(t1v), t2 = L::table8(t2v);
-    for (std::size_t i = 0; i < count; i += width) {
-      const std::size_t n = std::min(width, count - i);
+    for_each_block(count, [&](std::size_t i, auto n) __attribute__((always_inline)) {
       const I code = L::load_flags(d.flags + i, n);
       M accept = L::lookup8(t1, code) >= F(0.0f);
 #pragma GCC unroll 3  // -O2 keeps loops rolled; the shifts must be constants
@@ -131,14 +157,25 @@ struct PreparedKernel {
         accept = accept & line_passes(L::lookup8(t1, field), L::lookup8(t2, field >> 1), d, l, i, n);
       }
       L::store_bytes(out + i, accept | L::flag(code, prepared::accept_all), n);
-    }
+    });
   }
 
   template <class H>
-  static void frame_projected(const prepared::ProjectedLines& d, std::size_t count, const H& hs,
+  static void frame_projected(const prepared::ProjectedLines& lines, std::size_t count, const H& h_source,
                               std::uint8_t* out) {
-    for (std::size_t i = 0; i < count; i += width) {
-      const std::size_t n = std::min(width, count - i);
+    const prepared::ProjectedLines d = lines;
+    const H hs = h_source;
+    // The hemisphere test's outcome for each index code & 7 of a uniform h:
+    // T1's entry >= 0, the comparison the lanes would make.
+    [[maybe_unused]] I hemisphere_table;
+    if constexpr (H::uniform && kHasSignLookup) {
+      float t1[8];
+      signed_components(hs.unit, t1);
+      bool passes[8];
+      for (int j = 0; j < 8; ++j) passes[j] = t1[j] >= 0.0f;
+      hemisphere_table = L::sign_table8(passes);
+    }
+    for_each_block(count, [&](std::size_t i, auto n) __attribute__((always_inline)) {
       V3<F> h;
       M h_ok;
       hs.at(i, n, h, h_ok);
@@ -146,18 +183,25 @@ struct PreparedKernel {
       const M axis_1 = L::select_flag(code, 2), axis_2 = L::select_flag(code, 4);
       const F x = xsimd::select(axis_2, h.x, xsimd::select(axis_1, h.z, h.y));  // h_u
       const F y = xsimd::select(axis_2, h.y, xsimd::select(axis_1, h.x, h.z));  // h_v
-      const F w = xsimd::select(axis_2, h.z, xsimd::select(axis_1, h.y, h.x));  // h_a
-      M accept = xsimd::select(L::select_flag(code, prepared::hemisphere_negative), -w, w) >= F(0.0f);
+      M accept;
+      if constexpr (H::uniform && kHasSignLookup) {
+        accept = L::sign_lookup8(hemisphere_table, code);
+      } else {
+        const F w = xsimd::select(axis_2, h.z, xsimd::select(axis_1, h.y, h.x));  // h_a
+        accept = (w ^ L::sign_where(code, prepared::hemisphere_negative)) >= F(0.0f);
+      }
+      const F x_xor_y = x ^ y;
 #pragma GCC unroll 3  // -O2 keeps loops rolled; the shifts must be constants
       for (int l = 0; l < 3; ++l) {
-        const M not_steep = L::select_flag(code, prepared::line_not_steep(l));
-        const F primary = xsimd::select(not_steep, y, x), secondary = xsimd::select(not_steep, x, y);
-        const F signed_primary =
-            xsimd::select(L::select_flag(code, prepared::line_negative(l)), -primary, primary);
+        const F primary = xsimd::select(L::select_flag(code, prepared::line_not_steep(l)), y, x);
+        const F secondary = primary ^ x_xor_y;
+        const F signed_primary = primary ^ L::sign_where(code, prepared::line_negative(l));
         accept = accept & line_passes(signed_primary, secondary, d, l, i, n);
       }
-      L::store_bytes(out + i, accept | L::select_flag(code, prepared::accept_all) | (!h_ok), n);
-    }
+      accept = accept | L::select_flag(code, prepared::accept_all);
+      if constexpr (!H::uniform) accept = accept | !h_ok;
+      L::store_bytes(out + i, accept, n);
+    });
   }
 
   template <class H>
@@ -190,7 +234,9 @@ struct PreparedKernel {
     }
   }
 
-  static UniformH uniform(const float unit_h[3]) { return {{F(unit_h[0]), F(unit_h[1]), F(unit_h[2])}}; }
+  static UniformH uniform(const float unit_h[3]) {
+    return {{F(unit_h[0]), F(unit_h[1]), F(unit_h[2])}, {unit_h[0], unit_h[1], unit_h[2]}};
+  }
 
   static void projected_uniform(const prepared::ProjectedLines& d, std::size_t n, const float h[3], std::uint8_t* o) {
     if constexpr (kHasLookup)
