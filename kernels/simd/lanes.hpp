@@ -32,7 +32,7 @@ inline constexpr std::size_t kIntrinsicWidth = 16;
 // Table lookups with a per-lane index (the prepared projected frame): the
 // 8-entry table is held twice, as vpermps reads the index's low 4 bits.
 inline constexpr bool kHasLookup = true;
-inline constexpr bool kHasSignLookup = false;
+inline constexpr bool kHasByteLookup = false;
 inline constexpr bool kSignBitSelect = false;  // masks are mask registers
 inline __m512 lookup(__m512 table, __m512i index) { return _mm512_permutexvar_ps(index, table); }
 inline __m512i widen(const std::uint16_t* p) {
@@ -43,7 +43,7 @@ inline unsigned mask_bits(__mmask16 m) { return m; }  // the mask register alrea
 #elif defined(__AVX2__)
 inline constexpr std::size_t kIntrinsicWidth = 8;
 inline constexpr bool kHasLookup = true;  // vpermps reads the index's low 3 bits
-inline constexpr bool kHasSignLookup = false;
+inline constexpr bool kHasByteLookup = false;
 inline constexpr bool kSignBitSelect = true;  // vblendvps and vmovmskps read the sign bit only
 inline __m256 lookup(__m256 table, __m256i index) { return _mm256_permutevar8x32_ps(table, index); }
 inline __m256i widen(const std::uint16_t* p) {
@@ -54,7 +54,7 @@ inline unsigned mask_bits(__m256 m) { return static_cast<unsigned>(_mm256_movema
 #elif defined(__aarch64__)
 inline constexpr std::size_t kIntrinsicWidth = 4;
 inline constexpr bool kHasLookup = false;
-inline constexpr bool kHasSignLookup = false;
+inline constexpr bool kHasByteLookup = false;
 inline constexpr bool kSignBitSelect = false;  // vbslq selects bit by bit: masks must be whole lanes
 inline int32x4_t widen(const std::uint16_t* p) { return vreinterpretq_s32_u32(vmovl_u16(vld1_u16(p))); }
 // xsimd's batch_bool<float, neon64> and batch_bool<int32_t, neon64> both hold
@@ -70,13 +70,27 @@ inline unsigned mask_bits(uint32x4_t m) {
 inline constexpr std::size_t kIntrinsicWidth = 4;
 inline constexpr bool kHasLookup = false;
 inline constexpr bool kSignBitSelect = true;  // blendvps and movmskps read the sign bit only
-// No per-lane float lookup, but pshufb (SSSE3) is a per-byte one in 16
-// bytes: enough for a table of 8 sign bits. The index's low byte goes to
-// byte 3 of its lane (the sign bit's byte) with its high bit clear, since
-// pshufb reads bits 0-3 of an index byte and zeroes the byte for bit 7.
-inline constexpr bool kHasSignLookup = true;
-inline __m128 sign_lookup(__m128i table, __m128i index) {
-  const __m128i at_sign_byte = _mm_and_si128(_mm_slli_epi32(index, 24), _mm_set1_epi32(0x07000000));
+// No per-lane float lookup, but pshufb (SSSE3) is a per-byte one within 16
+// bytes: it reads bits 0-3 of each index byte (and zeroes the byte for bit
+// 7). Enough for a 4-float table (byte indices 4e .. 4e + 3 pick entry e)
+// and for a table of 8 sign bits.
+inline constexpr bool kHasByteLookup = true;
+// Lane i: entry (code[i] >> 1) & 3 of a 4-float table. (code & 6) times
+// 0x02020202 is 4e in every byte of the lane (no carries: 4e <= 12), and
+// or-ing 0x03020100 numbers the bytes. The factor is hidden from GCC, which
+// otherwise spells the multiplication as six shifts and adds.
+inline __m128 entry_lookup(__m128 table, __m128i code) {
+  __m128i in_every_byte = _mm_set1_epi32(0x02020202);
+  __asm__("" : "+x"(in_every_byte));
+  const __m128i base = _mm_mullo_epi32(_mm_and_si128(code, _mm_set1_epi32(6)), in_every_byte);
+  const __m128i bytes = _mm_or_si128(base, _mm_set1_epi32(0x03020100));
+  return _mm_castsi128_ps(_mm_shuffle_epi8(_mm_castps_si128(table), bytes));
+}
+// Lane i's sign bit: byte code[i] & 7 of the table. That index goes to byte
+// 3 of its lane, the sign bit's byte; the other bytes read byte 0, which
+// only the sign-bit readers of the result ignore.
+inline __m128 sign_lookup(__m128i table, __m128i code) {
+  const __m128i at_sign_byte = _mm_and_si128(_mm_slli_epi32(code, 24), _mm_set1_epi32(0x07000000));
   return _mm_castsi128_ps(_mm_shuffle_epi8(table, at_sign_byte));
 }
 inline __m128i widen(const std::uint16_t* p) {
@@ -143,20 +157,30 @@ struct Lanes {
     return xsimd::bitwise_cast<F>(moved & I(std::int32_t(0x80000000u)));
   }
 
-  // A table of 8 truths for sign_lookup8 (only where kHasSignLookup): byte j
+  // A 4-float table for entry_lookup4 (only where kHasByteLookup).
+  static F table4(const float (&t)[4]) {
+    static_assert(width == 4, "one pshufb table: a 16-byte register");
+    return xsimd::load_unaligned<Arch>(t);
+  }
+  // Lane i: entry (code[i] >> 1) & 3 of the table (bits 1-2 of a flag word).
+  static F entry_lookup4(const F& table, const I& code) {
+    return F(entry_lookup(static_cast<typename F::register_type>(table), static_cast<typename I::register_type>(code)));
+  }
+
+  // A table of 8 truths for sign_lookup8 (only where kHasByteLookup): byte j
   // of the pshufb table has its top bit set when t[j & 7].
   static I sign_table8(const bool (&t)[8]) {
-    static_assert(width * sizeof(std::int32_t) == 16, "one pshufb table: a 16-byte register");
+    static_assert(width == 4, "one pshufb table: a 16-byte register");
     std::uint8_t bytes[16];
     for (int j = 0; j < 16; ++j) bytes[j] = t[j & 7] ? 0x80 : 0;
     alignas(16) std::int32_t words[width];
     std::memcpy(words, bytes, sizeof bytes);
     return xsimd::load_aligned<Arch>(words);
   }
-  // Lane i: t[index[i] & 7], as a mask valid only where select_flag's is
+  // Lane i: t[code[i] & 7], as a mask valid only where select_flag's is
   // (its sign bit is the truth, its other bits are unspecified).
-  static M sign_lookup8(const I& table, const I& index) {
-    return M(sign_lookup(static_cast<typename I::register_type>(table), static_cast<typename I::register_type>(index)));
+  static M sign_lookup8(const I& table, const I& code) {
+    return M(sign_lookup(static_cast<typename I::register_type>(table), static_cast<typename I::register_type>(code)));
   }
 
   // An 8-entry table for lookup(): entry i & 7 for every index i the

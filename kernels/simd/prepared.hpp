@@ -165,28 +165,37 @@ struct PreparedKernel {
                               std::uint8_t* out) {
     const prepared::ProjectedLines d = lines;
     const H hs = h_source;
-    // The hemisphere test's outcome for each index code & 7 of a uniform h:
-    // T1's entry >= 0, the comparison the lanes would make.
-    [[maybe_unused]] I hemisphere_table;
-    if constexpr (H::uniform && kHasSignLookup) {
+    // With one h and a byte lookup (SSE4.1), tables of it by the code's
+    // fields: h_u and h_v by the axis a (h[(a + 1) % 3], h[(a + 2) % 3]),
+    // and the hemisphere test's outcome for each index code & 7, T1's entry
+    // >= 0: the comparison the lanes would make.
+    constexpr bool tables = H::uniform && kHasByteLookup;
+    [[maybe_unused]] F u_of_axis, v_of_axis;
+    [[maybe_unused]] I hemisphere_passes;
+    if constexpr (tables) {
+      const float* h = hs.unit;
+      const float u[4] = {h[1], h[2], h[0], 0.0f}, v[4] = {h[2], h[0], h[1], 0.0f};
+      u_of_axis = L::table4(u), v_of_axis = L::table4(v);
       float t1[8];
-      signed_components(hs.unit, t1);
+      signed_components(h, t1);
       bool passes[8];
       for (int j = 0; j < 8; ++j) passes[j] = t1[j] >= 0.0f;
-      hemisphere_table = L::sign_table8(passes);
+      hemisphere_passes = L::sign_table8(passes);
     }
     for_each_block(count, [&](std::size_t i, auto n) __attribute__((always_inline)) {
       V3<F> h;
       M h_ok;
       hs.at(i, n, h, h_ok);
       const I code = L::load_flags(d.flags + i, n);
-      const M axis_1 = L::select_flag(code, 2), axis_2 = L::select_flag(code, 4);
-      const F x = xsimd::select(axis_2, h.x, xsimd::select(axis_1, h.z, h.y));  // h_u
-      const F y = xsimd::select(axis_2, h.y, xsimd::select(axis_1, h.x, h.z));  // h_v
+      F x, y;  // h_u, h_v
       M accept;
-      if constexpr (H::uniform && kHasSignLookup) {
-        accept = L::sign_lookup8(hemisphere_table, code);
+      if constexpr (tables) {
+        x = L::entry_lookup4(u_of_axis, code), y = L::entry_lookup4(v_of_axis, code);
+        accept = L::sign_lookup8(hemisphere_passes, code);
       } else {
+        const M axis_1 = L::select_flag(code, 2), axis_2 = L::select_flag(code, 4);
+        x = xsimd::select(axis_2, h.x, xsimd::select(axis_1, h.z, h.y));
+        y = xsimd::select(axis_2, h.y, xsimd::select(axis_1, h.x, h.z));
         const F w = xsimd::select(axis_2, h.z, xsimd::select(axis_1, h.y, h.x));  // h_a
         accept = (w ^ L::sign_where(code, prepared::hemisphere_negative)) >= F(0.0f);
       }
