@@ -121,15 +121,18 @@ struct PreparedKernel {
   };
 
   // The projected frame on the folded code (kernels/prepared_layout.hpp).
-  // With one h for all lanes and a per-lane table lookup (AVX2, AVX-512),
-  // sigma*p, s and sigma_h*h_a are looked up in T1 and T2; otherwise they
-  // are chosen by masks: X = h_u, Y = h_v by the axis bits, p from X, Y by
-  // the line's steepness, s the other one (p ^ X ^ Y, bit for bit), sigma
-  // by a sign flip (an xor), and the hemisphere test from a table of its 8
-  // outcomes where the ISA has a sign-bit lookup (SSE4.1: pshufb), else from
-  // h_a chosen by the axis bits. All give the same floats (table entries are
-  // copies of h's components, negated or not) and the same comparisons, so
-  // the same bytes; the arithmetic after them is one expression.
+  // With one h for all lanes and a per-lane float lookup (AVX2, AVX-512),
+  // sigma*p, s and sigma_h*h_a are looked up in T1 and T2
+  // (frame_projected_lookup). Otherwise (frame_projected) X = h_u and Y = h_v
+  // come by the axis bits: from 4-float pshufb tables when h is one and the
+  // ISA has a byte lookup (SSE4.1), else by masks. Per line, p is X or Y by
+  // its steepness, s the other one (p ^ X ^ Y, bit for bit), sigma*p is p
+  // with its sign bit flipped (an xor); the hemisphere test is a pshufb
+  // table of its 8 outcomes (SSE4.1, one h) or sigma_h*h_a >= 0 with h_a by
+  // masks. Every operand is a copy of one of h's components or its negation,
+  // the same float T1 or T2 holds, and the table of outcomes holds T1's own
+  // comparisons, so all paths write the same bytes; the arithmetic after the
+  // operands is one expression.
   static M line_passes(const F& signed_primary, const F& secondary, const prepared::ProjectedLines& d, int l,
                        std::size_t i, std::size_t n) {
     return (signed_primary - L::load(d.k[l] + i, n) * secondary) - L::load(d.b[l] + i, n) >= F(0.0f);
