@@ -138,6 +138,20 @@ struct PreparedKernel {
     return (signed_primary - L::load(d.k[l] + i, n) * secondary) - L::load(d.b[l] + i, n) >= F(0.0f);
   }
 
+  // The mask path with one h (SSE4.1) waits on memory at 8M triangles with
+  // the hardware prefetchers alone, though it reads far below the streaming
+  // roofline: asking for each array's line 256 triangles ahead (1 KiB of a
+  // float array), once per line, was 1.2-1.3x faster there when measured
+  // (interleaved benchmark runs, distances 128-1024 tried). The tail block
+  // and the last 256 triangles need none: no address past an array.
+  static constexpr std::size_t kPrefetchAhead = 256;
+  static void prefetch_ahead(const prepared::ProjectedLines& d, std::size_t i, std::size_t count) {
+    const std::size_t at = i + kPrefetchAhead;
+    if (i % 16 != 0 || at >= count) return;  // 16 floats: one 64-byte line
+    for (int l = 0; l < 3; ++l) __builtin_prefetch(d.k[l] + at), __builtin_prefetch(d.b[l] + at);
+    if (i % 32 == 0) __builtin_prefetch(d.flags + at);  // 32 codes per line
+  }
+
   // T1 of kernels/prepared_layout.hpp: sigma*p and sigma_h*h_a by index.
   static void signed_components(const float h[3], float (&t1)[8]) {
     const float t[8] = {h[0], -h[0], h[1], -h[1], h[2], -h[2], 1.0f, 1.0f};
@@ -186,6 +200,7 @@ struct PreparedKernel {
       hemisphere_passes = L::sign_table8(passes);
     }
     for_each_block(count, [&](std::size_t i, auto n) __attribute__((always_inline)) {
+      if constexpr (H::uniform) prefetch_ahead(d, i, count);
       V3<F> h;
       M h_ok;
       hs.at(i, n, h, h_ok);
