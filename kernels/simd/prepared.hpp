@@ -91,12 +91,28 @@ struct PreparedKernel {
 
   // ---- frame --------------------------------------------------------------
 
+  // The blocks of [0, count): full ones, then the tail. The full blocks get
+  // n as a constant (width), so their loads and stores are one instruction
+  // each with no test of n left in the loop. Callers pass a block that
+  // captures local copies of its arrays and h: the output is bytes, whose
+  // stores may alias any memory the compiler cannot prove local, so
+  // anything read through a caller's reference would be reloaded per block.
+  template <class Block>
+  [[gnu::always_inline]] static void for_each_block(std::size_t count, const Block& block) {
+    std::size_t i = 0;
+    for (; i + width <= count; i += width) block(i, std::integral_constant<std::size_t, width>{});
+    if (i < count) block(i, count - i);
+  }
+
   // h for lanes [i, i+n): a uniform unit h, or loaded and normalized.
   struct UniformH {
+    static constexpr bool uniform = true;
     V3<F> h;
+    float unit[3];  // h's components, for tables built once per frame
     void at(std::size_t, std::size_t, V3<F>& out, M& ok) const { out = h, ok = F(0.0f) == F(0.0f); }
   };
   struct VaryingH {
+    static constexpr bool uniform = false;
     VectorsView v;
     void at(std::size_t i, std::size_t n, V3<F>& out, M& ok) const {
       const Unit<F> u = normalize(K::load3(v.x, v.y, v.z, i, n));
@@ -105,24 +121,51 @@ struct PreparedKernel {
   };
 
   // The projected frame on the folded code (kernels/prepared_layout.hpp).
-  // With one h for all lanes and a per-lane table lookup (AVX2, AVX-512),
-  // sigma*p, s and sigma_h*h_a are looked up in T1 and T2; otherwise they
-  // are chosen by masks: X = h_u, Y = h_v and h_a by the axis bits, p and s
-  // from X, Y by the line's steepness, sigma by a sign flip. Both give the
-  // same floats (table entries are copies of h's components, negated or not),
-  // so the same bytes; the arithmetic after them is one expression.
+  // With one h for all lanes and a per-lane float lookup (AVX2, AVX-512),
+  // sigma*p, s and sigma_h*h_a are looked up in T1 and T2
+  // (frame_projected_lookup). Otherwise (frame_projected) X = h_u and Y = h_v
+  // come by the axis bits: from 4-float pshufb tables when h is one and the
+  // ISA has a byte lookup (SSE4.1), else by masks. Per line, p is X or Y by
+  // its steepness, s the other one (p ^ X ^ Y, bit for bit), sigma*p is p
+  // with its sign bit flipped (an xor); the hemisphere test is a pshufb
+  // table of its 8 outcomes (SSE4.1, one h) or sigma_h*h_a >= 0 with h_a by
+  // masks. Every operand is a copy of one of h's components or its negation,
+  // the same float T1 or T2 holds, and the table of outcomes holds T1's own
+  // comparisons, so all paths write the same bytes; the arithmetic after the
+  // operands is one expression.
   static M line_passes(const F& signed_primary, const F& secondary, const prepared::ProjectedLines& d, int l,
                        std::size_t i, std::size_t n) {
     return (signed_primary - L::load(d.k[l] + i, n) * secondary) - L::load(d.b[l] + i, n) >= F(0.0f);
   }
 
-  static void frame_projected_lookup(const prepared::ProjectedLines& d, std::size_t count, const float h[3],
+  // The mask path with one h (SSE4.1) waits on memory at 8M triangles with
+  // the hardware prefetchers alone, though it reads far below the streaming
+  // roofline: asking for each array's line 256 triangles ahead (1 KiB of a
+  // float array), once per line, was 1.2-1.3x faster there when measured
+  // (interleaved benchmark runs, distances 128-1024 tried). The tail block
+  // and the last 256 triangles need none: no address past an array.
+  static constexpr std::size_t kPrefetchAhead = 256;
+  static void prefetch_ahead(const prepared::ProjectedLines& d, std::size_t i, std::size_t count) {
+    const std::size_t at = i + kPrefetchAhead;
+    if (i % 16 != 0 || at >= count) return;  // 16 floats: one 64-byte line
+    for (int l = 0; l < 3; ++l) __builtin_prefetch(d.k[l] + at), __builtin_prefetch(d.b[l] + at);
+    if (i % 32 == 0) __builtin_prefetch(d.flags + at);  // 32 codes per line
+  }
+
+  // T1 of kernels/prepared_layout.hpp: sigma*p and sigma_h*h_a by index.
+  static void signed_components(const float h[3], float (&t1)[8]) {
+    const float t[8] = {h[0], -h[0], h[1], -h[1], h[2], -h[2], 1.0f, 1.0f};
+    std::copy(t, t + 8, t1);
+  }
+
+  static void frame_projected_lookup(const prepared::ProjectedLines& lines, std::size_t count, const float h[3],
                                      std::uint8_t* out) {
-    const float t1v[8] = {h[0], -h[0], h[1], -h[1], h[2], -h[2], 1.0f, 1.0f};
+    const prepared::ProjectedLines d = lines;
+    float t1v[8];
+    signed_components(h, t1v);
     const float t2v[8] = {h[1], h[2], h[0], 0.0f, h[2], h[0], h[1], 0.0f};
     const F t1 = L::table8(t1v), t2 = L::table8(t2v);
-    for (std::size_t i = 0; i < count; i += width) {
-      const std::size_t n = std::min(width, count - i);
+    for_each_block(count, [&](std::size_t i, auto n) __attribute__((always_inline)) {
       const I code = L::load_flags(d.flags + i, n);
       M accept = L::lookup8(t1, code) >= F(0.0f);
 #pragma GCC unroll 3  // -O2 keeps loops rolled; the shifts must be constants
@@ -131,33 +174,61 @@ struct PreparedKernel {
         accept = accept & line_passes(L::lookup8(t1, field), L::lookup8(t2, field >> 1), d, l, i, n);
       }
       L::store_bytes(out + i, accept | L::flag(code, prepared::accept_all), n);
-    }
+    });
   }
 
   template <class H>
-  static void frame_projected(const prepared::ProjectedLines& d, std::size_t count, const H& hs,
+  static void frame_projected(const prepared::ProjectedLines& lines, std::size_t count, const H& h_source,
                               std::uint8_t* out) {
-    for (std::size_t i = 0; i < count; i += width) {
-      const std::size_t n = std::min(width, count - i);
+    const prepared::ProjectedLines d = lines;
+    const H hs = h_source;
+    // With one h and a byte lookup (SSE4.1), tables of it by the code's
+    // fields: h_u and h_v by the axis a (h[(a + 1) % 3], h[(a + 2) % 3]),
+    // and the hemisphere test's outcome for each index code & 7, T1's entry
+    // >= 0: the comparison the lanes would make.
+    constexpr bool tables = H::uniform && kHasByteLookup;
+    [[maybe_unused]] F u_of_axis, v_of_axis;
+    [[maybe_unused]] I hemisphere_passes;
+    if constexpr (tables) {
+      const float* h = hs.unit;
+      const float u[4] = {h[1], h[2], h[0], 0.0f}, v[4] = {h[2], h[0], h[1], 0.0f};
+      u_of_axis = L::table4(u), v_of_axis = L::table4(v);
+      float t1[8];
+      signed_components(h, t1);
+      bool passes[8];
+      for (int j = 0; j < 8; ++j) passes[j] = t1[j] >= 0.0f;
+      hemisphere_passes = L::sign_table8(passes);
+    }
+    for_each_block(count, [&](std::size_t i, auto n) __attribute__((always_inline)) {
+      if constexpr (H::uniform) prefetch_ahead(d, i, count);
       V3<F> h;
       M h_ok;
       hs.at(i, n, h, h_ok);
       const I code = L::load_flags(d.flags + i, n);
-      const M axis_1 = L::select_flag(code, 2), axis_2 = L::select_flag(code, 4);
-      const F x = xsimd::select(axis_2, h.x, xsimd::select(axis_1, h.z, h.y));  // h_u
-      const F y = xsimd::select(axis_2, h.y, xsimd::select(axis_1, h.x, h.z));  // h_v
-      const F w = xsimd::select(axis_2, h.z, xsimd::select(axis_1, h.y, h.x));  // h_a
-      M accept = xsimd::select(L::select_flag(code, prepared::hemisphere_negative), -w, w) >= F(0.0f);
+      F x, y;  // h_u, h_v
+      M accept;
+      if constexpr (tables) {
+        x = L::entry_lookup4(u_of_axis, code), y = L::entry_lookup4(v_of_axis, code);
+        accept = L::sign_lookup8(hemisphere_passes, code);
+      } else {
+        const M axis_1 = L::select_flag(code, 2), axis_2 = L::select_flag(code, 4);
+        x = xsimd::select(axis_2, h.x, xsimd::select(axis_1, h.z, h.y));
+        y = xsimd::select(axis_2, h.y, xsimd::select(axis_1, h.x, h.z));
+        const F w = xsimd::select(axis_2, h.z, xsimd::select(axis_1, h.y, h.x));  // h_a
+        accept = (w ^ L::sign_where(code, prepared::hemisphere_negative)) >= F(0.0f);
+      }
+      const F x_xor_y = x ^ y;
 #pragma GCC unroll 3  // -O2 keeps loops rolled; the shifts must be constants
       for (int l = 0; l < 3; ++l) {
-        const M not_steep = L::select_flag(code, prepared::line_not_steep(l));
-        const F primary = xsimd::select(not_steep, y, x), secondary = xsimd::select(not_steep, x, y);
-        const F signed_primary =
-            xsimd::select(L::select_flag(code, prepared::line_negative(l)), -primary, primary);
+        const F primary = xsimd::select(L::select_flag(code, prepared::line_not_steep(l)), y, x);
+        const F secondary = primary ^ x_xor_y;
+        const F signed_primary = primary ^ L::sign_where(code, prepared::line_negative(l));
         accept = accept & line_passes(signed_primary, secondary, d, l, i, n);
       }
-      L::store_bytes(out + i, accept | L::select_flag(code, prepared::accept_all) | (!h_ok), n);
-    }
+      accept = accept | L::select_flag(code, prepared::accept_all);
+      if constexpr (!H::uniform) accept = accept | !h_ok;
+      L::store_bytes(out + i, accept, n);
+    });
   }
 
   template <class H>
@@ -190,7 +261,9 @@ struct PreparedKernel {
     }
   }
 
-  static UniformH uniform(const float unit_h[3]) { return {{F(unit_h[0]), F(unit_h[1]), F(unit_h[2])}}; }
+  static UniformH uniform(const float unit_h[3]) {
+    return {{F(unit_h[0]), F(unit_h[1]), F(unit_h[2])}, {unit_h[0], unit_h[1], unit_h[2]}};
+  }
 
   static void projected_uniform(const prepared::ProjectedLines& d, std::size_t n, const float h[3], std::uint8_t* o) {
     if constexpr (kHasLookup)
