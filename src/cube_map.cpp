@@ -51,6 +51,26 @@ Range face_range(double cs, double cw, double radius) {
 
 }  // namespace
 
+CubeMap::CubeMap(std::uint32_t resolution) : r_(resolution), border_tangent_(std::size_t(resolution) + 1) {
+  for (std::uint32_t i = 0; i <= r_; ++i) border_tangent_[i] = std::tan(-kQuarter + double(i) * (kPi / 2) / double(r_));
+  border_tangent_[0] = -1.0;
+  border_tangent_[r_] = 1.0;
+}
+
+// step_of(atan(t), R) for t in [-1, 1]: the last border at or below t. A
+// guess from an atan approximation (within 0.0015 rad, a few cells at R =
+// 4096), then the border tangents decide. tan is increasing on
+// [-pi/4, pi/4], so t >= tan(border) is angle >= border; both sides carry
+// ~1e-16 of rounding, within boxes()' 1e-9 pad.
+std::uint32_t CubeMap::step_of_tangent(double t) const {
+  const double a = std::fabs(t);
+  const double approx = kQuarter * t + t * (1 - a) * (0.2447 + 0.0663 * a);
+  std::uint32_t i = step_of(approx, r_);
+  while (i > 0 && t < border_tangent_[i]) --i;
+  while (i + 1 < r_ && t >= border_tangent_[i + 1]) ++i;
+  return i;
+}
+
 std::uint32_t CubeMap::cell_of(double x, double y, double z) const {
   const double c[3] = {x, y, z};
   const double m[3] = {std::fabs(x), std::fabs(y), std::fabs(z)};
@@ -58,9 +78,9 @@ std::uint32_t CubeMap::cell_of(double x, double y, double z) const {
   if (m[1] > m[0]) axis = 1;
   if (m[2] > m[axis]) axis = 2;
   const std::uint32_t face = 2 * axis + (c[axis] < 0 ? 1 : 0);
-  const double w = m[axis];
-  const std::uint32_t i = step_of(std::atan2(c[(axis + 1) % 3], w), r_);
-  const std::uint32_t j = step_of(std::atan2(c[(axis + 2) % 3], w), r_);
+  const double w = m[axis];  // >= |c[u]|, |c[v]|: the tangents are in [-1, 1]
+  const std::uint32_t i = step_of_tangent(c[(axis + 1) % 3] / w);
+  const std::uint32_t j = step_of_tangent(c[(axis + 2) % 3] / w);
   return cell(face, i, j);
 }
 

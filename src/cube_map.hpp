@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace glint::detail {
 
@@ -36,12 +37,15 @@ struct CellBox {
 
 class CubeMap {
  public:
-  explicit CubeMap(std::uint32_t resolution) : r_(resolution) {}
+  explicit CubeMap(std::uint32_t resolution);
   std::uint32_t resolution() const { return r_; }
   std::uint32_t cell_count() const { return 6 * r_ * r_; }
   std::uint32_t cell(std::uint32_t face, std::uint32_t i, std::uint32_t j) const { return (face * r_ + j) * r_ + i; }
 
-  // The cell holding direction x (finite, not zero; any length).
+  // The cell holding direction x (finite, not zero; any length). Found by
+  // comparing the tangents x[u] / |x[axis]| with the cell borders' (no
+  // atan2): the same cell as the angles', except within the double
+  // rounding (~1e-16 rad) of a border, which boxes() pads by 1e-9.
   std::uint32_t cell_of(double x, double y, double z) const;
 
   // Boxes (at most one per face) whose union holds every cell that meets the
@@ -57,7 +61,10 @@ class CubeMap {
   int boxes_near(const FaceView& v, double radius, double sine, CellBox out[6]) const;
 
  private:
+  std::uint32_t step_of_tangent(double t) const;
+
   std::uint32_t r_;
+  std::vector<double> border_tangent_;  // tan(-pi/4 + i (pi/2) / R), i = 0..R
 };
 
 }  // namespace glint::detail

@@ -93,8 +93,8 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris) {
   const dispatch::Kernels& k = dispatch::active_kernels();
   const std::size_t n = tris.count;
   Filings out;
-  out.caps.resize(n);
-  out.route.resize(n);
+  out.caps = AlignedArray<StoredCap>(n);
+  out.route = AlignedArray<std::uint8_t>(n);
   ChunkForms f;
   for (std::size_t first = 0; first < n; first += kChunk) {
     const std::size_t m = std::min(kChunk, n - first);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "aligned_floats.hpp"
 #include "cube_map.hpp"
 #include "glint/glint.hpp"
 
@@ -23,13 +24,13 @@ struct StoredCap {
 };
 
 struct Filings {
-  std::vector<StoredCap> caps;  // one per triangle
+  AlignedArray<StoredCap> caps;  // one per triangle (written once: no zero fill)
   // Second caps (exact's second piece near the antipode, docs/index.md §2), by
   // ascending triangle.
   std::vector<std::pair<std::uint32_t, StoredCap>> second;
   // prepare(method)'s route of each triangle (prepared::Route: main_pass,
   // to_cone, to_exact), one per triangle.
-  std::vector<std::uint8_t> route;
+  AlignedArray<std::uint8_t> route;
 };
 
 // The caps of every triangle of `tris` for Method::safe or Method::exact,

@@ -125,7 +125,7 @@ std::vector<Level> levels_from(std::uint32_t finest) {
 // quarter of the filed caps have radius at most rho_q: R = kCapPerCell *
 // (pi/2) / rho_q files them at the finest level), coarse enough that all
 // levels' cells (about 8 R^2) cost at most ~1 byte per triangle.
-std::uint32_t default_finest(const std::vector<detail::StoredCap>& caps) {
+std::uint32_t default_finest(const AlignedArray<detail::StoredCap>& caps) {
   const std::size_t n = caps.size();
   const std::size_t stride = std::max<std::size_t>(1, n / 65536);
   std::vector<float> radii;
@@ -347,7 +347,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
 
   // 1. Each triangle's filing cap (and second cap), from its prepared forms.
   detail::Filings filings = detail::file_triangles(method, tris);
-  std::vector<detail::StoredCap>& caps = filings.caps;
+  AlignedArray<detail::StoredCap>& caps = filings.caps;
 
   // 2. The levels, and each cap's level and cell: a global cell number, or
   // none (the overflow list).
@@ -362,7 +362,8 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const Level& level = d.levels[std::size_t(l)];
     return level.first + level.map.cell_of(c.centre[0], c.centre[1], c.centre[2]);
   };
-  std::vector<std::uint32_t> slot(n), second_slot(filings.second.size());
+  AlignedArray<std::uint32_t> slot(n);  // written for every triangle below
+  std::vector<std::uint32_t> second_slot(filings.second.size());
   std::vector<std::uint32_t> count(total_cells + 1, 0);
   for (std::size_t t = 0, next = 0; t < n; ++t) {
     slot[t] = slot_of(caps[t]);

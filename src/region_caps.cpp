@@ -21,10 +21,25 @@ using glm::dvec2;
 using glm::dvec3;
 
 // Beyond this a cap is no use to the index (and the arguments below want
-// every corner within 90° of the centre).
-constexpr double kLargestCentreCosine = 0.17;  // ~80°
+// every corner within 90° of the centre): a corner's cosine to the centre
+// at least 0.17 (~80°), i.e. its chord |c - p|^2 = 2 - 2 c.p at most 1.66.
+constexpr double kLongestChord2 = 2 * (1 - 0.17);
 
 bool finite(double x) { return std::isfinite(x); }
+
+// An upper bound of the arc 2 asin(chord / 2) of a chord in [0, 1.5]
+// (beyond, the exact arc), without trigonometry. asin y = sum_k a_k
+// y^(2k+1) with a_0 = 1, a_1 = 1/6, a_2 = 3/40 and a_k decreasing, so for
+// 0 <= y < 1: asin y <= y + y^3/6 + (3/40) y^5 / (1 - y^2). At y = 0.64 (the
+// 80° caps) that is 0.4% above asin, 3e-8 at 0.1 (11°), 3e-16 at 0.005; the double
+// rounding here (a few 1e-16 relative) is far inside the caps' slack.
+// docs/index.md §2.
+double arc_bound(double chord) {
+  const double y = chord / 2;
+  if (!(y <= 0.75)) return 2 * std::asin(std::min(1.0, y));
+  const double y2 = y * y;
+  return 2 * (y + y * y2 * (1.0 / 6.0 + (3.0 / 40.0) * y2 / (1 - y2)));
+}
 
 // Rounding of the double arithmetic below (relative ~1e-16, amplified at
 // most 1e9 by the conditioning limits) and of storing nothing else: 1e-6 rad
@@ -37,17 +52,22 @@ Cap with_slack(Cap c) {
 // The cap centred on normalize(sum of the points) through the farthest one.
 // For unit points p with c.p >= m >= 0, every unit x = sum l_i p_i / |...|
 // (l >= 0) has c.x >= m sum l_i / |sum l_i p_i| >= m: the cap holds the
-// points' whole positive hull on the sphere.
+// points' whole positive hull on the sphere. The farthest point is the one
+// of longest chord |c - p| (c.p = 1 - |c - p|^2 / 2), and the radius is an
+// upper bound of that chord's arc (arc_bound), with no acos.
 std::optional<Cap> cap_through(const dvec3* p, int n) {
   dvec3 sum(0.0);
   for (int i = 0; i < n; ++i) sum += p[i];
   const double length = glm::length(sum);
   if (!(length > 0)) return std::nullopt;
   const dvec3 c = sum / length;
-  double lowest = 1.0;
-  for (int i = 0; i < n; ++i) lowest = std::min(lowest, glm::dot(c, glm::normalize(p[i])));
-  if (!(lowest >= kLargestCentreCosine)) return std::nullopt;
-  return with_slack({{c.x, c.y, c.z}, std::acos(std::min(1.0, lowest))});
+  double longest2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const dvec3 d = c - glm::normalize(p[i]);
+    longest2 = std::max(longest2, glm::dot(d, d));
+  }
+  if (!(longest2 <= kLongestChord2)) return std::nullopt;  // also NaN
+  return with_slack({{c.x, c.y, c.z}, arc_bound(std::sqrt(longest2))});
 }
 
 // The accepted set of the exact test as a translated cone (below): the
@@ -214,12 +234,12 @@ std::optional<Cap> cone_region(const float axis[3], float limit2) {
   const double chord = std::sqrt(double(limit2)) * (1 + filing::cone_relative) + filing::cone_absolute;
   if (!(chord < 1.28)) return std::nullopt;  // ~80°
   const dvec3 c = a / length;
-  return with_slack({{c.x, c.y, c.z}, 2 * std::asin(chord / 2)});
+  return with_slack({{c.x, c.y, c.z}, arc_bound(chord)});
 }
 
 Cap enclosing(const Cap& a, const Cap& b) {
   const dvec3 ca(a.centre[0], a.centre[1], a.centre[2]), cb(b.centre[0], b.centre[1], b.centre[2]);
-  const double between = std::acos(std::clamp(glm::dot(ca, cb), -1.0, 1.0));
+  const double between = arc_bound(glm::length(ca - cb));  // an upper bound of their angle
   return with_slack({{ca.x, ca.y, ca.z}, std::max(a.radius, between + b.radius)});
 }
 
