@@ -1,7 +1,9 @@
 // NormalIndex against the prepared full scan it replaces, on the default
 // scene tessellated at three sizes, random h: build time, memory, query time.
 //
-// Names: index/<method>/build/<triangles>, index/<method>/<isa>/query/<triangles>,
+// Names: index/<method>/build/<triangles> (and build_threads:2/<triangles>:
+// IndexOptions::threads = Threads::all on two threads, real time),
+// index/<method>/<isa>/query/<triangles>,
 // index/<method>/<isa>/scan/<triangles> (detect(Prepared) with uniform h: the
 // scan a renderer would otherwise run). Each query and scan iteration takes
 // the next of 4096 random unit h.
@@ -13,6 +15,7 @@
 // median normal spread (per triangle, the largest angle between two of its
 // corner normals, in degrees) and the strategy the index chose.
 #include <benchmark/benchmark.h>
+#include <oneapi/tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -134,6 +137,22 @@ void build(benchmark::State& state, Method m, int level) {
   if (level < 0) state.counters["median_spread_degrees"] = median_spread_degrees(s.tris);
 }
 
+// The same build with IndexOptions::threads = Threads::all on at most
+// `threads` oneTBB threads (the calling one included), against build above.
+void build_threaded(benchmark::State& state, Method m, int level, int threads) {
+  const auto& s = scene(level);
+  reset_isa();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  IndexOptions options;
+  options.threads = Threads::all;
+  for (auto _ : state) {
+    NormalIndex index = NormalIndex::build(m, s.tris.view(), options);
+    benchmark::DoNotOptimize(index);
+  }
+  state.counters["triangles"] = double(s.tris.size());
+  state.counters["threads"] = threads;
+}
+
 void query(benchmark::State& state, Method m, Isa isa, int level) {
   const auto& s = scene(level);
   const NormalIndex& index = index_of(m, level);
@@ -172,6 +191,9 @@ void register_index() {
     for (auto [level, n] : sizes) {
       benchmark::RegisterBenchmark(("index/" + method + "/build/" + n).c_str(), build, m, level)
           ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("index/" + method + "/build_threads:2/" + n).c_str(), build_threaded, m, level, 2)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
       for (Isa isa : supported_isas()) {
         const std::string prefix = "index/" + method + "/" + std::string(to_string(isa)) + "/";
         benchmark::RegisterBenchmark((prefix + "query/" + n).c_str(), query, m, isa, level)

@@ -6,6 +6,8 @@
 #include <optional>
 
 #include <glm/geometric.hpp>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
 
 #include "aligned_floats.hpp"
 #include "dispatch/kernels.hpp"
@@ -89,27 +91,39 @@ Cap StoredCap::widened() const {
   return {{c.x, c.y, c.z}, double(radius) + 5e-7};
 }
 
-Filings file_triangles(Method method, const TriangleNormalsView& tris) {
+Filings file_triangles(Method method, const TriangleNormalsView& tris, Threads threads) {
   const dispatch::Kernels& k = dispatch::active_kernels();
   const std::size_t n = tris.count;
   Filings out;
   out.caps = AlignedArray<StoredCap>(n);
   out.route = AlignedArray<std::uint8_t>(n);
-  ChunkForms f;
-  for (std::size_t first = 0; first < n; first += kChunk) {
-    const std::size_t m = std::min(kChunk, n - first);
-    const TriangleNormalsView v = slice(tris, first, m);
-    if (method == Method::safe) k.prepare_projected(Method::safe, v, f.projected(), f.line_route);
-    k.prepare_exact(v, f.exact(), f.plane_route);
-    k.prepare_cone(v, f.cone());
-    for (std::size_t i = 0; i < m; ++i) {
-      const Filing filing = filing_of(method, f, i);
-      out.caps[first + i] = store(filing);
-      out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
-      if (filing.cap && filing.antipodal)
-        out.second.emplace_back(std::uint32_t(first + i), store({filing.antipodal, filing.holds_inside}));
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  // Second caps per chunk, joined in chunk order (they are rare).
+  std::vector<std::vector<std::pair<std::uint32_t, StoredCap>>> seconds(chunks);
+  const auto file_chunks = [&](std::size_t begin, std::size_t end) {
+    ChunkForms f;
+    for (std::size_t chunk = begin; chunk < end; ++chunk) {
+      const std::size_t first = chunk * kChunk, m = std::min(kChunk, n - first);
+      const TriangleNormalsView v = slice(tris, first, m);
+      if (method == Method::safe) k.prepare_projected(Method::safe, v, f.projected(), f.line_route);
+      k.prepare_exact(v, f.exact(), f.plane_route);
+      k.prepare_cone(v, f.cone());
+      for (std::size_t i = 0; i < m; ++i) {
+        const Filing filing = filing_of(method, f, i);
+        out.caps[first + i] = store(filing);
+        out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
+        if (filing.cap && filing.antipodal)
+          seconds[chunk].emplace_back(std::uint32_t(first + i), store({filing.antipodal, filing.holds_inside}));
+      }
     }
+  };
+  if (threads == Threads::calling || chunks < 2) {
+    file_chunks(0, chunks);
+  } else {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 4),
+                      [&](const tbb::blocked_range<std::size_t>& r) { file_chunks(r.begin(), r.end()); });
   }
+  for (auto& s : seconds) out.second.insert(out.second.end(), s.begin(), s.end());
   return out;
 }
 

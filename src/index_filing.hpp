@@ -34,7 +34,8 @@ struct Filings {
 };
 
 // The caps of every triangle of `tris` for Method::safe or Method::exact,
-// with the active ISA's prepare kernels.
-Filings file_triangles(Method, const TriangleNormalsView& tris);
+// with the active ISA's prepare kernels; Threads::all: chunks on oneTBB's
+// workers (the same Filings).
+Filings file_triangles(Method, const TriangleNormalsView& tris, Threads threads = Threads::calling);
 
 }  // namespace glint::detail

@@ -15,6 +15,8 @@
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
 
 #include "aligned_floats.hpp"
 #include "checks.hpp"
@@ -138,6 +140,16 @@ std::uint32_t default_finest(const AlignedArray<detail::StoredCap>& caps) {
   const double by_caps = kCapPerCell * (kPi / 2) / rho;
   const double by_memory = std::sqrt(double(n) / 32.0);
   return std::uint32_t(std::clamp(std::floor(std::min(by_caps, by_memory)), 1.0, double(kMaxResolution)));
+}
+
+// f(begin, end) over [0, n) in pieces: on the calling thread, or on
+// oneTBB's workers (pieces of at least 16384).
+template <class F>
+void for_ranges(std::size_t n, Threads threads, F&& f) {
+  constexpr std::size_t grain = 16384;
+  if (threads == Threads::calling || n < 2 * grain) return f(std::size_t{0}, n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                    [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
 }
 
 // The finest level whose caps may be this wide, or -1 (overflow).
@@ -346,7 +358,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   d.count = n;
 
   // 1. Each triangle's filing cap (and second cap), from its prepared forms.
-  detail::Filings filings = detail::file_triangles(method, tris);
+  detail::Filings filings = detail::file_triangles(method, tris, options.threads);
   AlignedArray<detail::StoredCap>& caps = filings.caps;
 
   // 2. The levels, and each cap's level and cell: a global cell number, or
@@ -362,13 +374,17 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const Level& level = d.levels[std::size_t(l)];
     return level.first + level.map.cell_of(c.centre[0], c.centre[1], c.centre[2]);
   };
-  AlignedArray<std::uint32_t> slot(n);  // written for every triangle below
+  // Each cap's cell is its own (on oneTBB's workers with Threads::all);
+  // then, in order, both pieces or neither, and the cells' counts.
+  AlignedArray<std::uint32_t> slot(n);  // written for every triangle
+  for_ranges(n, options.threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) slot[t] = slot_of(caps[t]);
+  });
   std::vector<std::uint32_t> second_slot(filings.second.size());
+  for (std::size_t e = 0; e < filings.second.size(); ++e) second_slot[e] = slot_of(filings.second[e].second);
   std::vector<std::uint32_t> count(total_cells + 1, 0);
   for (std::size_t t = 0, next = 0; t < n; ++t) {
-    slot[t] = slot_of(caps[t]);
     if (next < filings.second.size() && filings.second[next].first == t) {
-      second_slot[next] = slot_of(filings.second[next].second);
       if (second_slot[next] == none) slot[t] = none;  // both pieces or neither
       if (slot[t] != none) ++count[second_slot[next]];
       ++next;

@@ -54,20 +54,25 @@ Cap with_slack(Cap c) {
 // (l >= 0) has c.x >= m sum l_i / |sum l_i p_i| >= m: the cap holds the
 // points' whole positive hull on the sphere. The farthest point is the one
 // of longest chord |c - p| (c.p = 1 - |c - p|^2 / 2), and the radius is an
-// upper bound of that chord's arc (arc_bound), with no acos.
+// upper bound of that chord's arc (arc_bound), with no acos. The callers'
+// points are unit up to their double rounding; rather than normalizing
+// each, the chord to p/|p| is bounded by |c - p| + ||p| - 1| and
+// ||p| - 1| <= ||p|^2 - 1|.
 std::optional<Cap> cap_through(const dvec3* p, int n) {
   dvec3 sum(0.0);
   for (int i = 0; i < n; ++i) sum += p[i];
   const double length = glm::length(sum);
   if (!(length > 0)) return std::nullopt;
-  const dvec3 c = sum / length;
-  double longest2 = 0.0;
+  const dvec3 c = sum * (1 / length);
+  double longest2 = 0.0, off_unit = 0.0;
   for (int i = 0; i < n; ++i) {
-    const dvec3 d = c - glm::normalize(p[i]);
+    const dvec3 d = c - p[i];
     longest2 = std::max(longest2, glm::dot(d, d));
+    off_unit = std::max(off_unit, std::fabs(glm::dot(p[i], p[i]) - 1));
   }
-  if (!(longest2 <= kLongestChord2)) return std::nullopt;  // also NaN
-  return with_slack({{c.x, c.y, c.z}, arc_bound(std::sqrt(longest2))});
+  const double longest = std::sqrt(longest2) + off_unit;
+  if (!(longest * longest <= kLongestChord2)) return std::nullopt;  // also NaN
+  return with_slack({{c.x, c.y, c.z}, arc_bound(longest)});
 }
 
 // The accepted set of the exact test as a translated cone (below): the

@@ -622,3 +622,51 @@ TEST_CASE("index: plans and the automatic rule") {
   }
 }
 
+
+// IndexOptions::threads = Threads::all files the triangles on oneTBB's
+// workers (chunks of the filing pass, pieces of the cell pass): the same
+// index as the calling thread's, entry for entry. A mesh of 65K noisy
+// triangles (many chunks and pieces), random soups and antipodal slivers
+// (second caps from several chunks, joined in order), on cells and on a
+// culled scan (its plan reads the threaded filings).
+TEST_CASE("index: a threaded build is the calling thread's index") {
+  Soup s = noisy_sphere(6, 0.05, 21);  // 81,920 triangles
+  for (std::uint64_t seed : {31u, 32u}) {
+    const Soup r = random_soup(seed);
+    for (std::size_t i = 0; i < r.size(); ++i) s.push(r.corner(i, 0), r.corner(i, 1), r.corner(i, 2));
+  }
+  std::vector<glm::vec3> antipodes;
+  push_antipodal_slivers(s, antipodes, 40, 23);
+  const auto v = s.view();
+  for (Method m : {Method::safe, Method::exact})
+    for (glint::IndexPlan plan : {glint::IndexPlan::cells, glint::IndexPlan::culled_scan}) {
+      CAPTURE(glint::to_string(m));
+      CAPTURE(int(plan));
+      glint::IndexOptions serial, threaded;
+      serial.plan = threaded.plan = plan;
+      threaded.threads = glint::Threads::all;
+      const NormalIndex a = NormalIndex::build(m, v, serial), b = NormalIndex::build(m, v, threaded);
+      CHECK(a.strategy() == b.strategy());
+      CHECK(a.resolution() == b.resolution());
+      CHECK(a.levels() == b.levels());
+      CHECK(a.filed_entries() == b.filed_entries());
+      CHECK(a.overflow_count() == b.overflow_count());
+      CHECK(a.largest_cell() == b.largest_cell());
+      CHECK(a.scan_blocks() == b.scan_blocks());
+      CHECK(a.memory_bytes() == b.memory_bytes());
+      std::vector<glm::vec3> probes = probe_directions(s, a.resolution(), 5, scaled(300));
+      probes.insert(probes.end(), antipodes.begin(), antipodes.end());
+      std::vector<std::uint32_t> hits_a, hits_b;
+      for (std::size_t p = 0; p < probes.size(); ++p) {
+        a.query(probes[p], hits_a);
+        b.query(probes[p], hits_b);
+        REQUIRE(hits_a == hits_b);
+        if (p % 8 == 0) REQUIRE(hits_b == detect_scan(m, v, probes[p]));
+        if (p % 16 == 0) {
+          a.query_spot(probes[p], glint::Spot{64.0f}, hits_a);
+          b.query_spot(probes[p], glint::Spot{64.0f}, hits_b);
+          REQUIRE(hits_a == hits_b);
+        }
+      }
+    }
+}

@@ -89,6 +89,8 @@ enum class IndexPlan : std::uint8_t {
   plain_scan,   // IndexStrategy::scan without blocks
 };
 
+enum class Threads : std::uint8_t;  // glint/mesh.hpp: calling, all
+
 struct IndexOptions {
   // Cells per cube-face side of the finest level, R in [1, 4096]; coarser
   // levels halve it down to 1. 0: chosen from the triangles (fine enough
@@ -99,6 +101,10 @@ struct IndexOptions {
   // IndexPlan::cells (another plan with it throws std::invalid_argument).
   std::uint32_t resolution = 0;
   IndexPlan plan = IndexPlan::automatic;
+  // Who files the triangles (their caps and cells, most of build()'s time):
+  // Threads::all splits them over oneTBB's workers. The index is the same
+  // either way.
+  Threads threads = Threads{};  // Threads::calling
 };
 
 class NormalIndex {
