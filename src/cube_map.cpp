@@ -58,13 +58,14 @@ CubeMap::CubeMap(std::uint32_t resolution) : r_(resolution), border_tangent_(std
 }
 
 // step_of(atan(t), R) for t in [-1, 1]: the last border at or below t. A
-// guess from an atan approximation (within 0.0015 rad, a few cells at R =
+// guess from an atan polynomial (Abramowitz & Stegun 4.4.47, within 1.2e-5
+// rad: the right cell but within that of a border, ~5% of guesses at R =
 // 4096), then the border tangents decide. tan is increasing on
 // [-pi/4, pi/4], so t >= tan(border) is angle >= border; both sides carry
 // ~1e-16 of rounding, within boxes()' 1e-9 pad.
 std::uint32_t CubeMap::step_of_tangent(double t) const {
-  const double a = std::fabs(t);
-  const double approx = kQuarter * t + t * (1 - a) * (0.2447 + 0.0663 * a);
+  const double t2 = t * t;
+  const double approx = t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
   std::uint32_t i = step_of(approx, r_);
   while (i > 0 && t < border_tangent_[i]) --i;
   while (i + 1 < r_ && t >= border_tangent_[i + 1]) ++i;

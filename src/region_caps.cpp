@@ -131,13 +131,14 @@ std::optional<Cap> exact_region(const float normal[9], const float tolerance[3])
   if (!(x0_2 < 0.81)) return std::nullopt;  // the argument needs |x0| < 1
   dvec3 corner[3];
   double s = 0;
+  const double inverse_det = 1 / std::fabs(det);
   for (int e = 0; e < 3; ++e) {
     const double wl = glm::length(w[e]);
     const dvec3 unit = w[e] * (sign / wl);
     const double b = glm::dot(x0, unit);
     const double t = -b + std::sqrt(b * b - x0_2 + 1);
     corner[e] = x0 + t * unit;
-    s += delta[e] * wl / std::fabs(det) / t;
+    s += delta[e] * wl * inverse_det / t;
   }
   if (!(s < 0.9)) return std::nullopt;  // ... and S < 1
   return cap_through(corner, 3);
@@ -206,14 +207,17 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
     c[l] = bl - delta;
   }
   dvec2 q[3];
+  const double g_length[3] = {glm::length(g[0]), glm::length(g[1]), glm::length(g[2])};
   for (int l = 0; l < 3; ++l) {
     const int i = (l + 1) % 3, j = (l + 2) % 3;  // q[l]: where lines i and j meet
     const double det = g[i].x * g[j].y - g[i].y * g[j].x;
-    if (!(std::fabs(det) >= 1e-9 * glm::length(g[i]) * glm::length(g[j]))) return std::nullopt;
-    q[l] = dvec2((c[i] * g[j].y - c[j] * g[i].y) / det, (g[i].x * c[j] - g[j].x * c[i]) / det);
+    if (!(std::fabs(det) >= 1e-9 * g_length[i] * g_length[j])) return std::nullopt;
+    const double inverse = 1 / det;
+    q[l] = dvec2((c[i] * g[j].y - c[j] * g[i].y) * inverse, (g[i].x * c[j] - g[j].x * c[i]) * inverse);
+    const double q2 = glm::dot(q[l], q[l]);
     const double inside = glm::dot(g[l], q[l]) - c[l];
-    if (!(inside > 1e-12 * (glm::length(g[l]) * glm::length(q[l]) + std::fabs(c[l])))) return std::nullopt;
-    if (!(glm::dot(q[l], q[l]) <= (1 - 1e-6) * (1 - 1e-6))) return std::nullopt;
+    if (!(inside > 1e-12 * (g_length[l] * std::sqrt(q2) + std::fabs(c[l])))) return std::nullopt;
+    if (!(q2 <= (1 - 1e-6) * (1 - 1e-6))) return std::nullopt;
   }
   dvec3 lifted[3];
   for (int l = 0; l < 3; ++l) {
