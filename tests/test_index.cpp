@@ -630,13 +630,23 @@ TEST_CASE("index: plans and the automatic rule") {
 // (second caps from several chunks, joined in order), on cells and on a
 // culled scan (its plan reads the threaded filings).
 TEST_CASE("index: a threaded build is the calling thread's index") {
-  Soup s = noisy_sphere(6, 0.05, 21);  // 81,920 triangles
+  // The slivers spread one per ~2,000 triangles, so that their second caps
+  // come from many chunks.
+  const Soup sphere = noisy_sphere(6, 0.05, 21);  // 81,920 triangles
+  Soup slivers, s;
+  std::vector<glm::vec3> antipodes;
+  push_antipodal_slivers(slivers, antipodes, 40, 23);
+  for (std::size_t i = 0; i < sphere.size(); ++i) {
+    s.push(sphere.corner(i, 0), sphere.corner(i, 1), sphere.corner(i, 2));
+    if (i % 2000 == 1000 && i / 2000 < slivers.size()) {
+      const std::size_t k = i / 2000;
+      s.push(slivers.corner(k, 0), slivers.corner(k, 1), slivers.corner(k, 2));
+    }
+  }
   for (std::uint64_t seed : {31u, 32u}) {
     const Soup r = random_soup(seed);
     for (std::size_t i = 0; i < r.size(); ++i) s.push(r.corner(i, 0), r.corner(i, 1), r.corner(i, 2));
   }
-  std::vector<glm::vec3> antipodes;
-  push_antipodal_slivers(s, antipodes, 40, 23);
   const auto v = s.view();
   for (Method m : {Method::safe, Method::exact})
     for (glint::IndexPlan plan : {glint::IndexPlan::cells, glint::IndexPlan::culled_scan}) {
@@ -654,14 +664,15 @@ TEST_CASE("index: a threaded build is the calling thread's index") {
       CHECK(a.largest_cell() == b.largest_cell());
       CHECK(a.scan_blocks() == b.scan_blocks());
       CHECK(a.memory_bytes() == b.memory_bytes());
-      std::vector<glm::vec3> probes = probe_directions(s, a.resolution(), 5, scaled(300));
-      probes.insert(probes.end(), antipodes.begin(), antipodes.end());
+      std::vector<glm::vec3> probes = antipodes;  // each checked against the scan
+      const auto more = probe_directions(s, a.resolution(), 5, scaled(300));
+      probes.insert(probes.end(), more.begin(), more.end());
       std::vector<std::uint32_t> hits_a, hits_b;
       for (std::size_t p = 0; p < probes.size(); ++p) {
         a.query(probes[p], hits_a);
         b.query(probes[p], hits_b);
         REQUIRE(hits_a == hits_b);
-        if (p % 8 == 0) REQUIRE(hits_b == detect_scan(m, v, probes[p]));
+        if (p < antipodes.size() || p % 8 == 0) REQUIRE(hits_b == detect_scan(m, v, probes[p]));
         if (p % 16 == 0) {
           a.query_spot(probes[p], glint::Spot{64.0f}, hits_a);
           b.query_spot(probes[p], glint::Spot{64.0f}, hits_b);
