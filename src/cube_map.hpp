@@ -11,6 +11,7 @@
 // sphere.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +42,7 @@ class CubeMap {
   std::uint32_t resolution() const { return r_; }
   std::uint32_t cell_count() const { return 6 * r_ * r_; }
   std::uint32_t cell(std::uint32_t face, std::uint32_t i, std::uint32_t j) const { return (face * r_ + j) * r_ + i; }
+  std::size_t table_bytes() const { return border_tangent_.size() * sizeof(double); }  // cell_of's table
 
   // The cell holding direction x (finite, not zero; any length). Found by
   // comparing the tangents x[u] / |x[axis]| with the cell borders' (no

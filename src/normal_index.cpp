@@ -608,7 +608,9 @@ std::size_t NormalIndex::memory_bytes() const noexcept {
   if (!data_) return 0;
   const Data& d = *data_;
   const std::size_t words = d.ids.size() + d.cell_begin.size() + d.overflow_ids.size() + d.spot_ids.size();
-  return sizeof(Data) + d.levels.size() * sizeof(Level) + d.records.size() * sizeof(float) +
+  std::size_t tables = 0;
+  for (const Level& level : d.levels) tables += level.map.table_bytes();
+  return sizeof(Data) + d.levels.size() * sizeof(Level) + tables + d.records.size() * sizeof(float) +
          words * sizeof(std::uint32_t) + d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() +
          d.spot_normals.bytes() + d.scan.bytes();
 }
