@@ -99,7 +99,10 @@ bool build(std::mt19937_64& rng, Input& in, real& E) {
   const glm::dvec3 a(double(X.v[0]), double(X.v[1]), double(X.v[2]));
   const glm::dvec3 other = std::fabs(a.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 e1 = glm::normalize(glm::cross(a, other)), e2 = glm::cross(a, e1);
-  const double S = log_uniform(rng, 24 * double(kU), 1.5);
+  // S from its floor in the proof, spot_absolute + cone_absolute (the least
+  // reach plus the least cap radius), up to a wide cap.
+  const double least = double(glint::margins::spot_absolute) + double(glint::margins::cone_absolute);
+  const double S = log_uniform(rng, least, 1.5);
   const double theta = 2 * std::asin(S / 2), phi = uniform(rng, 0, 6.283185307179586);
   const glm::dvec3 dir = std::cos(theta) * a + std::sin(theta) * (std::cos(phi) * e1 + std::sin(phi) * e2);
   in.w = glm::vec3(dir * uniform(rng, 0.05, 2.0));
