@@ -144,10 +144,13 @@ struct PreparedKernel {
   // float array), once per line, was 1.2-1.3x faster there when measured
   // (interleaved benchmark runs, distances 128-1024 tried). The tail block
   // and the last 256 triangles need none: no address past an array.
+  // Inlined always: as a function GCC finds it free of side effects (it
+  // models none for a prefetch) and drops the calls.
   static constexpr std::size_t kPrefetchAhead = 256;
-  static void prefetch_ahead(const prepared::ProjectedLines& d, std::size_t i, std::size_t count) {
+  [[gnu::always_inline]] static void prefetch_ahead(const prepared::ProjectedLines& d, std::size_t i, std::size_t count) {
     const std::size_t at = i + kPrefetchAhead;
     if (i % 16 != 0 || at >= count) return;  // 16 floats: one 64-byte line
+#pragma GCC unroll 3  // the pointers stay in registers
     for (int l = 0; l < 3; ++l) __builtin_prefetch(d.k[l] + at), __builtin_prefetch(d.b[l] + at);
     if (i % 32 == 0) __builtin_prefetch(d.flags + at);  // 32 codes per line
   }
