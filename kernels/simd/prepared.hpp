@@ -141,8 +141,9 @@ struct PreparedKernel {
   // The mask path with one h (SSE4.1) waits on memory at 8M triangles with
   // the hardware prefetchers alone, though it reads far below the streaming
   // roofline: asking for each array's line 256 triangles ahead (1 KiB of a
-  // float array), once per line, was 1.2-1.3x faster there when measured
-  // (interleaved benchmark runs, distances 128-1024 tried). The tail block
+  // float array), once per line, took it from about 55% to about 80% of the
+  // roofline there (interleaved benchmark runs; distances 128-1024 tried,
+  // 256 the best). The tail block
   // and the last 256 triangles need none: no address past an array.
   // Inlined always: as a function GCC finds it free of side effects (it
   // models none for a prefetch) and drops the calls.
