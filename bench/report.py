@@ -376,9 +376,14 @@ def main():
     md.append("- **Prepared `safe` on SSE4.1 and the other pre-AVX-512 rows.** The frame reads a 16-bit code per "
               "triangle whose fields index two 8-entry tables of h's components (`kernels/prepared_layout.hpp`); "
               "AVX2 and AVX-512 look them up with one permute per operand (vpermps), about 30 vector operations per "
-              "block, and are memory-bound. SSE4.1 has no per-lane lookup: it selects the projected h by the axis "
-              "bits and each line's operands by its bits with blends, about 50 operations per 4 triangles, and stays "
-              "compute-bound below its roofline share target; it is still faster than prepared `exact`.")
+              "block, and are memory-bound. SSE4.1 has no per-lane float lookup, but pshufb is a byte lookup within "
+              "16 bytes: the projected h (h_u, h_v) comes from two 4-float tables indexed by the axis bits, the "
+              "hemisphere test from a table of its 8 outcomes, each line's primary by one blend on its steep bit, "
+              "the secondary as the primary xor h_u xor h_v and σ as a sign-bit xor, and full blocks run free of "
+              "tail tests and of reloads after each byte store: 45 vector operations and 78 instructions per 4 "
+              "triangles before the prefetch test (SSE's two-operand form adds 20 register copies), from about 50 "
+              "and about 100 with blends. At 8M it also asks for each array's cache line 256 triangles ahead: the "
+              "hardware prefetchers alone left it waiting on memory far below the roofline.")
     md.append("- **`prepare` at 1M and 8M** is dominated by first-touch page faults of its fresh output arrays on "
               "this virtual machine (a page fault costs microseconds here); a renderer prepares once.")
     md.append("")
