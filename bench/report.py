@@ -188,11 +188,13 @@ def index_targets(md, rows, isas, best):
             md.append(f"| `{m}` query ≥ 0.9× the scan on any mesh: {name} | {ratio:.2f}× | {verdict_cell(ratio >= 0.9)} |")
     md.append("")
     md.append("Why the missed ones are missed (see docs/index.md for the layout):\n")
-    md.append("- **Build.** It still runs the three prepare kernels and proves each cap in double precision "
-              "(`src/region_caps.cpp`: a 3×3 cone inversion or a half-plane triangle and its lift, `acos`, `sqrt`), "
-              "then one `atan2` pair per triangle for its cell, and writes 40 bytes per triangle to fresh memory; "
-              "first touch of fresh memory alone costs tens of scans on this VM. The caps were not moved to SIMD float "
-              "(that needs new margin proofs).")
+    md.append("- **Build.** No transcendental function per triangle is left (radii from chords through a proven "
+              "upper bound of asin, cells from border tangents: docs/index.md §2), and the records are written once "
+              "to uninitialised memory, but the build still runs the three prepare kernels (about 34 scans at their "
+              "in-cache rates), proves each cap in scalar double precision (latency-bound sqrt/divide chains, about "
+              "40% of the time) and first-touches 40 fresh bytes per triangle (tens of scans on this VM). Ten scans "
+              "would need the caps 8 triangles at a time per ISA, a build from the caller's `Prepared`, or threads "
+              "(`IndexOptions::threads`; the `index/<method>/build_threads:2` benchmarks, in the JSON).")
     md.append("- **Memory ≤ 1.5× for `safe`.** Each filed triangle is one 36-byte record of its normals (`query_spot` "
               "needs them: the index copies what it needs) and a 4-byte id: 40 bytes against prepared `safe`'s 26, "
               "1.54× before the cell offsets. No guest entries remain.")
