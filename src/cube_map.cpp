@@ -33,8 +33,14 @@ struct Range {
 // are at phi_c +- asin(sin(radius) / r), phi_c = atan2(c_s, c_w). When the
 // cap holds a pole (sin(radius) >= r) every phi occurs.
 Range face_range(double cs, double cw, double radius) {
+  // A cap of a hemisphere or more can reach every angle of the face (the
+  // asin below would fold its range back to less than a half-turn around the
+  // centre and drop the far side: a query_spot with a spot of ~90° then
+  // missed a lit triangle). Within 1e-6 of a hemisphere too, where asin's
+  // slope would magnify the rounding of r past the 1e-9 pad of boxes().
+  if (radius >= kPi / 2 - 1e-6) return {-kQuarter, kQuarter, false};
   const double r = std::hypot(cs, cw);
-  const double sin_radius = radius >= kPi / 2 ? 1.0 : std::sin(radius);
+  const double sin_radius = std::sin(radius);
   if (sin_radius >= r) return {-kQuarter, kQuarter, false};
   const double centre = std::atan2(cs, cw);
   const double half = std::asin(sin_radius / r);  // < pi/2
