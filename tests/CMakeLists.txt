@@ -20,8 +20,11 @@ target_compile_definitions(glint_tests PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_
 foreach(t IN LISTS GLINT_TEST_FILES)
   add_test(NAME ${t} COMMAND glint_tests --source-file=*${t}.cpp --no-intro=true)
 endforeach()
-# Run under ThreadSanitizer in CI (the tests whose label is `threads`).
-set_tests_properties(test_mesh_threads PROPERTIES LABELS threads)
+# Run under ThreadSanitizer in CI (the tests whose label is `threads`): the
+# Mesh's threads, and the index's threaded build (oneTBB; its one test case,
+# also part of test_index).
+add_test(NAME test_index_threads COMMAND glint_tests "--test-case=index: a threaded build*" --no-intro=true)
+set_tests_properties(test_mesh_threads test_index_threads PROPERTIES LABELS threads)
 # The longest tests first under ctest -j, before ctest has timings of its own
 # (a fresh build, as in CI): they bound the wall time, most of all emulated.
 set_tests_properties(test_guarantees PROPERTIES COST 100)
