@@ -19,6 +19,7 @@ const Kernels& avx512_kernels() {
                                  &P::prepare_projected, &P::prepare_exact,     &P::prepare_cone,
                                  &P::projected_uniform, &P::projected_varying, &P::exact_uniform,
                                  &P::exact_varying,     &P::cone_uniform,      &P::cone_varying,
+                                 &P::projected_uniform_bits, &P::exact_uniform_bits, &P::cone_uniform_bits,
                                  &S::place_uniform,     &S::place_varying,
                                  &G::cluster_masks,     &G::place,             &G::masks,
                                  &isa_avx512::IndexKernel::nonzero_indices,

@@ -31,6 +31,13 @@ struct Kernels {
   void (*exact_varying)(const prepared::ExactPlanes&, std::size_t, const VectorsView&, std::uint8_t*);
   void (*cone_uniform)(const prepared::ConeCaps&, std::size_t, const float unit_h[3], std::uint8_t*);
   void (*cone_varying)(const prepared::ConeCaps&, std::size_t, const VectorsView&, std::uint8_t*);
+  // The uniform frames' verdicts packed for the index's scans: bit i % 64 of
+  // words[i / 64] is the byte the entry above writes for triangle i; the
+  // (n + 63) / 64 words are written whole, bits past n zero.
+  void (*projected_uniform_bits)(const prepared::ProjectedLines&, std::size_t, const float unit_h[3],
+                                 std::uint64_t* words);
+  void (*exact_uniform_bits)(const prepared::ExactPlanes&, std::size_t, const float unit_h[3], std::uint64_t* words);
+  void (*cone_uniform_bits)(const prepared::ConeCaps&, std::size_t, const float unit_h[3], std::uint64_t* words);
 
   // Spot placement: one Placement code per triangle.
   void (*place_uniform)(const TriangleNormalsView&, const float unit_h[3], const placement::SpotLimits&,

@@ -30,6 +30,7 @@ const Kernels& scalar_kernels() {
                                  &r::prepare_projected, &r::prepare_exact,     &r::prepare_cone,
                                  &r::projected_uniform, &r::projected_varying, &r::exact_uniform,
                                  &r::exact_varying,     &r::cone_uniform,      &r::cone_varying,
+                                 &r::projected_uniform_bits, &r::exact_uniform_bits, &r::cone_uniform_bits,
                                  &place_uniform,        &place_varying,
                                  &r::mesh_cluster_masks, &r::mesh_place,       &r::mesh_masks,
                                  &r::nonzero_indices,

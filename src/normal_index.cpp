@@ -23,6 +23,7 @@
 #include "cube_map.hpp"
 #include "dispatch/kernels.hpp"
 #include "glint/index.hpp"
+#include "hit_bits.hpp"
 #include "index_filing.hpp"
 #include "kernels/margins.hpp"
 #include "kernels/reference/geometry.hpp"
@@ -269,21 +270,19 @@ void scan(const TriangleNormalsView& v, const std::uint32_t* ids, Run&& run, Kee
 }
 
 // The prepared scan of the cells' overflow list (IndexStrategy::scan runs
-// scan_blocks instead), kScanBlock triangles at a time: the frame writes a block's bytes,
-// and the dispatched kernel turns them into indices while they are still in
-// L1 (one pass; no byte buffer the size of the list, no SSE2 fallback under
-// an AVX-512 frame). docs/index.md §1.
+// scan_blocks instead), kScanBlock triangles at a time: the frame writes a
+// block's verdicts as bits, which become indices while they are in L1 (one
+// pass; no byte per triangle written and read back). docs/index.md §1.
 constexpr std::size_t kScanBlock = 4096;
 
 void scan_overflow(const NormalIndex::Data& d, const float unit_h[3], std::vector<std::uint32_t>& hits) {
-  const dispatch::Kernels& k = dispatch::active_kernels();
   const std::size_t n = d.overflow_ids.size();
-  alignas(64) std::uint8_t bytes[kScanBlock];
-  std::uint32_t found[kScanBlock + dispatch::kNonzeroIndicesSlack];
+  std::uint64_t words[kScanBlock / 64];
+  std::uint32_t found[kScanBlock + detail::kSetBitIndicesSlack];
   for (std::size_t first = 0; first < n; first += kScanBlock) {
     const std::size_t m = std::min(kScanBlock, n - first);
-    detail::PreparedFrames::detect_range(d.overflow_prepared, unit_h, first, m, bytes);
-    const std::size_t kept = k.nonzero_indices(bytes, m, std::uint32_t(first), found);
+    detail::PreparedFrames::detect_range_bits(d.overflow_prepared, unit_h, first, m, words);
+    const std::size_t kept = detail::set_bit_indices(words, m, std::uint32_t(first), found);
     for (std::size_t j = 0; j < kept; ++j) found[j] = d.overflow_ids[found[j]];
     hits.insert(hits.end(), found, found + kept);
   }

@@ -151,11 +151,12 @@ struct GatheredH {
 // The side table entries of triangles [first, first + count) of one form,
 // evaluated in runs of up to 4096 (a stack buffer, no allocation; one run
 // per block of the index's scan, as a kernel call's partial last block
-// costs a copy of each array) and scattered into out, which holds
-// triangles from `first` on.
-template <class Run>
-void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std::size_t count, std::uint8_t* out,
-                Run&& run) {
+// costs a copy of each array); each run's bytes and their triangles'
+// positions go to replace(positions, bytes, m), to replace the main frame's
+// verdicts.
+template <class Run, class Replace>
+void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std::size_t count, Run&& run,
+                Replace&& replace) {
   const auto begin = std::lower_bound(index.begin(), index.end(), std::uint32_t(first));
   const auto end = std::lower_bound(begin, index.end(), std::uint32_t(first + count));
   constexpr std::size_t run_length = 4096;
@@ -163,7 +164,51 @@ void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std:
   for (auto at = begin; at < end; at += std::ptrdiff_t(std::min<std::size_t>(run_length, std::size_t(end - at)))) {
     const std::size_t j = std::size_t(at - index.begin()), m = std::min<std::size_t>(run_length, std::size_t(end - at));
     run(j, m, side);
-    for (std::size_t e = 0; e < m; ++e) out[index[j + e] - first] = side[e];
+    replace(index.data() + j, side, m);
+  }
+}
+
+// Side verdicts into the bits of triangles from `first` on. Positions
+// ascend, so a word's replacements gather in registers (the bits to clear,
+// the bits to set) and the word is read and written once: a store per
+// entry would chain each entry through store-to-load forwarding of the
+// same word.
+void replace_bits(std::uint64_t* words, std::size_t first, const std::uint32_t* positions, const std::uint8_t* side,
+                  std::size_t m) {
+  std::size_t word = 0;
+  std::uint64_t clear = 0, set = 0;
+  for (std::size_t e = 0; e < m; ++e) {
+    const std::size_t at = positions[e] - first;
+    if (at / 64 != word) {
+      words[word] = (words[word] & ~clear) | set;
+      word = at / 64, clear = 0, set = 0;
+    }
+    clear |= std::uint64_t{1} << (at % 64);
+    set |= std::uint64_t(side[e] != 0) << (at % 64);
+  }
+  words[word] = (words[word] & ~clear) | set;  // clear == 0 when m == 0: unchanged
+}
+
+// The main frame over triangles [first, first + count): the method's
+// uniform kernel on its arrays from `first` on, `out` its bytes or bits.
+template <class Out, class Projected, class Exact, class Cone>
+void main_frame(const Prepared& p, const Prepared::Data& d, const float u[3], std::size_t first, std::size_t count,
+                Out* out, Projected projected_kernel, Exact exact_kernel, Cone cone_kernel) {
+  if (projected(p.method())) {
+    prepared::ProjectedLines lines = lines_of(d.main, const_cast<std::uint16_t*>(d.flags.data()));
+    for (int l = 0; l < 3; ++l) lines.k[l] += first, lines.b[l] += first;
+    lines.flags += first;
+    projected_kernel(lines, count, u, out);
+  } else if (p.method() == Method::exact) {
+    prepared::ExactPlanes planes = planes_of(d.main);
+    for (float*& a : planes.normal) a += first;
+    for (float*& a : planes.tolerance) a += first;
+    exact_kernel(planes, count, u, out);
+  } else {
+    prepared::ConeCaps caps = caps_of(d.main);
+    for (float*& a : caps.axis) a += first;
+    caps.limit2 += first;
+    cone_kernel(caps, count, u, out);
   }
 }
 
@@ -172,23 +217,14 @@ void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std:
 void detail::PreparedFrames::main_range(const Prepared& p, const float u[3], std::size_t first, std::size_t count,
                                         std::uint8_t* out) {
   const dispatch::Kernels& k = dispatch::active_kernels();
-  const Prepared::Data& d = *p.data_;
-  if (projected(p.method())) {
-    prepared::ProjectedLines lines = lines_of(d.main, const_cast<std::uint16_t*>(d.flags.data()));
-    for (int l = 0; l < 3; ++l) lines.k[l] += first, lines.b[l] += first;
-    lines.flags += first;
-    k.projected_uniform(lines, count, u, out);
-  } else if (p.method() == Method::exact) {
-    prepared::ExactPlanes planes = planes_of(d.main);
-    for (float*& a : planes.normal) a += first;
-    for (float*& a : planes.tolerance) a += first;
-    k.exact_uniform(planes, count, u, out);
-  } else {
-    prepared::ConeCaps caps = caps_of(d.main);
-    for (float*& a : caps.axis) a += first;
-    caps.limit2 += first;
-    k.cone_uniform(caps, count, u, out);
-  }
+  main_frame(p, *p.data_, u, first, count, out, k.projected_uniform, k.exact_uniform, k.cone_uniform);
+}
+
+void detail::PreparedFrames::main_range_bits(const Prepared& p, const float u[3], std::size_t first,
+                                             std::size_t count, std::uint64_t* words) {
+  const dispatch::Kernels& k = dispatch::active_kernels();
+  main_frame(p, *p.data_, u, first, count, words, k.projected_uniform_bits, k.exact_uniform_bits,
+             k.cone_uniform_bits);
 }
 
 void detail::PreparedFrames::side_entries(const Prepared& p, std::uint8_t route, const float u[3], std::size_t entry,
@@ -241,12 +277,30 @@ void detail::PreparedFrames::detect_range(const Prepared& p, const float u[3], s
                                           std::uint8_t* out) {
   const Prepared::Data& d = *p.data_;
   main_range(p, u, first, count, out);
-  side_range(d.cone_index, first, count, out, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+  const auto replace = [out, first](const std::uint32_t* positions, const std::uint8_t* side, std::size_t m) {
+    for (std::size_t e = 0; e < m; ++e) out[positions[e] - first] = side[e];
+  };
+  side_range(d.cone_index, first, count, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
     side_entries(p, prepared::to_cone, u, j, m, side);
-  });
-  side_range(d.exact_index, first, count, out, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+  }, replace);
+  side_range(d.exact_index, first, count, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
     side_entries(p, prepared::to_exact, u, j, m, side);
-  });
+  }, replace);
+}
+
+void detail::PreparedFrames::detect_range_bits(const Prepared& p, const float u[3], std::size_t first,
+                                               std::size_t count, std::uint64_t* words) {
+  const Prepared::Data& d = *p.data_;
+  main_range_bits(p, u, first, count, words);
+  const auto replace = [words, first](const std::uint32_t* positions, const std::uint8_t* side, std::size_t m) {
+    replace_bits(words, first, positions, side, m);
+  };
+  side_range(d.cone_index, first, count, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+    side_entries(p, prepared::to_cone, u, j, m, side);
+  }, replace);
+  side_range(d.exact_index, first, count, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+    side_entries(p, prepared::to_exact, u, j, m, side);
+  }, replace);
 }
 
 void detect(const Prepared& p, const glm::vec3& h, std::span<std::uint8_t> out) {

@@ -22,6 +22,14 @@ struct PreparedFrames {
   // are the main frame's, which their side table would replace).
   static void main_range(const Prepared& p, const float unit_h[3], std::size_t first, std::size_t count,
                          std::uint8_t* out);
+  // detect_range and main_range as bits (bit j % 64 of words[j / 64] for
+  // triangle first + j; (count + 63) / 64 words, bits past count zero): the
+  // index's scans read them as indices (src/hit_bits.hpp), without a byte
+  // per triangle written and read back.
+  static void detect_range_bits(const Prepared& p, const float unit_h[3], std::size_t first, std::size_t count,
+                                std::uint64_t* words);
+  static void main_range_bits(const Prepared& p, const float unit_h[3], std::size_t first, std::size_t count,
+                              std::uint64_t* words);
   // Entries [entry, entry + count) of side table `route` (prepared::to_cone
   // or prepared::to_exact): out[e] = the byte of the triangle at
   // side_positions(p, route)[entry + e].

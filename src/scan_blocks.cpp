@@ -12,6 +12,7 @@
 
 #include "cube_map.hpp"
 #include "dispatch/kernels.hpp"
+#include "hit_bits.hpp"
 #include "kernels/reference/reference.hpp"
 #include "prepared_frames.hpp"
 
@@ -207,23 +208,46 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
   hits.clear();
   const dispatch::Kernels& k = dispatch::active_kernels();
   alignas(64) std::uint8_t bytes[kRun];
+  std::uint64_t words[kRun / 64];
+  static_assert(dispatch::kNonzeroIndicesSlack >= kSetBitIndicesSlack);
   std::uint32_t found[kRun + dispatch::kNonzeroIndicesSlack];
-  // bytes[0, count) are positions [at, at + count): append their triangles.
-  const auto collect = [&](std::size_t at, std::size_t count) {
-    const std::size_t kept = k.nonzero_indices(bytes, count, std::uint32_t(at), found);
+  // found[0, kept) are positions: append their triangles.
+  const auto append = [&](std::size_t kept) {
     for (std::size_t j = 0; j < kept; ++j) found[j] = s.order[found[j]];
     hits.insert(hits.end(), found, found + kept);
+  };
+  // bytes[0, count) or the bits of words are positions [at, at + count).
+  const auto collect = [&](std::size_t at, std::size_t count) {
+    append(k.nonzero_indices(bytes, count, std::uint32_t(at), found));
+  };
+  // Bits go straight into hits, sized by their count first (a popcount per
+  // word: no zero fill of a run's worth of entries, no copy); the plain
+  // scan's positions are its triangles.
+  const bool in_order = s.blocks() == 0;
+  const auto collect_bits = [&](std::size_t at, std::size_t count) {
+    std::size_t kept = 0;
+    for (std::size_t w = 0; 64 * w < count; ++w) kept += std::size_t(__builtin_popcountll(words[w]));
+    if (kept == 0) return;
+    const std::size_t old = hits.size();
+    hits.resize(old + kept + kSetBitIndicesSlack);
+    std::uint32_t* to = hits.data() + old;
+    set_bit_indices(words, count, std::uint32_t(at), to);
+    if (!in_order)
+      for (std::size_t j = 0; j < kept; ++j) to[j] = s.order[to[j]];
+    hits.resize(old + kept);
   };
   // Blocks [b, e) of group g: its consecutive positions.
   const auto scan_run = [&](const ScanBlocks::Group& g, std::size_t b, std::size_t e) {
     const std::size_t begin = s.first[b], end = s.first[e], group_begin = s.first[g.first_block];
     for (std::size_t at = begin; at < end; at += kRun) {
       const std::size_t count = std::min(kRun, end - at);
-      if (g.route == prepared::main_pass)
-        PreparedFrames::main_range(prepared, unit_h, at, count, bytes);
-      else
+      if (g.route == prepared::main_pass) {
+        PreparedFrames::main_range_bits(prepared, unit_h, at, count, words);
+        collect_bits(at, count);
+      } else {
         PreparedFrames::side_entries(prepared, g.route, unit_h, g.entry + (at - group_begin), count, bytes);
-      collect(at, count);
+        collect(at, count);
+      }
     }
   };
 
@@ -278,8 +302,8 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
   const std::size_t from_blocks = hits.size();
   for (std::size_t at = s.blocked; at < s.order.size(); at += kRun) {
     const std::size_t count = std::min(kRun, s.order.size() - at);
-    PreparedFrames::detect_range(prepared, unit_h, at, count, bytes);
-    collect(at, count);
+    PreparedFrames::detect_range_bits(prepared, unit_h, at, count, words);
+    collect_bits(at, count);
   }
   if (from_blocks == 0) return;  // the tail alone ascends
   if (hits.size() <= 32)

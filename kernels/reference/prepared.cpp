@@ -3,6 +3,7 @@
 // reference computes before it looks at h; a frame reads it back and does
 // only the h-dependent half: per line one multiply, two subtractions and a
 // sign test.
+#include <algorithm>
 #include <cmath>
 
 #include "../prepared_layout.hpp"
@@ -138,6 +139,51 @@ void cone_uniform(const prepared::ConeCaps& d, std::size_t n, const float h[3], 
 }
 void cone_varying(const prepared::ConeCaps& d, std::size_t n, const VectorsView& h, std::uint8_t* o) {
   frame_cone(d, n, VaryingH{h}, o);
+}
+
+namespace {
+
+// The layouts' arrays from entry `first` on.
+prepared::ProjectedLines from(prepared::ProjectedLines d, std::size_t first) {
+  for (int l = 0; l < 3; ++l) d.k[l] += first, d.b[l] += first;
+  d.flags += first;
+  return d;
+}
+prepared::ExactPlanes from(prepared::ExactPlanes d, std::size_t first) {
+  for (float*& a : d.normal) a += first;
+  for (float*& a : d.tolerance) a += first;
+  return d;
+}
+prepared::ConeCaps from(prepared::ConeCaps d, std::size_t first) {
+  for (float*& a : d.axis) a += first;
+  d.limit2 += first;
+  return d;
+}
+
+// Bit j of word w is the frame's byte for triangle 64 w + j: the byte form,
+// 64 triangles at a time, packed.
+template <class Layout, class Frame>
+void packed(const Layout& d, std::size_t n, const float h[3], std::uint64_t* words, Frame frame) {
+  std::uint8_t bytes[64];
+  for (std::size_t w = 0; 64 * w < n; ++w) {
+    const std::size_t m = std::min<std::size_t>(64, n - 64 * w);
+    frame(from(d, 64 * w), m, h, bytes);
+    std::uint64_t word = 0;
+    for (std::size_t j = 0; j < m; ++j) word |= std::uint64_t(bytes[j] != 0) << j;
+    words[w] = word;
+  }
+}
+
+}  // namespace
+
+void projected_uniform_bits(const prepared::ProjectedLines& d, std::size_t n, const float h[3], std::uint64_t* w) {
+  packed(d, n, h, w, projected_uniform);
+}
+void exact_uniform_bits(const prepared::ExactPlanes& d, std::size_t n, const float h[3], std::uint64_t* w) {
+  packed(d, n, h, w, exact_uniform);
+}
+void cone_uniform_bits(const prepared::ConeCaps& d, std::size_t n, const float h[3], std::uint64_t* w) {
+  packed(d, n, h, w, cone_uniform);
 }
 
 void chord_tests(const float* x, const float* y, const float* z, const float* limit2, std::size_t n,

@@ -120,6 +120,11 @@ void exact_uniform(const prepared::ExactPlanes&, std::size_t, const float unit_h
 void exact_varying(const prepared::ExactPlanes&, std::size_t, const VectorsView&, std::uint8_t*);
 void cone_uniform(const prepared::ConeCaps&, std::size_t, const float unit_h[3], std::uint8_t*);
 void cone_varying(const prepared::ConeCaps&, std::size_t, const VectorsView&, std::uint8_t*);
+// The uniform frames' bytes packed, bit i % 64 of words[i / 64] for triangle
+// i, bits past n zero (the index's scans read them as bits).
+void projected_uniform_bits(const prepared::ProjectedLines&, std::size_t, const float unit_h[3], std::uint64_t*);
+void exact_uniform_bits(const prepared::ExactPlanes&, std::size_t, const float unit_h[3], std::uint64_t*);
+void cone_uniform_bits(const prepared::ConeCaps&, std::size_t, const float unit_h[3], std::uint64_t*);
 // The accepting triangles of a frame's bytes: first + i for every i < n with
 // bytes[i] != 0, ascending, into out (room for n); returns how many.
 std::size_t nonzero_indices(const std::uint8_t* bytes, std::size_t n, std::uint32_t first, std::uint32_t* out);

@@ -104,6 +104,28 @@ struct PreparedKernel {
     if (i < count) block(i, count - i);
   }
 
+  // Where a frame's verdicts go. Bytes: detect()'s output, one per
+  // triangle. Bits: bit i % 64 of words[i / 64] for triangle i (the index's
+  // scans turn them into indices: no byte to write, none to read back and
+  // test). A block's lanes are width consecutive bits of one word, as
+  // width divides 64; a word is stored once, when its last block is in or
+  // the frame ends (its bits past count are zero).
+  struct ByteSink {
+    std::uint8_t* out;
+    [[gnu::always_inline]] void put(std::size_t i, const M& m, std::size_t n) { L::store_bytes(out + i, m, n); }
+  };
+  struct BitSink {
+    std::uint64_t* words;
+    std::size_t count;
+    std::uint64_t word = 0;
+    [[gnu::always_inline]] void put(std::size_t i, const M& m, std::size_t n) {
+      static_assert(64 % width == 0);
+      const std::uint64_t lanes = n == width ? std::uint64_t(L::bits(m)) : L::bits(m) & ((1u << n) - 1u);
+      word |= lanes << (i % 64);
+      if ((i + n) % 64 == 0 || i + n == count) words[i / 64] = word, word = 0;
+    }
+  };
+
   // h for lanes [i, i+n): a uniform unit h, or loaded and normalized.
   struct UniformH {
     static constexpr bool uniform = true;
@@ -162,8 +184,9 @@ struct PreparedKernel {
     std::copy(t, t + 8, t1);
   }
 
+  template <class Sink>
   static void frame_projected_lookup(const prepared::ProjectedLines& lines, std::size_t count, const float h[3],
-                                     std::uint8_t* out) {
+                                     Sink out) {
     const prepared::ProjectedLines d = lines;
     float t1v[8];
     signed_components(h, t1v);
@@ -177,13 +200,13 @@ struct PreparedKernel {
         const I field = code >> (prepared::line_shift0 + 4 * l);
         accept = accept & line_passes(L::lookup8(t1, field), L::lookup8(t2, field >> 1), d, l, i, n);
       }
-      L::store_bytes(out + i, accept | L::flag(code, prepared::accept_all), n);
+      out.put(i, accept | L::flag(code, prepared::accept_all), n);
     });
   }
 
-  template <class H>
+  template <class H, class Sink>
   static void frame_projected(const prepared::ProjectedLines& lines, std::size_t count, const H& h_source,
-                              std::uint8_t* out) {
+                              Sink out) {
     const prepared::ProjectedLines d = lines;
     const H hs = h_source;
     // With one h and a byte lookup (SSE4.1), tables of it by the code's
@@ -231,12 +254,12 @@ struct PreparedKernel {
       }
       accept = accept | L::select_flag(code, prepared::accept_all);
       if constexpr (!H::uniform) accept = accept | !h_ok;
-      L::store_bytes(out + i, accept, n);
+      out.put(i, accept, n);
     });
   }
 
-  template <class H>
-  static void frame_exact(const prepared::ExactPlanes& d, std::size_t count, const H& hs, std::uint8_t* out) {
+  template <class H, class Sink>
+  static void frame_exact(const prepared::ExactPlanes& d, std::size_t count, const H& hs, Sink out) {
     for (std::size_t i = 0; i < count; i += width) {
       const std::size_t n = std::min(width, count - i);
       V3<F> h;
@@ -248,12 +271,12 @@ struct PreparedKernel {
                        L::load(d.normal[3 * l + 2] + i, n)};
         e.tolerance[l] = L::load(d.tolerance[l] + i, n);
       }
-      L::store_bytes(out + i, exact_test(e, h) | (!h_ok), n);
+      out.put(i, exact_test(e, h) | (!h_ok), n);
     }
   }
 
-  template <class H>
-  static void frame_cone(const prepared::ConeCaps& d, std::size_t count, const H& hs, std::uint8_t* out) {
+  template <class H, class Sink>
+  static void frame_cone(const prepared::ConeCaps& d, std::size_t count, const H& hs, Sink out) {
     for (std::size_t i = 0; i < count; i += width) {
       const std::size_t n = std::min(width, count - i);
       V3<F> h;
@@ -261,7 +284,7 @@ struct PreparedKernel {
       hs.at(i, n, h, h_ok);
       const ConeCap<F> c{{L::load(d.axis[0] + i, n), L::load(d.axis[1] + i, n), L::load(d.axis[2] + i, n)},
                          L::load(d.limit2 + i, n)};
-      L::store_bytes(out + i, cone_test(c, h) | (!h_ok), n);
+      out.put(i, cone_test(c, h) | (!h_ok), n);
     }
   }
 
@@ -271,24 +294,38 @@ struct PreparedKernel {
 
   static void projected_uniform(const prepared::ProjectedLines& d, std::size_t n, const float h[3], std::uint8_t* o) {
     if constexpr (kHasLookup)
-      frame_projected_lookup(d, n, h, o);
+      frame_projected_lookup(d, n, h, ByteSink{o});
     else
-      frame_projected(d, n, uniform(h), o);
+      frame_projected(d, n, uniform(h), ByteSink{o});
   }
   static void projected_varying(const prepared::ProjectedLines& d, std::size_t n, const VectorsView& h, std::uint8_t* o) {
-    frame_projected(d, n, VaryingH{h}, o);
+    frame_projected(d, n, VaryingH{h}, ByteSink{o});
   }
   static void exact_uniform(const prepared::ExactPlanes& d, std::size_t n, const float h[3], std::uint8_t* o) {
-    frame_exact(d, n, uniform(h), o);
+    frame_exact(d, n, uniform(h), ByteSink{o});
   }
   static void exact_varying(const prepared::ExactPlanes& d, std::size_t n, const VectorsView& h, std::uint8_t* o) {
-    frame_exact(d, n, VaryingH{h}, o);
+    frame_exact(d, n, VaryingH{h}, ByteSink{o});
   }
   static void cone_uniform(const prepared::ConeCaps& d, std::size_t n, const float h[3], std::uint8_t* o) {
-    frame_cone(d, n, uniform(h), o);
+    frame_cone(d, n, uniform(h), ByteSink{o});
   }
   static void cone_varying(const prepared::ConeCaps& d, std::size_t n, const VectorsView& h, std::uint8_t* o) {
-    frame_cone(d, n, VaryingH{h}, o);
+    frame_cone(d, n, VaryingH{h}, ByteSink{o});
+  }
+  // The uniform frames' verdicts as bits (BitSink): (n + 63) / 64 words.
+  static void projected_uniform_bits(const prepared::ProjectedLines& d, std::size_t n, const float h[3],
+                                     std::uint64_t* w) {
+    if constexpr (kHasLookup)
+      frame_projected_lookup(d, n, h, BitSink{w, n});
+    else
+      frame_projected(d, n, uniform(h), BitSink{w, n});
+  }
+  static void exact_uniform_bits(const prepared::ExactPlanes& d, std::size_t n, const float h[3], std::uint64_t* w) {
+    frame_exact(d, n, uniform(h), BitSink{w, n});
+  }
+  static void cone_uniform_bits(const prepared::ConeCaps& d, std::size_t n, const float h[3], std::uint64_t* w) {
+    frame_cone(d, n, uniform(h), BitSink{w, n});
   }
 };
 

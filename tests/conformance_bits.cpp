@@ -1,0 +1,110 @@
+// Per-ISA conformance of the prepared frames' packed form (part of
+// glint_conformance): PreparedFrames::detect_range_bits and main_range_bits,
+// which the index's scans read as indices, against the bytes of the fused
+// scalar reference (detect_range_bits) and of the ISA's own byte frame
+// (main_range_bits, whose side-route triangles hold the main frame's
+// verdict). Every method, random and adversarial triangles, special h,
+// whole ranges and ranges at every awkward start and length; each word
+// written whole (bits past the count zero) and none written past
+// (count + 63) / 64.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "kernels/reference/geometry.hpp"
+#include "src/prepared_frames.hpp"
+#include "support/conformance.hpp"
+#include "support/generators.hpp"
+#include "support/soa.hpp"
+
+namespace {
+
+using glint::Isa;
+using glint::Method;
+using glint::detail::PreparedFrames;
+
+constexpr std::uint64_t kGuard = 0xA5A5A5A5A5A5A5A5ull;
+
+// The bits one of the *_bits frames writes for [first, first + count), in
+// words that start out as guards, checked for what lies past the range.
+template <class Frame>
+std::vector<std::uint64_t> bits_of(std::size_t first, std::size_t count, Frame frame) {
+  const std::size_t words = (count + 63) / 64;
+  std::vector<std::uint64_t> w(words + 2, kGuard);
+  frame(first, count, w.data());
+  CHECK(w[words] == kGuard);  // nothing past the range's words
+  CHECK(w[words + 1] == kGuard);
+  if (count % 64) CHECK((w[words - 1] >> (count % 64)) == 0);  // bits past count zero
+  w.resize(words);
+  return w;
+}
+
+// First j in [0, count) whose bit differs from (bytes[first + j] != 0), or -1.
+long first_mismatch(const std::vector<std::uint64_t>& w, const std::uint8_t* bytes, std::size_t first,
+                    std::size_t count) {
+  for (std::size_t j = 0; j < count; ++j)
+    if (bool(w[j / 64] >> (j % 64) & 1) != (bytes[first + j] != 0)) return long(j);
+  return -1;
+}
+
+// Ranges of an n-triangle frame: the whole, and starts and lengths around
+// words and SIMD blocks (the sink's word boundaries), and random ones.
+std::vector<std::pair<std::size_t, std::size_t>> ranges(std::size_t n, std::mt19937_64& rng) {
+  std::vector<std::pair<std::size_t, std::size_t>> r = {{0, n}};
+  for (std::size_t first : {std::size_t{1}, std::size_t{3}, std::size_t{15}, std::size_t{16}, std::size_t{63},
+                            std::size_t{64}, std::size_t{65}, n / 3})
+    for (std::size_t count : {std::size_t{1}, std::size_t{7}, std::size_t{63}, std::size_t{64}, std::size_t{65},
+                              std::size_t{200}, std::size_t{4097}})
+      if (first + count <= n) r.emplace_back(first, count);
+  for (int i = 0; i < 8 && n > 0; ++i) {
+    const std::size_t first = rng() % n, count = 1 + rng() % (n - first);
+    r.emplace_back(first, count);
+  }
+  return r;
+}
+
+void require_bits(const glint::test::Soa& s, const std::vector<glm::vec3>& hs, const char* corpus) {
+  std::mt19937_64 rng(23);
+  for (Method m : glint::all_methods) {
+    CAPTURE(glint::to_string(m));
+    CAPTURE(corpus);
+    glint::force_isa(glint::test::g_isa);
+    const glint::Prepared p = glint::prepare(m, s.view());
+    for (const glm::vec3& h : hs) {
+      const glint::reference::Unit unit = glint::reference::normalize(h);
+      if (!unit.ok) continue;  // detect's own answer (all 1), never a frame
+      const float u[3] = {unit.n.x, unit.n.y, unit.n.z};
+      std::vector<std::uint8_t> expect(s.size()), main_bytes(s.size());
+      glint::force_isa(Isa::scalar);
+      glint::detect(m, s.view(), h, expect);
+      glint::force_isa(glint::test::g_isa);
+      if (s.size()) PreparedFrames::main_range(p, u, 0, s.size(), main_bytes.data());
+      for (auto [first, count] : ranges(s.size(), rng)) {
+        CAPTURE(first);
+        CAPTURE(count);
+        const auto detected = bits_of(first, count, [&](std::size_t f, std::size_t c, std::uint64_t* w) {
+          PreparedFrames::detect_range_bits(p, u, f, c, w);
+        });
+        CHECK(first_mismatch(detected, expect.data(), first, count) == -1);
+        const auto main = bits_of(first, count, [&](std::size_t f, std::size_t c, std::uint64_t* w) {
+          PreparedFrames::main_range_bits(p, u, f, c, w);
+        });
+        CHECK(first_mismatch(main, main_bytes.data(), first, count) == -1);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("prepared frames as bits: every method, random and adversarial, every range") {
+  std::mt19937_64 rng(20261216);
+  const glint::test::Soa random = glint::test::random_corpus(rng, std::min<std::size_t>(glint::test::g_random_count, 100000));
+  std::vector<glm::vec3> hs;
+  for (int i = 0; i < 3; ++i) hs.push_back(glint::test::detail::to_f(glint::test::random_unit_d(rng)));
+  require_bits(random, hs, "random");
+  require_bits(glint::test::adversarial_corpus(), glint::test::special_vectors(), "adversarial");
+}
