@@ -205,11 +205,12 @@ def index_targets(md, rows, isas, best):
               "about 1.5× a streaming scan per triangle in the blocks it scans (short runs far apart), about 100 ns "
               "per run of blocks, and sorting its hits. The culled scan keeps the prepared data and a copy of the "
               "normals: about 2.5× the prepared data for `safe`, 1.9× for `exact`.")
-    md.append("- **≥ 0.9× with the plain scan, small meshes.** The query runs the very same prepared "
-              "scan and then turns its bytes into ascending indices (`nonzero_indices`, block by block while they "
-              "are in L1); against the AVX-512 `safe` frame, at the memory roofline, that collection is a visible "
-              "share. The `scan` benchmark only writes the bytes. A frame kernel that wrote bit masks would "
-              "remove it.")
+    md.append("- **≥ 0.9× with the plain scan, small meshes.** The query runs the same prepared frames as "
+              "the scan, with the verdicts written as bits instead of bytes, and turns the set bits into "
+              "ascending indices (docs/index.md §1, \"The scan's hits\"). What it pays over the `scan` "
+              "benchmark, which only writes the bytes, is about one `tzcnt` step per 64 triangles and the "
+              "query's fixed cost (normalizing h, the output vector): a few percent on meshes of a few "
+              "thousand triangles, where the scan itself takes about a microsecond.")
     md.append("")
 
 

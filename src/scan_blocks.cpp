@@ -211,30 +211,20 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
   std::uint64_t words[kRun / 64];
   static_assert(dispatch::kNonzeroIndicesSlack >= kSetBitIndicesSlack);
   std::uint32_t found[kRun + dispatch::kNonzeroIndicesSlack];
-  // found[0, kept) are positions: append their triangles.
+  // found[0, kept) are positions: append their triangles (the plain scan's
+  // positions are its triangles).
+  const bool in_order = s.blocks() == 0;
   const auto append = [&](std::size_t kept) {
-    for (std::size_t j = 0; j < kept; ++j) found[j] = s.order[found[j]];
+    if (!in_order)
+      for (std::size_t j = 0; j < kept; ++j) found[j] = s.order[found[j]];
     hits.insert(hits.end(), found, found + kept);
   };
   // bytes[0, count) or the bits of words are positions [at, at + count).
   const auto collect = [&](std::size_t at, std::size_t count) {
     append(k.nonzero_indices(bytes, count, std::uint32_t(at), found));
   };
-  // Bits go straight into hits, sized by their count first (a popcount per
-  // word: no zero fill of a run's worth of entries, no copy); the plain
-  // scan's positions are its triangles.
-  const bool in_order = s.blocks() == 0;
   const auto collect_bits = [&](std::size_t at, std::size_t count) {
-    std::size_t kept = 0;
-    for (std::size_t w = 0; 64 * w < count; ++w) kept += std::size_t(__builtin_popcountll(words[w]));
-    if (kept == 0) return;
-    const std::size_t old = hits.size();
-    hits.resize(old + kept + kSetBitIndicesSlack);
-    std::uint32_t* to = hits.data() + old;
-    set_bit_indices(words, count, std::uint32_t(at), to);
-    if (!in_order)
-      for (std::size_t j = 0; j < kept; ++j) to[j] = s.order[to[j]];
-    hits.resize(old + kept);
+    append(set_bit_indices(words, count, std::uint32_t(at), found));
   };
   // Blocks [b, e) of group g: its consecutive positions.
   const auto scan_run = [&](const ScanBlocks::Group& g, std::size_t b, std::size_t e) {
