@@ -67,9 +67,28 @@ constexpr double kScanMargin = 4.0;
 // for safe: it is chosen over cells only where it promises half their
 // estimate (on the default scene at 61K triangles it promised 0.74 of them
 // and measured the same speed), and over the plain scan where it promises
-// less than the scan alone (the plain scan's query also pays its
-// collection, about a quarter more).
+// less than the scan alone.
 constexpr double kBlocksMargin = 0.5;
+// What that estimate leaves out: the culled scan's hits come in scan order
+// and are sorted (sort_by_bitmap, about 5 ns a hit), which the plain scan's
+// need not be. Per expected hit, in prepared-scan triangles on AVX-512: 10
+// for safe (its scan costs about 0.35 ns a triangle in cache), 2.5 for
+// exact (1.8 ns). A triangle's expected hits for uniform h are at most its
+// cap's share of the sphere, (1 - cos r) / 2, and the sum of those was
+// 1.14-1.4x the measured hits on the scanned dragons. Without this term the
+// 11K dragon's safe index chose the culled scan at an estimate of 0.93 of
+// the plain scan and measured 0.6-0.75x of its speed.
+constexpr double kHitSortCost[2] = {10.0, 2.5};  // safe, exact
+
+// The sum over the triangles' caps of their share of the sphere: the hits
+// a uniform h can expect from them (triangles without a cap are the tail's,
+// whose hits the scan's order keeps ascending).
+double expected_cap_hits(const detail::Filings& filings, std::size_t n) {
+  double hits = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (const float r = filings.caps[i].radius; r >= 0) hits += (1 - std::cos(double(r))) / 2;
+  return hits;
+}
 // Where the cells' estimate is below 1/32 of the scan (smooth meshes), the
 // culled scan cannot win by that margin: its n/64 block tests and a few runs
 // alone cost about as much (on the default scene at 983K and 7.9M triangles
@@ -458,7 +477,8 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
     if (cells_cost * kPlanFloor > plain_cost) {
       blocks = detail::ScanBlocks::plan(method, filings);
-      const double cost = blocks->estimated_cost(method);
+      const double cost = blocks->estimated_cost(method) +
+                          kHitSortCost[method == Method::exact] * expected_cap_hits(filings, n);
       if (cost < kBlocksMargin * cells_cost && cost < plain_cost) plan = IndexPlan::culled_scan;
     }
   }

@@ -50,7 +50,9 @@ namespace glint {
 //   all times four (the sum runs up to ~3x low on scanned meshes);
 // - the culled scan: over 128 fixed directions, 1.5 per triangle in a
 //   scanned block, 200 (safe) or 100 (exact) per run of neighbouring
-//   scanned blocks, 0.2 or 0.1 per block test, 1 per tail triangle;
+//   scanned blocks, 0.2 or 0.1 per block test, 1 per tail triangle, plus
+//   10 or 2.5 per expected hit for sorting them (the sum over the caps of
+//   their share of the sphere);
 // - the plain scan: the triangle count.
 // The culled scan is kept where its estimate is below the plain scan's and
 // below half the cells' (it holds more memory than cells); else the cheaper
