@@ -141,11 +141,15 @@ inline constexpr float turn_relative = 26.0f * u;
 // few float operations (6u: 1 + spot_relative + limit_relative stays a float).
 inline constexpr float limit_relative = 6.0f * u;
 // Cluster level: (cluster, light) is decided "not reached" when
-// axis . h_f < cos(theta + rho + asin(sigma)) - cluster_cosine, the cosine
-// formed from the cone's and the spot's cos/sin in float (17u) and the dot
-// product's error with h_f's normalization (9u); only while sigma <=
-// cluster_max_turn, which keeps sqrt(1 - sigma^2) well-conditioned.
-inline constexpr float cluster_cosine = 44.0f * u;
+// axis . h_f < cos(theta + rho + asin(sigma)) - cluster_cosine. Each float
+// operation counted once, weighted by how much it moves the result: the
+// cosine formed from the cone's and the spot's cos/sin (6.5u, with the
+// rounding up of cos rho), axis . h_f (8.5u: the axis's length, h_f's
+// normalization, the products and sums) and the final subtraction (u); 16u
+// in all, reached only where theta, rho and sigma all vanish
+// (docs/margins.md §6). 18u is 1.125x; 44u before that count. Only while
+// sigma <= cluster_max_turn, which keeps sqrt(1 - sigma^2) well-conditioned.
+inline constexpr float cluster_cosine = 18.0f * u;
 inline constexpr float cluster_max_turn = 0.5f;
 // Triangle level, before the placement test: the triangle's cone cap (the
 // cone rule's, radius `limit` about X) holds its spherical triangle, so no

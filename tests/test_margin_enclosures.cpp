@@ -1,10 +1,11 @@
 // Teeth for margins whose worst case no search constructs (docs/margins.md §7,
 // "Enclosures"). The worst-case corpus (test_margins.cpp) measures how much of
-// a margin real inputs use up; for cluster_cosine the best input found uses
-// 5.7u of 44u, so a margin cut to a quarter (11u) would still pass it. Here
-// the margin is checked against its proof instead: the kernel's float
-// formula is re-evaluated in interval arithmetic, every operation's result
-// widened by the rounding the proof allows (|x| u, u = 2^-24), from the same
+// a margin real inputs use up; for cluster_cosine (44u before docs/margins.md
+// §6's recount to 18u) the best input found used 5.7u, so a margin cut to a
+// quarter (11u) still passed it. Here the margin is checked against its
+// proof, whatever the search reaches: the kernel's float formula is
+// re-evaluated in interval arithmetic, every operation's result widened by
+// the rounding the proof allows (|x| u, u = 2^-24), from the same
 // float inputs, over many inputs of the check's domain; the interval's
 // distance from the exact value is then an upper bound of the error that
 // rounding can make at that input, whatever way each operation rounds. The

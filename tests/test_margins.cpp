@@ -96,7 +96,8 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // 0.25 for every margin (none more than 4x looser than a case the search can
 // construct, so that cutting it to a quarter fails here): met by exact's
 // margins (exact_corner, exact_edge, degenerate_area, exact_length_slack),
-// place's corner margins (spot_relative, spot_absolute), glint::Mesh's turn_absolute, turn_relative, limit_relative and beyond_*,
+// place's corner margins (spot_relative, spot_absolute), glint::Mesh's
+// turn_absolute, turn_relative, limit_relative, beyond_* and cluster_cosine,
 // and the index's filing allowances (src/region_caps.hpp).
 // The others are held at the level the search reaches today, below the goal
 // (docs/margins.md §7): a margin loosened past that still fails. safe's
@@ -114,7 +115,7 @@ double required(Check check) {
     case Check::cap_exact:
     case Check::cap_projected:
     case Check::cap_cone: return 0.25;
-    case Check::mesh_cluster: return 0.1;
+    case Check::mesh_cluster: return 0.25;  // cluster_cosine 18u (docs/margins.md §6)
     case Check::mesh_beyond: return 0.25;
     // cone_absolute 8.5u (docs/margins.md §3): the search reaches 0.2425; its
     // teeth come from its proof too (test_cone_enclosure.cpp).

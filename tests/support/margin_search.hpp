@@ -65,6 +65,10 @@ inline int random_field(std::mt19937_64& rng, Check check) {
     return f == 0 ? 9 : 11 + f;
   }
   if (uniform01(rng) < 0.5) return 9 + uniform_int(rng, 3);
+  if (check == Check::mesh_cluster) {  // the axis, the stored pair and sigma, the spot (c is unused)
+    const int f = uniform_int(rng, 8);
+    return f < 6 ? f : 6 + f;
+  }
   return uniform_int(rng, uses_spot(check) ? 14 : 12);
 }
 
@@ -207,6 +211,8 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
     return k;
   }
   if (check == Check::mesh_cluster) {
+    // Half the starts: the roundings chosen (rounding_starts.hpp).
+    if (uniform01(rng) < 0.5) return rounding::cluster(rng);
     // dir(w_f) a hair inside theta + rho + asin(sigma) of the axis.
     start_spot(rng, k);
     const dvec3 axis = random_unit_d(rng);

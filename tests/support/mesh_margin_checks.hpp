@@ -136,22 +136,21 @@ inline std::optional<double> beyond(const Case& k) {
   return double((computed - exact_limit) / (computed_limit - exact_limit));
 }
 
-// cluster_cosine: when dir(w_f) is truly within g = theta + rho + asin(sigma)
-// of the axis's direction (theta the widest angle the stored, outward-rounded
-// cos and sin allow, rho the spot's exact radius), cluster_may_reach() says
-// yes: dot(axis, h_f) >= cos_g - cluster_cosine, against cos g exactly.
-inline std::optional<double> cluster(const Case& k) {
+// The cluster test's two cosines at k: the kernel's float cos g
+// (kernels/reference/mesh.cpp) and the exact cos g, g = theta + rho +
+// asin(sigma), theta the widest angle the stored, outward-rounded cos and sin
+// allow, rho the spot's exact radius; nullopt outside the check's domain or
+// where the kernel keeps the cluster without a comparison (g >= 180°).
+struct ClusterCosines {
+  float computed;
+  real exact;
+};
+inline std::optional<ClusterCosines> cluster_cosines(const Case& k) {
   const auto spot = shape(k);
   const float cos_theta = k.b.x, sin_theta = k.b.y, turn = k.b.z;
   if (!spot || !(cos_theta >= 0.0f && cos_theta <= 1.0f && sin_theta >= 0.0f && sin_theta <= 1.0f) ||
       !(turn >= 0.0f && turn <= glint::margins::cluster_max_turn))
     return std::nullopt;
-  const real axis_length = truth::length(truth::of(k.a));
-  if (!(std::fabs(axis_length - 1) <= 2 * real(glint::margins::u))) return std::nullopt;  // as stored: within u of unit
-  const glm::vec3 w = k.h;
-  const float dot_w = ref::dot(w, w);
-  if (!(dot_w > 0x1p-120f) || !(dot_w <= 4.0f)) return std::nullopt;
-  const glm::vec3 h = w * (1.0f / std::sqrt(dot_w));
   // The stored pair is (round_down(cos theta), round_up(sin theta)) of one
   // theta (src/mesh_build.cpp): the thetas that round to it, the widest of them.
   const real theta = std::min(std::acos(real(cos_theta)), std::asin(real(sin_theta)));
@@ -160,17 +159,32 @@ inline std::optional<double> cluster(const Case& k) {
   if (!(narrowest < theta)) return std::nullopt;
   const real g = theta + glint::spot_radius({k.shininess, k.cutoff}) + std::asin(real(turn));
   if (!(g < 3.14159265358979323846264338327950288L)) return std::nullopt;
-  const real cos_angle = truth::dot(truth::unit(truth::of(k.a)), truth::direction(w));
-  if (cos_angle < std::cos(g)) return std::nullopt;
-  // The kernel's own cos g (kernels/reference/mesh.cpp), and its verdict.
   const float cos_sum = cos_theta * spot->cosine - sin_theta * spot->sine;
   const float sin_sum = sin_theta * spot->cosine + cos_theta * spot->sine;
   const float cos_turn = std::sqrt(1.0f - turn * turn);
   const float cos_g = cos_sum * cos_turn - sin_sum * turn;
   const float sin_g = sin_sum * cos_turn + cos_sum * turn;
   if (!(sin_g > 0.0f)) return std::nullopt;  // g >= 180°: kept without a comparison
-  const real computed = -real(ref::dot(k.a, h)), exact_limit = -std::cos(g);
-  const real computed_limit = -(real(cos_g - glint::margins::cluster_cosine));
+  return ClusterCosines{cos_g, std::cos(g)};
+}
+
+// cluster_cosine: when dir(w_f) is truly within g of the axis's direction,
+// cluster_may_reach() says yes: dot(axis, h_f) >= cos_g - cluster_cosine,
+// against cos g exactly. The axis is as Mesh stores it, a double unit vector
+// rounded per component: within u of unit (docs/margins.md §6 counts that u).
+inline std::optional<double> cluster(const Case& k) {
+  const auto cosines = cluster_cosines(k);
+  if (!cosines) return std::nullopt;
+  const real axis_length = truth::length(truth::of(k.a));
+  if (!(std::fabs(axis_length - 1) <= real(glint::margins::u) * (1 + 0x1p-20L))) return std::nullopt;
+  const glm::vec3 w = k.h;
+  const float dot_w = ref::dot(w, w);
+  if (!(dot_w > 0x1p-120f) || !(dot_w <= 4.0f)) return std::nullopt;
+  const glm::vec3 h = w * (1.0f / std::sqrt(dot_w));
+  const real cos_angle = truth::dot(truth::unit(truth::of(k.a)), truth::direction(w));
+  if (cos_angle < cosines->exact) return std::nullopt;
+  const real computed = -real(ref::dot(k.a, h)), exact_limit = -cosines->exact;
+  const real computed_limit = -(real(cosines->computed - glint::margins::cluster_cosine));
   return double((computed - exact_limit) / (computed_limit - exact_limit));
 }
 

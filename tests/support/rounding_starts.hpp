@@ -9,6 +9,7 @@
 // where the exact side allows it (on the farthest corner's rim, the spot's rim
 // tuned to the pair). Triangles and spots go down to a few u, where the
 // disagreement of the two lengths (a rounding across the chord) counts too.
+// mesh_cluster's start (at the end) likewise chooses its inputs' roundings.
 // margin_search.hpp draws on these in those checks' branches only.
 #pragma once
 
@@ -139,6 +140,87 @@ inline Case spot_corner(std::mt19937_64& rng) {
   const double D = double(truth::length(truth::direction(k.h) - truth::direction(k.a)));
   if (!(D > 0)) return k;  // the same direction: out of the domain, the next attempt
   k.shininess = shininess_for_chord(D, k.cutoff);
+  return k;
+}
+
+// mesh_cluster: docs/margins.md §6's count is largest where theta, rho and
+// sigma are all small (cos g near 1): a cone of 1e-4..0.3 rad whose cos is
+// a float, a spot of 1e-3..0.3 rad whose cos is a hair above one (the
+// pair's rounding costs nothing, the spot's rounding up lifts cos g by an
+// ulp), a turn of 1e-4..0.1. The axis is the float vector of its box whose length
+// falls shortest (within u of unit, as Mesh stores it); w, at about g from
+// the axis, the float vector of the boxes about eight lengths whose computed
+// axis . h_f falls furthest below the exact cosine; then the stored pair the neighbour of its
+// rounding, and the turn the float that puts the rim at w, that the check
+// finds closest to a miss.
+inline Case cluster(std::mt19937_64& rng) {
+  using truth::real;
+  Case k;
+  k.cutoff = uniform01(rng) < 0.5 ? 1.0f / 255.0f : float(log_uniform(rng, 1e-4, 0.5));
+  // cos rho a hair above a float, so that its rounding up lifts cos g by
+  // nearly an ulp (cos rho = cutoff^(1/n)).
+  const float below = std::nextafter(glint::detail::round_up(std::cos(log_uniform(rng, 1e-3, 0.3))), 0.0f);
+  k.shininess = float(std::log(double(k.cutoff)) / std::log(double(below) + 0x1p-30));
+  // cos theta on a float, so that its rounding down costs nothing.
+  const double theta = std::acos(double(glint::detail::round_down(std::cos(log_uniform(rng, 1e-4, 0.3)))));
+  k.b = {glint::detail::round_down(std::cos(theta)), glint::detail::round_up(std::sin(theta)),
+         float(log_uniform(rng, 1e-4, 0.1))};
+  const auto cosines = mesh::cluster_cosines(k);
+  if (!cosines) return k;  // out of the domain: the next attempt
+  k.a = test::detail::to_f(random_unit_d(rng));
+  best_in_box(k, 0, 1, [](const Case& x) -> std::optional<double> {
+    const real shortfall = 1 - truth::length(truth::of(x.a));
+    return std::fabs(shortfall) <= real(glint::margins::u) ? std::optional<double>(double(shortfall)) : std::nullopt;
+  });
+  const truth::V axis = truth::direction(k.a);
+  const dvec3 X(double(axis.x), double(axis.y), double(axis.z));
+  dvec3 e1, e2;
+  test::detail::frame(X, e1, e2);
+  const double phi = uniform(rng, 0, 2 * test::detail::pi), g = double(std::acos(cosines->exact));
+  const dvec3 W = std::cos(g) * X + std::sin(g) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+  // The kernel's axis . h_f against the exact cosine (the cluster test's):
+  // the best of the boxes about eight lengths of w (each rounds |w| afresh).
+  const auto cosine = [](const Case& x) { return truth::dot(truth::direction(x.a), truth::direction(x.h)); };
+  const auto shortfall = [&](const Case& x) -> std::optional<double> {
+    const float dot_w = reference::dot(x.h, x.h);
+    const glm::vec3 h = x.h * (1.0f / std::sqrt(dot_w));
+    return double(cosine(x) - real(reference::dot(x.a, h)));
+  };
+  std::optional<double> deepest;
+  glm::vec3 chosen{};
+  for (int i = 0; i < 8; ++i) {
+    Case x = k;
+    x.h = test::detail::to_f(W * uniform(rng, 0.05, 2.0));
+    const auto d = best_in_box(x, 3, 2, shortfall);
+    if (d && (!deepest || *d > *deepest)) deepest = d, chosen = x.h;
+  }
+  k.h = chosen;
+  // The rim tuned to w by the turn: the least float sigma whose g reaches w's
+  // exact angle (its float steps move g by far less than u). Each stored
+  // pair of the box about the first (its ulps move theta far more) gets its
+  // own turn; the one the check finds closest to a miss is kept.
+  const real angle = std::acos(cosine(k)), rho = glint::spot_radius({k.shininess, k.cutoff});
+  const auto tuned = [&](Case x) -> std::optional<Case> {
+    const real theta_star = std::min(std::acos(real(x.b.x)), std::asin(real(x.b.y)));
+    const real rest = angle - theta_star - rho;
+    if (!(rest > 0 && rest < 0.5)) return std::nullopt;
+    const auto reaches = [&](float t) { return theta_star + rho + std::asin(real(t)) >= angle; };
+    float t = float(std::sin(rest));
+    for (int i = 0; i < 64 && !reaches(t); ++i) t = std::nextafter(t, 1.0f);
+    for (int i = 0; i < 64 && reaches(std::nextafter(t, 0.0f)); ++i) t = std::nextafter(t, 0.0f);
+    x.b.z = t;
+    return x;
+  };
+  const Case centre = k;
+  std::optional<double> best;
+  for (int dc = -2; dc <= 2; ++dc)
+    for (int ds = -2; ds <= 2; ++ds) {
+      Case x = centre;
+      x.b.x = ulps_from(x.b.x, dc), x.b.y = ulps_from(x.b.y, ds);
+      const auto y = tuned(x);
+      const auto c = y ? closeness(Check::mesh_cluster, *y) : std::nullopt;
+      if (c && (!best || *c > *best)) best = c, k = *y;
+    }
   return k;
 }
 
