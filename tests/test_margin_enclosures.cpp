@@ -1,8 +1,8 @@
 // Teeth for margins whose worst case no search constructs (docs/margins.md §7,
 // "Enclosures"). The worst-case corpus (test_margins.cpp) measures how much of
-// a margin real inputs use up; for cluster_cosine (44u before docs/margins.md
-// §6's recount to 18u) the best input found used 5.7u, so a margin cut to a
-// quarter (11u) still passed it. Here the margin is checked against its
+// a margin real inputs use up; for cluster_cosine (44u before the recount of
+// docs/margins.md §6 to 18u) the best input found used 5.7u, so a margin cut
+// to a quarter (11u) still passed it. Here the margin is checked against its
 // proof, whatever the search reaches: the kernel's float formula is
 // re-evaluated in interval arithmetic, every operation's result widened by
 // the rounding the proof allows (|x| u, u = 2^-24), from the same
