@@ -116,9 +116,12 @@ double required(Check check) {
     case Check::cap_cone: return 0.25;
     case Check::mesh_cluster: return 0.1;
     case Check::mesh_beyond: return 0.25;
-    // cone_absolute 8.5u (docs/margins.md §3): the search reaches 0.2425; its
-    // teeth come from its proof too (test_cone_enclosure.cpp).
-    case Check::cone: return 0.24;
+    // cone_absolute 8.5u (docs/margins.md §3): the search reaches 0.279, on
+    // caps below a u where h's and the axis's lengths cross the chord. Those
+    // cases' h reads at most 1.6u beyond the farthest corner's own reading,
+    // less than the 2.1u a quarter of the margin leaves, so that cut is caught
+    // by the proof's enclosure (test_cone_enclosure.cpp), not here.
+    case Check::cone: return 0.25;
     case Check::safe_line: return 0.08;
     // spot_corner: spot_relative 8u, spot_absolute 9u (docs/margins.md §5),
     // the search reaches 0.276. spot_between 11u: 0.12 (the model of

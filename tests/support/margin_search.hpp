@@ -225,8 +225,14 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
   }
   if (check == Check::safe_line && uniform01(rng) < 0.5) return start_safe_aligned(rng);
   // Half the cone and spot_corner starts: the worst roundings of normalize()
-  // chosen and aimed along the chord (rounding_starts.hpp).
-  if (check == Check::cone && uniform01(rng) < 0.5) return rounding::cone(rng);
+  // chosen and aimed along the chord (rounding_starts.hpp); a third of the
+  // cone's, the cells of normalize() around a direction, h and the axis in
+  // cells whose lengths disagree.
+  if (check == Check::cone) {
+    const double pick = uniform01(rng);
+    if (pick < 1.0 / 3.0) return rounding::cone(rng);
+    if (pick < 2.0 / 3.0) return rounding::cone_cells(rng);
+  }
   if (check == Check::spot_corner && uniform01(rng) < 0.5) return rounding::spot_corner(rng);
   const Tri t = start_triangle(rng);
   if (check == Check::mesh_beyond) {
@@ -314,9 +320,13 @@ inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int
   if (!value) return std::nullopt;
   for (int i = 0; i < steps; ++i) {
     Case next = k;
-    const int f = random_field(rng, check);
-    const int size = 1 << uniform_int(rng, 11);
-    *field(next, f) = ulp_step(*field(next, f), uniform01(rng) < 0.5 ? size : -size);
+    if (check == Check::cone && uniform01(rng) < 0.5) {
+      rounding::reround_one(rng, next);  // a turn finer than an ulp's
+    } else {
+      const int f = random_field(rng, check);
+      const int size = 1 << uniform_int(rng, 11);
+      *field(next, f) = ulp_step(*field(next, f), uniform01(rng) < 0.5 ? size : -size);
+    }
     const auto v = closeness(check, next);
     if (v && *v >= *value) {
       k = next;

@@ -8,10 +8,12 @@
 // compared chord furthest is kept (the corner inwards, h outwards), h exactly
 // where the exact side allows it (on the farthest corner's rim, the spot's rim
 // tuned to the pair). Triangles and spots go down to a few u, where the
-// disagreement of the two lengths (a rounding across the chord) counts too.
+// disagreement of the two lengths (a rounding across the chord) counts too,
+// and for the cone below a u (cone_cells: the cells of normalize()).
 // margin_search.hpp draws on these in those checks' branches only.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -94,6 +96,72 @@ inline Case cone(std::mt19937_64& rng, int force = -1, double smallest = 1e-8, d
   k.h = k.a;
   best_in_box(k, 3, 6, [](const Case& x) { return closeness(Check::cone, x); });
   return k;
+}
+
+// One of the corners or h, re-rounded: the float vector of its direction
+// (half the time first pulled a random part of the way towards the kernel's
+// axis, which shrinks the cap) at another scale, a direction within a
+// rounding of it (a few tenths of u, in any cell of cone_cells below). Half
+// the cone's climbing moves (margin_search.hpp) are these: an ulp step turns
+// a vector by half a u or more, as much as a cap of a few u.
+inline void reround_one(std::mt19937_64& rng, Case& k) {
+  glm::vec3* vectors[4] = {&k.a, &k.b, &k.c, &k.h};
+  glm::vec3& v = *vectors[uniform_int(rng, 4)];
+  dvec3 d = test::detail::unit_d(v);
+  if (uniform01(rng) < 0.5) {
+    const glm::vec3 axis = reference::cone_cap(reference::analyse(k.a, k.b, k.c)).axis;
+    if (axis != glm::vec3(0.0f)) d = glm::normalize(d + uniform01(rng) * (test::detail::unit_d(axis) - d));
+  }
+  v = test::detail::to_f(d * log_uniform(rng, 0.5, 2.0));
+}
+
+// cone, across the cells of normalize(): its result depends only on the
+// floats s = v / max |v_i| (the largest exactly ±1), so the directions near a
+// given one fall into cells, one per pair of the other two floats, each
+// normalized alike, and a neighbouring cell's result can be a few u longer
+// or shorter (docs/margins.md §3: the disagreement of two lengths across a
+// chord). Of 300 directions whose components are alike in size (a squared
+// length near 3 rounds most), the one whose 3x3 cells' results spread most
+// in length; of its cells, every triangle of three cells' grid vectors s and
+// every other cell's s as h: the highest closeness. On such a cap (below a u)
+// h's and the axis's lengths cross the chord; the climb (re-rounding as
+// above) then shrinks the cap around h.
+inline Case cone_cells(std::mt19937_64& rng) {
+  glm::vec3 cells[9];
+  double widest = -1;
+  for (int candidate = 0; candidate < 300; ++candidate) {
+    dvec3 D;
+    for (int i = 0; i < 3; ++i) D[i] = (uniform01(rng) < 0.5 ? -1 : 1) * uniform(rng, 0.7, 1.0);
+    int m = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::fabs(D[i]) > std::fabs(D[m])) m = i;
+    glm::vec3 centre, around[9];
+    for (int i = 0; i < 3; ++i) centre[i] = float(D[i] / std::fabs(D[m]));
+    truth::real shortest = INFINITY, longest = -INFINITY;
+    for (int i = 0; i < 9; ++i) {
+      around[i] = centre;
+      around[i][(m + 1) % 3] = ulps_from(centre[(m + 1) % 3], i % 3 - 1);
+      around[i][(m + 2) % 3] = ulps_from(centre[(m + 2) % 3], i / 3 - 1);
+      const truth::real length = truth::length(truth::of(reference::normalize(around[i]).n));
+      shortest = std::min(shortest, length), longest = std::max(longest, length);
+    }
+    if (double(longest - shortest) > widest) {
+      widest = double(longest - shortest);
+      std::copy(around, around + 9, cells);
+    }
+  }
+  Case best{cells[0], cells[1], cells[2], cells[0]};
+  std::optional<double> value;
+  for (int a = 0; a < 9; ++a)
+    for (int b = a + 1; b < 9; ++b)
+      for (int c = b + 1; c < 9; ++c)
+        for (int h = 0; h < 9; ++h) {
+          if (h == a || h == b || h == c) continue;
+          const Case k{cells[a], cells[b], cells[c], cells[h]};
+          const auto v = closeness(Check::cone, k);
+          if (v && (!value || *v > *value)) best = k, value = v;
+        }
+  return best;
 }
 
 // The shininess (for the given cutoff) whose spot chord is the least float
