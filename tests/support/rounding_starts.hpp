@@ -120,9 +120,9 @@ inline void reround_one(std::mt19937_64& rng, Case& k) {
 // given one fall into cells, one per pair of the other two floats, each
 // normalized alike, and a neighbouring cell's result can be a few u longer
 // or shorter (docs/margins.md §3: the disagreement of two lengths across a
-// chord). Of 300 directions whose components are alike in size (a squared
-// length near 3 rounds most), the one whose 3x3 cells' results spread most
-// in length; of its cells, every triangle of three cells' grid vectors s and
+// chord). Of 300 directions whose components are alike in size (the squared
+// length then sums three rounded terms of one size), the one whose 3x3 cells'
+// results spread most in length; of its cells, every triangle of three cells' grid vectors s and
 // every other cell's s as h: the highest closeness. On such a cap (below a u)
 // h's and the axis's lengths cross the chord; the climb (re-rounding as
 // above) then shrinks the cap around h.
