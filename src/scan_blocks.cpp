@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -45,25 +46,75 @@ constexpr double kRunCost[2] = {200.0, 100.0};   // safe, exact
 constexpr double kTestCost[2] = {0.2, 0.1};      // safe, exact
 constexpr int kCostDirections = 128;
 
-// The scan order's key of a cap centre: its cube face, then a Morton code
-// of its face coordinates on a 1024 x 1024 grid, so that neighbours in the
-// order are near on the sphere at every scale.
-std::uint64_t morton_key(const double c[3]) {
+// The scan order's key of a cap centre: its cube face, then the index of its
+// face coordinates along a Hilbert curve on a 1024 x 1024 grid, so that
+// neighbours in the order are near on the sphere at every scale. Consecutive
+// Hilbert cells always share a side; a Morton order (tried first) jumps
+// across the face at its power-of-two borders, and the 64 positions of a
+// block straddled those jumps: on the 202K-triangle dragon its blocks' caps
+// were 22 degrees wide on average, the Hilbert order's 17.5 (docs/index.md §1).
+std::uint64_t curve_key(const double c[3]) {
   const double m[3] = {std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2])};
   int axis = 0;
   if (m[1] > m[0]) axis = 1;
   if (m[2] > m[axis]) axis = 2;
   const std::uint64_t face = std::uint64_t(2 * axis + (c[axis] < 0 ? 1 : 0));
   const auto grid = [&](double coordinate) {  // coordinate / m[axis] is in [-1, 1]
-    return std::uint64_t(std::clamp((coordinate / m[axis] + 1) * 512.0, 0.0, 1023.0));
+    return std::uint32_t(std::clamp((coordinate / m[axis] + 1) * 512.0, 0.0, 1023.0));
   };
-  const std::uint64_t u = grid(c[(axis + 1) % 3]), v = grid(c[(axis + 2) % 3]);
+  std::uint32_t u = grid(c[(axis + 1) % 3]), v = grid(c[(axis + 2) % 3]);
+  // The classic quadrant walk: at each scale, the quadrant's place along
+  // the curve, then the coordinates turned into that quadrant's frame.
   std::uint64_t key = 0;
-  for (int bit = 0; bit < 10; ++bit) key |= ((u >> bit) & 1) << (2 * bit) | ((v >> bit) & 1) << (2 * bit + 1);
+  for (std::uint32_t side = 512; side > 0; side /= 2) {
+    const std::uint32_t ru = (u & side) ? 1 : 0, rv = (v & side) ? 1 : 0;
+    key += std::uint64_t(side) * side * ((3 * ru) ^ rv);
+    if (rv == 0) {
+      if (ru == 1) u = side - 1 - (u & (side - 1)), v = side - 1 - (v & (side - 1));
+      std::swap(u, v);
+    }
+  }
   return face << 20 | key;
 }
 
 glm::dvec3 centre_of(const Cap& c) { return {c.centre[0], c.centre[1], c.centre[2]}; }
+
+// A unit centre for a block's cap that makes its radius max angle(C, c_i) +
+// rho_i small, or none where the members' centres cancel (|sum c_i| <=
+// 1e-3). Any unit C is sound (the radius is computed for it afterwards), so
+// this is a heuristic: the normalized sum of the centres, then
+// kCentreSteps steps of Badoiu and Clarkson's minimax iteration (move 1/(k +
+// 2) of the way towards the centre of the member cap reaching farthest),
+// keeping the best; the angles it compares are 2 asin(d/2) ~ d + d^3/24 of
+// the chords d. On the 202K dragon the steps narrow the blocks' caps from
+// 17.5 to 16.4 degrees on average and cut the triangles a query scans by a
+// tenth (docs/index.md §1).
+constexpr int kCentreSteps = 8;
+std::optional<glm::dvec3> block_centre(const std::vector<Cap>& members) {
+  glm::dvec3 sum(0.0);
+  for (const Cap& c : members) sum += centre_of(c);
+  if (!(glm::length(sum) > 1e-3)) return std::nullopt;
+  // The member reaching farthest from C, and its approximate reach.
+  const auto farthest = [&](const glm::dvec3& C, const Cap*& worst) {
+    double reach = -1;
+    for (const Cap& c : members) {
+      const double d = glm::length(C - centre_of(c)), r = d + d * d * d / 24 + c.radius;
+      if (r > reach) reach = r, worst = &c;
+    }
+    return reach;
+  };
+  glm::dvec3 best = glm::normalize(sum), at = best;
+  const Cap* worst = nullptr;
+  double best_reach = farthest(best, worst);
+  for (int step = 0; step < kCentreSteps; ++step) {
+    const glm::dvec3 next = at + (centre_of(*worst) - at) / double(step + 2);
+    if (!(glm::length(next) > 1e-3)) break;  // the worst member is antipodal to C
+    at = glm::normalize(next);
+    const double reach = farthest(at, worst);
+    if (reach < best_reach) best_reach = reach, best = at;
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -101,7 +152,7 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings) {
     const Cap c = cap.widened();
     // Octaves of the radius, 2^-20 rad and below in the first.
     const std::uint64_t octave = std::uint64_t(std::clamp(std::ilogb(c.radius) + 21, 0, 31));
-    keyed.emplace_back(std::uint64_t(filings.route[t]) << 40 | octave << 32 | morton_key(c.centre), std::uint32_t(t));
+    keyed.emplace_back(std::uint64_t(filings.route[t]) << 40 | octave << 32 | curve_key(c.centre), std::uint32_t(t));
   }
   std::sort(keyed.begin(), keyed.end());
 
@@ -123,24 +174,24 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings) {
   }
   s.first.push_back(std::uint32_t(s.blocked));
 
-  // A block's cap: the centre is the normalized sum of its caps' centres,
-  // the radius R the largest angle(centre, c_i) + rho_i, kept as the chord
-  // limit 2 sin(R/2) padded, squared; docs/index.md §2.
+  // A block's cap (docs/index.md §1, §2): the radius R = max angle(C, c_i)
+  // + rho_i holds every member's cap whatever the unit centre C, so C only
+  // decides how wide R is; it is kept as the chord limit 2 sin(R/2) padded,
+  // squared.
   const std::size_t blocks = s.first.size() - 1;
   s.x.resize(blocks), s.y.resize(blocks), s.z.resize(blocks), s.limit2.resize(blocks);
+  std::vector<Cap> members;
   for (std::size_t b = 0; b < blocks; ++b) {
-    glm::dvec3 sum(0.0);
-    for (std::size_t k = s.first[b]; k < s.first[b + 1]; ++k) sum += centre_of(filings.caps[s.order[k]].widened());
-    double radius = kPi;
+    members.clear();
+    for (std::size_t k = s.first[b]; k < s.first[b + 1]; ++k) members.push_back(filings.caps[s.order[k]].widened());
     glm::dvec3 centre(1.0, 0.0, 0.0);
-    if (glm::length(sum) > 1e-3) {  // else the caps' centres cancel: pass every h
-      centre = glm::normalize(sum);
+    double radius = kPi;
+    if (const auto found = block_centre(members)) {  // else the caps' centres cancel: pass every h
+      centre = *found;
       radius = 0;
-      for (std::size_t k = s.first[b]; k < s.first[b + 1]; ++k) {
-        const Cap c = filings.caps[s.order[k]].widened();
+      for (const Cap& c : members) {
         const glm::dvec3 ci = centre_of(c);
-        const double angle = std::atan2(glm::length(glm::cross(centre, ci)), glm::dot(centre, ci));
-        radius = std::max(radius, angle + c.radius);
+        radius = std::max(radius, std::atan2(glm::length(glm::cross(centre, ci)), glm::dot(centre, ci)) + c.radius);
       }
     }
     s.x[b] = float(centre.x), s.y[b] = float(centre.y), s.z[b] = float(centre.z);

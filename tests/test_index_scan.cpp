@@ -9,14 +9,18 @@
 // exact side table, accept-all).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
 #include "glint/glint.hpp"
+#include "support/generators.hpp"
 #include "support/index_soup.hpp"
+#include "support/obj_mesh.hpp"
 
 using glint::Method;
 using glint::NormalIndex;
@@ -122,4 +126,96 @@ TEST_CASE("index scan: ragged counts and all/none/single/dense kept patterns, ev
   // Mostly wide triangles: the scan strategy, or cells with a long overflow list.
   MESSAGE(scans << " of " << std::size(counts) * 8 * 2 << " indexes chose the scan");
   CHECK(scans > 0);
+}
+
+// The culled scan's blocks (src/scan_blocks.cpp, docs/index.md §1): a block
+// is skipped only when its cap misses dir(h), and its cap's radius is taken
+// from the centre the build picks for it (the members' minimax, not their
+// mean), over every member. Every triangle accepts h at its own corners,
+// which lie on or inside its cap's edge; the probes here are every member's
+// corners, in meshes whose blocks' members spread far from their mean: a
+// real scan (the bunny), triangles scattered over the whole sphere with caps
+// of one octave (blocks spanning tens of degrees, where the minimax centre
+// is far from the mean), and a dense clump inside a sparse background (the
+// blocks at the clump's rim are lopsided). A block radius measured from the
+// mean centre, or one that skips a member, misses triangles here.
+namespace {
+
+Soup bunny_soup() {
+  const auto m = glint::test::load_obj(GLINT_TEST_DATA "/bunny.obj");
+  Soup s;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3)
+    s.push(m.normals[m.indices[t]], m.normals[m.indices[t + 1]], m.normals[m.indices[t + 2]]);
+  return s;
+}
+
+// `count` triangles around directions drawn by `where`, `polar` radians
+// from each (caps of about that radius, one octave for polar in [p, 2p)).
+template <class Where>
+void push_scattered(Soup& s, std::mt19937_64& rng, int count, double polar_lo, Where where) {
+  for (int i = 0; i < count; ++i)
+    push_around(s, glm::vec3(where(rng)), glint::test::uniform(rng, polar_lo, 1.9 * polar_lo));
+}
+
+Soup scattered_soup() {
+  std::mt19937_64 rng(41);
+  Soup s;
+  push_scattered(s, rng, 3000, 0.02, [](std::mt19937_64& r) { return glint::test::random_unit_d(r); });
+  return s;
+}
+
+Soup clump_soup() {
+  std::mt19937_64 rng(43);
+  Soup s;
+  const glm::dvec3 centre = glm::normalize(glm::dvec3(0.3, 0.8, -0.5));
+  // 1500 triangles within 3 degrees of one direction, 1500 anywhere.
+  push_scattered(s, rng, 1500, 0.01, [&](std::mt19937_64& r) {
+    return glm::normalize(centre + glint::test::random_unit_d(r) * glint::test::uniform(r, 0, 0.05));
+  });
+  push_scattered(s, rng, 1500, 0.01, [](std::mt19937_64& r) { return glint::test::random_unit_d(r); });
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("index scan: the culled scan's blocks hold every member's corners, every ISA") {
+  IsaGuard guard;
+  constexpr glint::IndexOptions culled{0, glint::IndexPlan::culled_scan};
+  const Soup rabbit = bunny_soup(), scattered = scattered_soup(), clump = clump_soup();
+  for (const Soup* s : {&rabbit, &scattered, &clump}) {
+    const auto v = s->view();
+    for (Method m : {Method::safe, Method::exact}) {
+      CAPTURE(v.count);
+      CAPTURE(glint::to_string(m));
+      glint::reset_isa();
+      const NormalIndex index = NormalIndex::build(m, v, culled);
+      REQUIRE(index.scan_blocks() >= v.count / 64 * 9 / 10);  // nearly every triangle in a block
+      // Each triangle's own answer at each of its corners, by the fused
+      // kernel on it alone (the active ISA's; every ISA's detect agrees).
+      std::vector<std::uint8_t> accepts(v.count * 3);
+      for (std::size_t t = 0; t < v.count; ++t)
+        for (int k = 0; k < 3; ++k) {
+          const glint::TriangleNormalsView one{v.ax + t, v.ay + t, v.az + t, v.bx + t, v.by + t,
+                                               v.bz + t, v.cx + t, v.cy + t, v.cz + t, 1};
+          glint::detect(m, one, s->corner(t, k), std::span<std::uint8_t>(&accepts[3 * t + std::size_t(k)], 1));
+        }
+      for (glint::Isa isa : glint::supported_isas()) {
+        glint::force_isa(isa);
+        CAPTURE(glint::to_string(isa));
+        std::vector<std::uint32_t> hits;
+        std::size_t found = 0;
+        for (std::size_t t = 0; t < v.count; ++t)
+          for (int k = 0; k < 3; ++k) {
+            const glm::vec3 h = s->corner(t, k);
+            index.query(h, hits);
+            CAPTURE(t);
+            CAPTURE(k);
+            REQUIRE(bool(accepts[3 * t + std::size_t(k)]) == std::binary_search(hits.begin(), hits.end(), std::uint32_t(t)));
+            found += accepts[3 * t + std::size_t(k)];
+            if (t % 61 == 0 && k == 0) REQUIRE(hits == detect_scan(m, v, h));
+          }
+        CHECK(found > v.count * 3 * 9 / 10);  // the corners are accepted: the probes test what they should
+      }
+    }
+  }
 }
