@@ -61,14 +61,18 @@ constexpr double kLevelCost = 512.0;
 // cells are kept only where the estimate is a quarter of the scan.
 constexpr double kScanMargin = 4.0;
 // The culled scan's estimate (src/scan_blocks.hpp) is within about 1.5x of
-// its measured cost on the scanned dragon (and up to 3x high on CAD parts).
-// It keeps the prepared data and the normals, about 1.7x the cells' memory
-// for safe: it is chosen over cells only where it promises half their
-// estimate (on the default scene at 61K triangles it promised 0.74 of them
-// and measured the same speed), and over the plain scan where it promises
-// less than the scan alone (the plain scan's query also pays its
-// collection, about a quarter more).
-constexpr double kBlocksMargin = 0.5;
+// its measured cost on the scanned dragon (up to 2x low there for safe,
+// whose hits' sort it leaves out, and up to 3x high on CAD parts). It keeps
+// the prepared data and the normals, about 1.7x the cells' memory for safe
+// and 2.2x for exact: it is chosen over cells only where it promises half
+// their estimate for safe and a quarter for exact, and over the plain scan
+// where it promises less than the scan alone (the plain scan's query also
+// pays its collection, about a quarter more). On the default scene at 61K
+// triangles (AVX-512, docs/index.md §1) safe's culled scan promised 0.34 of
+// the cells' estimate and measured 0.37-0.48 of their time; exact's promised
+// 0.38 and measured the same time as the cells (the cells' estimate is ~5x
+// high for exact on smooth meshes).
+constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
 // Where the cells' estimate is below 1/32 of the scan (smooth meshes), the
 // culled scan cannot win by that margin: its n/64 block tests and a few runs
 // alone cost about as much (on the default scene at 983K and 7.9M triangles
@@ -460,7 +464,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     if (cells_cost * kPlanFloor > plain_cost) {
       blocks = detail::ScanBlocks::plan(method, filings);
       const double cost = blocks->estimated_cost(method);
-      if (cost < kBlocksMargin * cells_cost && cost < plain_cost) plan = IndexPlan::culled_scan;
+      if (cost < kBlocksMargin[method == Method::exact] * cells_cost && cost < plain_cost) plan = IndexPlan::culled_scan;
     }
   }
   if (plan == IndexPlan::culled_scan || plan == IndexPlan::plain_scan) {

@@ -43,9 +43,10 @@ struct ScanBlocks {
 
   // The scan order and blocks for the triangles of `filings` (filed for
   // `method`): those with one cap grouped by route, sorted by the cap's radius (octaves), then by where
-  // its centre lies (cube face, Morton order on a 1024 x 1024 grid), cut into
-  // blocks within each route; the rest (no cap, or two pieces of the region
-  // its kernel tests) is the tail.
+  // its centre lies (cube face, Hilbert order on a 1024 x 1024 grid), cut into
+  // blocks within each route, each with a cap measured from a centre that
+  // makes it narrow (the members' minimax); the rest (no cap, or two pieces
+  // of the region its kernel tests) is the tail.
   static ScanBlocks plan(Method method, const Filings& filings);
   // Every triangle in scan order, as the tail alone (a plain scan).
   static ScanBlocks plain(std::size_t n);

@@ -34,7 +34,7 @@ namespace glint {
 // wide smooth facets, small meshes: a tail of wide caps forces the cells
 // coarse), the index keeps every triangle prepared in an order where
 // neighbours have similar caps (grouped by prepared route, then by cap
-// radius in octaves, then by the cap centre's cube face and Morton code),
+// radius in octaves, then by the cap centre's cube face and Hilbert index),
 // cut into blocks of 64 with one bounding cap each; a query tests the
 // blocks' caps against h (a double dot product each), scans only the
 // blocks whose cap holds h, plus a tail of the triangles with no single cap,
@@ -53,7 +53,8 @@ namespace glint {
 //   scanned blocks, 0.2 or 0.1 per block test, 1 per tail triangle;
 // - the plain scan: the triangle count.
 // The culled scan is kept where its estimate is below the plain scan's and
-// below half the cells' (it holds more memory than cells); else the cheaper
+// below half the cells' for safe, a quarter for exact (it holds more memory
+// than cells); else the cheaper
 // of cells and the plain scan. The
 // culled scan is planned only where the cells' estimate is above 1/32 of the
 // plain scan's (smooth meshes, where cells win, skip the sort). A level whose triangles cost
