@@ -51,8 +51,9 @@ constexpr int kCostDirections = 128;
 // neighbours in the order are near on the sphere at every scale. Consecutive
 // Hilbert cells always share a side; a Morton order (tried first) jumps
 // across the face at its power-of-two borders, and the 64 positions of a
-// block straddled those jumps: on the 202K-triangle dragon its blocks' caps
-// were 22 degrees wide on average, the Hilbert order's 17.5 (docs/index.md §1).
+// block straddled those jumps: on the 202K-triangle dragon a random h
+// scanned 10.7K triangles of its blocks, against 7.1K in Hilbert order (and
+// 6.3K with block_centre's steps; docs/index.md §1).
 std::uint64_t curve_key(const double c[3]) {
   const double m[3] = {std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2])};
   int axis = 0;
@@ -86,9 +87,9 @@ glm::dvec3 centre_of(const Cap& c) { return {c.centre[0], c.centre[1], c.centre[
 // kCentreSteps steps of Badoiu and Clarkson's minimax iteration (move 1/(k +
 // 2) of the way towards the centre of the member cap reaching farthest),
 // keeping the best; the angles it compares are 2 asin(d/2) ~ d + d^3/24 of
-// the chords d. On the 202K dragon the steps narrow the blocks' caps from
-// 17.5 to 16.4 degrees on average and cut the triangles a query scans by a
-// tenth (docs/index.md §1).
+// the chords d. On the 202K dragon (Hilbert order) the steps cut the
+// triangles a random h scans in blocks from 7.1K to 6.3K; four steps gave
+// 6.4K, 24 steps 6.2K.
 constexpr int kCentreSteps = 8;
 std::optional<glm::dvec3> block_centre(const std::vector<Cap>& members) {
   glm::dvec3 sum(0.0);
