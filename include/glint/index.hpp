@@ -36,7 +36,7 @@ namespace glint {
 // neighbours have similar caps (grouped by prepared route, then by cap
 // radius in octaves, then by the cap centre's cube face and Hilbert index),
 // cut into blocks of 64 with one bounding cap each; a query tests the
-// blocks' caps against h (a double dot product each), scans only the
+// blocks' caps against h (a float squared chord each), scans only the
 // blocks whose cap holds h, plus a tail of the triangles with no single cap,
 // and sorts the hits. strategy() == IndexStrategy::scan, scan_blocks() > 0.
 // The plain scan (scan_blocks() == 0) scans every triangle in order.
