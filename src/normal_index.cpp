@@ -62,13 +62,17 @@ constexpr double kLevelCost = 512.0;
 // cells are kept only where the estimate is a quarter of the scan.
 constexpr double kScanMargin = 4.0;
 // The culled scan's estimate (src/scan_blocks.hpp) is within about 1.5x of
-// its measured cost on the scanned dragon (and up to 3x high on CAD parts).
-// It keeps the prepared data and the normals, about 1.7x the cells' memory
-// for safe: it is chosen over cells only where it promises half their
-// estimate (on the default scene at 61K triangles it promised 0.74 of them
-// and measured the same speed), and over the plain scan where it promises
-// less than the scan alone.
-constexpr double kBlocksMargin = 0.5;
+// its measured cost on the scanned dragon (up to 3x high on CAD parts;
+// the hits' sort is counted below). It keeps
+// the prepared data and the normals, about 1.7x the cells' memory for safe
+// and 2.2x for exact: it is chosen over cells only where it promises half
+// their estimate for safe and a quarter for exact, and over the plain scan
+// where it promises less than the scan alone. On the default scene at 61K
+// triangles (AVX-512, docs/index.md §1) safe's culled scan promised 0.34 of
+// the cells' estimate and measured 0.37-0.48 of their time; exact's promised
+// 0.38 and measured the same time as the cells (the cells' estimate is ~5x
+// high for exact on smooth meshes).
+constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
 // What that estimate leaves out: the culled scan's hits come in scan order
 // and are sorted (sort_by_bitmap, about 5 ns a hit), which the plain scan's
 // need not be. Per expected hit, in prepared-scan triangles on AVX-512: 10
@@ -477,9 +481,12 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
     if (cells_cost * kPlanFloor > plain_cost) {
       blocks = detail::ScanBlocks::plan(method, filings);
-      const double cost = blocks->estimated_cost(method) +
-                          kHitSortCost[method == Method::exact] * expected_cap_hits(filings, n);
-      if (cost < kBlocksMargin * cells_cost && cost < plain_cost) plan = IndexPlan::culled_scan;
+      // Against the plain scan, whose hits ascend as found, the culled scan's
+      // sort counts too; the cells sort theirs as well.
+      const int m = method == Method::exact;
+      const double cost = blocks->estimated_cost(method);
+      const double sorted_cost = cost + kHitSortCost[m] * expected_cap_hits(filings, n);
+      if (cost < kBlocksMargin[m] * cells_cost && sorted_cost < plain_cost) plan = IndexPlan::culled_scan;
     }
   }
   if (plan == IndexPlan::culled_scan || plan == IndexPlan::plain_scan) {

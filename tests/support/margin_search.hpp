@@ -65,6 +65,10 @@ inline int random_field(std::mt19937_64& rng, Check check) {
     return f == 0 ? 9 : 11 + f;
   }
   if (uniform01(rng) < 0.5) return 9 + uniform_int(rng, 3);
+  if (check == Check::mesh_cluster) {  // the axis, the stored pair and sigma, the spot (c is unused)
+    const int f = uniform_int(rng, 8);
+    return f < 6 ? f : 6 + f;
+  }
   return uniform_int(rng, uses_spot(check) ? 14 : 12);
 }
 
@@ -207,6 +211,8 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
     return k;
   }
   if (check == Check::mesh_cluster) {
+    // Half the starts: the roundings chosen (rounding_starts.hpp).
+    if (uniform01(rng) < 0.5) return rounding::cluster(rng);
     // dir(w_f) a hair inside theta + rho + asin(sigma) of the axis.
     start_spot(rng, k);
     const dvec3 axis = random_unit_d(rng);
@@ -225,8 +231,14 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
   }
   if (check == Check::safe_line && uniform01(rng) < 0.5) return start_safe_aligned(rng);
   // Half the cone and spot_corner starts: the worst roundings of normalize()
-  // chosen and aimed along the chord (rounding_starts.hpp).
-  if (check == Check::cone && uniform01(rng) < 0.5) return rounding::cone(rng);
+  // chosen and aimed along the chord (rounding_starts.hpp); a third of the
+  // cone's, the cells of normalize() around a direction, h and the axis in
+  // cells whose lengths disagree.
+  if (check == Check::cone) {
+    const double pick = uniform01(rng);
+    if (pick < 1.0 / 3.0) return rounding::cone(rng);
+    if (pick < 2.0 / 3.0) return rounding::cone_cells(rng);
+  }
   if (check == Check::spot_corner && uniform01(rng) < 0.5) return rounding::spot_corner(rng);
   const Tri t = start_triangle(rng);
   if (check == Check::mesh_beyond) {
@@ -314,9 +326,13 @@ inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int
   if (!value) return std::nullopt;
   for (int i = 0; i < steps; ++i) {
     Case next = k;
-    const int f = random_field(rng, check);
-    const int size = 1 << uniform_int(rng, 11);
-    *field(next, f) = ulp_step(*field(next, f), uniform01(rng) < 0.5 ? size : -size);
+    if (check == Check::cone && uniform01(rng) < 0.5) {
+      rounding::reround_one(rng, next);  // a turn finer than an ulp's
+    } else {
+      const int f = random_field(rng, check);
+      const int size = 1 << uniform_int(rng, 11);
+      *field(next, f) = ulp_step(*field(next, f), uniform01(rng) < 0.5 ? size : -size);
+    }
     const auto v = closeness(check, next);
     if (v && *v >= *value) {
       k = next;

@@ -8,10 +8,13 @@
 // compared chord furthest is kept (the corner inwards, h outwards), h exactly
 // where the exact side allows it (on the farthest corner's rim, the spot's rim
 // tuned to the pair). Triangles and spots go down to a few u, where the
-// disagreement of the two lengths (a rounding across the chord) counts too.
+// disagreement of the two lengths (a rounding across the chord) counts too,
+// and for the cone below a u (cone_cells: the cells of normalize()).
+// mesh_cluster's start (at the end) likewise chooses its inputs' roundings.
 // margin_search.hpp draws on these in those checks' branches only.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -96,6 +99,72 @@ inline Case cone(std::mt19937_64& rng, int force = -1, double smallest = 1e-8, d
   return k;
 }
 
+// One of the corners or h, re-rounded: the float vector of its direction
+// (half the time first pulled a random part of the way towards the kernel's
+// axis, which shrinks the cap) at another scale, a direction within a
+// rounding of it (a few tenths of u, in any cell of cone_cells below). Half
+// the cone's climbing moves (margin_search.hpp) are these: an ulp step turns
+// a vector by half a u or more, as much as a cap of a few u.
+inline void reround_one(std::mt19937_64& rng, Case& k) {
+  glm::vec3* vectors[4] = {&k.a, &k.b, &k.c, &k.h};
+  glm::vec3& v = *vectors[uniform_int(rng, 4)];
+  dvec3 d = test::detail::unit_d(v);
+  if (uniform01(rng) < 0.5) {
+    const glm::vec3 axis = reference::cone_cap(reference::analyse(k.a, k.b, k.c)).axis;
+    if (axis != glm::vec3(0.0f)) d = glm::normalize(d + uniform01(rng) * (test::detail::unit_d(axis) - d));
+  }
+  v = test::detail::to_f(d * log_uniform(rng, 0.5, 2.0));
+}
+
+// cone, across the cells of normalize(): its result depends only on the
+// floats s = v / max |v_i| (the largest exactly ±1), so the directions near a
+// given one fall into cells, one per pair of the other two floats, each
+// normalized alike, and a neighbouring cell's result can be a few u longer
+// or shorter (docs/margins.md §3: the disagreement of two lengths across a
+// chord). Of 300 directions whose components are alike in size (the squared
+// length then sums three rounded terms of one size), the one whose 3x3 cells'
+// results spread most in length; of its cells, every triangle of three cells' grid vectors s and
+// every other cell's s as h: the highest closeness. On such a cap (below a u)
+// h's and the axis's lengths cross the chord; the climb (re-rounding as
+// above) then shrinks the cap around h.
+inline Case cone_cells(std::mt19937_64& rng) {
+  glm::vec3 cells[9];
+  double widest = -1;
+  for (int candidate = 0; candidate < 300; ++candidate) {
+    dvec3 D;
+    for (int i = 0; i < 3; ++i) D[i] = (uniform01(rng) < 0.5 ? -1 : 1) * uniform(rng, 0.7, 1.0);
+    int m = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::fabs(D[i]) > std::fabs(D[m])) m = i;
+    glm::vec3 centre, around[9];
+    for (int i = 0; i < 3; ++i) centre[i] = float(D[i] / std::fabs(D[m]));
+    truth::real shortest = INFINITY, longest = -INFINITY;
+    for (int i = 0; i < 9; ++i) {
+      around[i] = centre;
+      around[i][(m + 1) % 3] = ulps_from(centre[(m + 1) % 3], i % 3 - 1);
+      around[i][(m + 2) % 3] = ulps_from(centre[(m + 2) % 3], i / 3 - 1);
+      const truth::real length = truth::length(truth::of(reference::normalize(around[i]).n));
+      shortest = std::min(shortest, length), longest = std::max(longest, length);
+    }
+    if (double(longest - shortest) > widest) {
+      widest = double(longest - shortest);
+      std::copy(around, around + 9, cells);
+    }
+  }
+  Case best{cells[0], cells[1], cells[2], cells[0]};
+  std::optional<double> value;
+  for (int a = 0; a < 9; ++a)
+    for (int b = a + 1; b < 9; ++b)
+      for (int c = b + 1; c < 9; ++c)
+        for (int h = 0; h < 9; ++h) {
+          if (h == a || h == b || h == c) continue;
+          const Case k{cells[a], cells[b], cells[c], cells[h]};
+          const auto v = closeness(Check::cone, k);
+          if (v && (!value || *v > *value)) best = k, value = v;
+        }
+  return best;
+}
+
 // The shininess (for the given cutoff) whose spot chord is the least float
 // step at or above D (the spot's rim just beyond |ĥ - â|).
 inline float shininess_for_chord(double D, float cutoff) {
@@ -139,6 +208,87 @@ inline Case spot_corner(std::mt19937_64& rng) {
   const double D = double(truth::length(truth::direction(k.h) - truth::direction(k.a)));
   if (!(D > 0)) return k;  // the same direction: out of the domain, the next attempt
   k.shininess = shininess_for_chord(D, k.cutoff);
+  return k;
+}
+
+// mesh_cluster: docs/margins.md §6's count is largest where theta, rho and
+// sigma are all small (cos g near 1): a cone of 1e-4..0.3 rad whose cos is
+// a float, a spot of 1e-3..0.3 rad whose cos is a hair above one (the
+// pair's rounding costs nothing, the spot's rounding up lifts cos g by an
+// ulp), a turn of 1e-4..0.1. The axis is the float vector of its box whose length
+// falls shortest (within u of unit, as Mesh stores it); w, at about g from
+// the axis, the float vector of the boxes about eight lengths whose computed
+// axis . h_f falls furthest below the exact cosine; then the stored pair the neighbour of its
+// rounding, and the turn the float that puts the rim at w, that the check
+// finds closest to a miss.
+inline Case cluster(std::mt19937_64& rng) {
+  using truth::real;
+  Case k;
+  k.cutoff = uniform01(rng) < 0.5 ? 1.0f / 255.0f : float(log_uniform(rng, 1e-4, 0.5));
+  // cos rho a hair above a float, so that its rounding up lifts cos g by
+  // nearly an ulp (cos rho = cutoff^(1/n)).
+  const float below = std::nextafter(glint::detail::round_up(std::cos(log_uniform(rng, 1e-3, 0.3))), 0.0f);
+  k.shininess = float(std::log(double(k.cutoff)) / std::log(double(below) + 0x1p-30));
+  // cos theta on a float, so that its rounding down costs nothing.
+  const double theta = std::acos(double(glint::detail::round_down(std::cos(log_uniform(rng, 1e-4, 0.3)))));
+  k.b = {glint::detail::round_down(std::cos(theta)), glint::detail::round_up(std::sin(theta)),
+         float(log_uniform(rng, 1e-4, 0.1))};
+  const auto cosines = mesh::cluster_cosines(k);
+  if (!cosines) return k;  // out of the domain: the next attempt
+  k.a = test::detail::to_f(random_unit_d(rng));
+  best_in_box(k, 0, 1, [](const Case& x) -> std::optional<double> {
+    const real shortfall = 1 - truth::length(truth::of(x.a));
+    return std::fabs(shortfall) <= real(glint::margins::u) ? std::optional<double>(double(shortfall)) : std::nullopt;
+  });
+  const truth::V axis = truth::direction(k.a);
+  const dvec3 X(double(axis.x), double(axis.y), double(axis.z));
+  dvec3 e1, e2;
+  test::detail::frame(X, e1, e2);
+  const double phi = uniform(rng, 0, 2 * test::detail::pi), g = double(std::acos(cosines->exact));
+  const dvec3 W = std::cos(g) * X + std::sin(g) * (std::cos(phi) * e1 + std::sin(phi) * e2);
+  // The kernel's axis . h_f against the exact cosine (the cluster test's):
+  // the best of the boxes about eight lengths of w (each rounds |w| afresh).
+  const auto cosine = [](const Case& x) { return truth::dot(truth::direction(x.a), truth::direction(x.h)); };
+  const auto shortfall = [&](const Case& x) -> std::optional<double> {
+    const float dot_w = reference::dot(x.h, x.h);
+    const glm::vec3 h = x.h * (1.0f / std::sqrt(dot_w));
+    return double(cosine(x) - real(reference::dot(x.a, h)));
+  };
+  std::optional<double> deepest;
+  glm::vec3 chosen{};
+  for (int i = 0; i < 8; ++i) {
+    Case x = k;
+    x.h = test::detail::to_f(W * uniform(rng, 0.05, 2.0));
+    const auto d = best_in_box(x, 3, 2, shortfall);
+    if (d && (!deepest || *d > *deepest)) deepest = d, chosen = x.h;
+  }
+  k.h = chosen;
+  // The rim tuned to w by the turn: the least float sigma whose g reaches w's
+  // exact angle (its float steps move g by far less than u). Each stored
+  // pair of the box about the first (its ulps move theta far more) gets its
+  // own turn; the one the check finds closest to a miss is kept.
+  const real angle = std::acos(cosine(k)), rho = glint::spot_radius({k.shininess, k.cutoff});
+  const auto tuned = [&](Case x) -> std::optional<Case> {
+    const real theta_star = std::min(std::acos(real(x.b.x)), std::asin(real(x.b.y)));
+    const real rest = angle - theta_star - rho;
+    if (!(rest > 0 && rest < 0.5)) return std::nullopt;
+    const auto reaches = [&](float t) { return theta_star + rho + std::asin(real(t)) >= angle; };
+    float t = float(std::sin(rest));
+    for (int i = 0; i < 64 && !reaches(t); ++i) t = std::nextafter(t, 1.0f);
+    for (int i = 0; i < 64 && reaches(std::nextafter(t, 0.0f)); ++i) t = std::nextafter(t, 0.0f);
+    x.b.z = t;
+    return x;
+  };
+  const Case centre = k;
+  std::optional<double> best;
+  for (int dc = -2; dc <= 2; ++dc)
+    for (int ds = -2; ds <= 2; ++ds) {
+      Case x = centre;
+      x.b.x = ulps_from(x.b.x, dc), x.b.y = ulps_from(x.b.y, ds);
+      const auto y = tuned(x);
+      const auto c = y ? closeness(Check::mesh_cluster, *y) : std::nullopt;
+      if (c && (!best || *c > *best)) best = c, k = *y;
+    }
   return k;
 }
 
