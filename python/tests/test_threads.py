@@ -4,6 +4,7 @@ while another thread switches the ISA) get exactly the single-threaded
 bytes."""
 import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -69,16 +70,18 @@ def test_the_gil_is_released_during_the_call(data, name):
     `phase = "calling"` and `phase = "returned"`, happens only inside the
     calls, and only if the binding releases the GIL there. A woken main thread
     can still lose the race for the GIL to the worker's reacquiring it after a
-    short call, so the worker repeats the call (up to 200 times) until the
-    main thread has run. No timing is measured."""
+    short call, so the worker repeats the call until the main thread has run,
+    for up to 20 s: a fixed count of calls (200) could all fit in the main
+    thread's 1 ms wait plus its wake-up on a loaded machine, and failed so.
+    A binding that held the GIL would keep the main thread out for all 20 s
+    (the switch interval never expires) and fail. No timing is asserted."""
     call = calls(data)[name]
     phase, seen = ["not started"], []
 
     def worker():
         phase[0] = "calling"
-        for _ in range(200):
-            if seen:
-                break
+        deadline = time.monotonic() + 20.0
+        while not seen and time.monotonic() < deadline:
             call()
         phase[0] = "returned"
 
