@@ -23,6 +23,7 @@
 #include "cube_map.hpp"
 #include "dispatch/kernels.hpp"
 #include "glint/index.hpp"
+#include "hit_bits.hpp"
 #include "index_filing.hpp"
 #include "kernels/margins.hpp"
 #include "kernels/reference/geometry.hpp"
@@ -61,18 +62,37 @@ constexpr double kLevelCost = 512.0;
 // cells are kept only where the estimate is a quarter of the scan.
 constexpr double kScanMargin = 4.0;
 // The culled scan's estimate (src/scan_blocks.hpp) is within about 1.5x of
-// its measured cost on the scanned dragon (up to 2x low there for safe,
-// whose hits' sort it leaves out, and up to 3x high on CAD parts). It keeps
+// its measured cost on the scanned dragon (up to 3x high on CAD parts;
+// the hits' sort is counted below). It keeps
 // the prepared data and the normals, about 1.7x the cells' memory for safe
 // and 2.2x for exact: it is chosen over cells only where it promises half
 // their estimate for safe and a quarter for exact, and over the plain scan
-// where it promises less than the scan alone (the plain scan's query also
-// pays its collection, about a quarter more). On the default scene at 61K
+// where it promises less than the scan alone. On the default scene at 61K
 // triangles (AVX-512, docs/index.md §1) safe's culled scan promised 0.34 of
 // the cells' estimate and measured 0.37-0.48 of their time; exact's promised
 // 0.38 and measured the same time as the cells (the cells' estimate is ~5x
 // high for exact on smooth meshes).
 constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
+// What that estimate leaves out: the culled scan's hits come in scan order
+// and are sorted (sort_by_bitmap, about 5 ns a hit), which the plain scan's
+// need not be. Per expected hit, in prepared-scan triangles on AVX-512: 10
+// for safe (its scan costs about 0.35 ns a triangle in cache), 2.5 for
+// exact (1.8 ns). A triangle's expected hits for uniform h are at most its
+// cap's share of the sphere, (1 - cos r) / 2, and the sum of those was
+// 1.14-1.4x the measured hits on the scanned dragons. Without this term the
+// 11K dragon's safe index chose the culled scan at an estimate of 0.93 of
+// the plain scan and measured 0.6-0.75x of its speed.
+constexpr double kHitSortCost[2] = {10.0, 2.5};  // safe, exact
+
+// The sum over the triangles' caps of their share of the sphere: the hits
+// a uniform h can expect from them (triangles without a cap are the tail's,
+// whose hits the scan's order keeps ascending).
+double expected_cap_hits(const detail::Filings& filings, std::size_t n) {
+  double hits = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (const float r = filings.caps[i].radius; r >= 0) hits += (1 - std::cos(double(r))) / 2;
+  return hits;
+}
 // Where the cells' estimate is below 1/32 of the scan (smooth meshes), the
 // culled scan cannot win by that margin: its n/64 block tests and a few runs
 // alone cost about as much (on the default scene at 983K and 7.9M triangles
@@ -273,21 +293,19 @@ void scan(const TriangleNormalsView& v, const std::uint32_t* ids, Run&& run, Kee
 }
 
 // The prepared scan of the cells' overflow list (IndexStrategy::scan runs
-// scan_blocks instead), kScanBlock triangles at a time: the frame writes a block's bytes,
-// and the dispatched kernel turns them into indices while they are still in
-// L1 (one pass; no byte buffer the size of the list, no SSE2 fallback under
-// an AVX-512 frame). docs/index.md §1.
+// scan_blocks instead), kScanBlock triangles at a time: the frame writes a
+// block's verdicts as bits, which become indices while they are in L1 (one
+// pass; no byte per triangle written and read back). docs/index.md §1.
 constexpr std::size_t kScanBlock = 4096;
 
 void scan_overflow(const NormalIndex::Data& d, const float unit_h[3], std::vector<std::uint32_t>& hits) {
-  const dispatch::Kernels& k = dispatch::active_kernels();
   const std::size_t n = d.overflow_ids.size();
-  alignas(64) std::uint8_t bytes[kScanBlock];
-  std::uint32_t found[kScanBlock + dispatch::kNonzeroIndicesSlack];
+  std::uint64_t words[kScanBlock / 64];
+  std::uint32_t found[kScanBlock + detail::kSetBitIndicesSlack];
   for (std::size_t first = 0; first < n; first += kScanBlock) {
     const std::size_t m = std::min(kScanBlock, n - first);
-    detail::PreparedFrames::detect_range(d.overflow_prepared, unit_h, first, m, bytes);
-    const std::size_t kept = k.nonzero_indices(bytes, m, std::uint32_t(first), found);
+    detail::PreparedFrames::detect_range_bits(d.overflow_prepared, unit_h, first, m, words);
+    const std::size_t kept = detail::set_bit_indices(words, m, std::uint32_t(first), found);
     for (std::size_t j = 0; j < kept; ++j) found[j] = d.overflow_ids[found[j]];
     hits.insert(hits.end(), found, found + kept);
   }
@@ -463,8 +481,12 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
     if (cells_cost * kPlanFloor > plain_cost) {
       blocks = detail::ScanBlocks::plan(method, filings);
+      // Against the plain scan, whose hits ascend as found, the culled scan's
+      // sort counts too; the cells sort theirs as well.
+      const int m = method == Method::exact;
       const double cost = blocks->estimated_cost(method);
-      if (cost < kBlocksMargin[method == Method::exact] * cells_cost && cost < plain_cost) plan = IndexPlan::culled_scan;
+      const double sorted_cost = cost + kHitSortCost[m] * expected_cap_hits(filings, n);
+      if (cost < kBlocksMargin[m] * cells_cost && sorted_cost < plain_cost) plan = IndexPlan::culled_scan;
     }
   }
   if (plan == IndexPlan::culled_scan || plan == IndexPlan::plain_scan) {
