@@ -208,9 +208,10 @@ def index_targets(md, rows, isas, best):
     md.append("- **≥ 0.9× with the plain scan, small meshes.** The query runs the same prepared frames as "
               "the scan, with the verdicts written as bits instead of bytes, and turns the set bits into "
               "ascending indices (docs/index.md §1, \"The scan's hits\"). What it pays over the `scan` "
-              "benchmark, which only writes the bytes, is about one `tzcnt` step per 64 triangles and the "
-              "query's fixed cost (normalizing h, the output vector): a few percent on meshes of a few "
-              "thousand triangles, where the scan itself takes about a microsecond.")
+              "benchmark, which only writes the bytes, is four `tzcnt` steps per 64 triangles, the side "
+              "tables' replacement done on bits, and the query's fixed cost (normalizing h, the output "
+              "vector); on meshes of a few thousand triangles, where the scan itself takes about a "
+              "microsecond, that is what the verdict rows above measure.")
     md.append("")
 
 

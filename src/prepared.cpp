@@ -186,7 +186,7 @@ void replace_bits(std::uint64_t* words, std::size_t first, const std::uint32_t* 
     clear |= std::uint64_t{1} << (at % 64);
     set |= std::uint64_t(side[e] != 0) << (at % 64);
   }
-  words[word] = (words[word] & ~clear) | set;  // clear == 0 when m == 0: unchanged
+  words[word] = (words[word] & ~clear) | set;  // m > 0 (side_range's runs are never empty)
 }
 
 // The main frame over triangles [first, first + count): the method's
@@ -273,34 +273,39 @@ std::span<const std::uint32_t> detail::PreparedFrames::side_positions(const Prep
                                     : std::span<const std::uint32_t>(d.exact_index);
 }
 
+namespace {
+
+// Both side tables' verdicts for triangles [first, first + count), handed to
+// replace (side_range) after the main frame has written its own.
+template <class Replace>
+void replace_side_verdicts(const Prepared& p, const Prepared::Data& d, const float u[3], std::size_t first,
+                           std::size_t count, Replace&& replace) {
+  for (const auto route : {prepared::to_cone, prepared::to_exact}) {
+    side_range(route == prepared::to_cone ? d.cone_index : d.exact_index, first, count,
+               [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+                 detail::PreparedFrames::side_entries(p, route, u, j, m, side);
+               }, replace);
+  }
+}
+
+}  // namespace
+
 void detail::PreparedFrames::detect_range(const Prepared& p, const float u[3], std::size_t first, std::size_t count,
                                           std::uint8_t* out) {
-  const Prepared::Data& d = *p.data_;
   main_range(p, u, first, count, out);
-  const auto replace = [out, first](const std::uint32_t* positions, const std::uint8_t* side, std::size_t m) {
+  replace_side_verdicts(p, *p.data_, u, first, count, [out, first](const std::uint32_t* positions, const std::uint8_t* side,
+                                                         std::size_t m) {
     for (std::size_t e = 0; e < m; ++e) out[positions[e] - first] = side[e];
-  };
-  side_range(d.cone_index, first, count, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
-    side_entries(p, prepared::to_cone, u, j, m, side);
-  }, replace);
-  side_range(d.exact_index, first, count, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
-    side_entries(p, prepared::to_exact, u, j, m, side);
-  }, replace);
+  });
 }
 
 void detail::PreparedFrames::detect_range_bits(const Prepared& p, const float u[3], std::size_t first,
                                                std::size_t count, std::uint64_t* words) {
-  const Prepared::Data& d = *p.data_;
   main_range_bits(p, u, first, count, words);
-  const auto replace = [words, first](const std::uint32_t* positions, const std::uint8_t* side, std::size_t m) {
+  replace_side_verdicts(p, *p.data_, u, first, count, [words, first](const std::uint32_t* positions, const std::uint8_t* side,
+                                                           std::size_t m) {
     replace_bits(words, first, positions, side, m);
-  };
-  side_range(d.cone_index, first, count, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
-    side_entries(p, prepared::to_cone, u, j, m, side);
-  }, replace);
-  side_range(d.exact_index, first, count, [&](std::size_t j, std::size_t m, std::uint8_t* side) {
-    side_entries(p, prepared::to_exact, u, j, m, side);
-  }, replace);
+  });
 }
 
 void detect(const Prepared& p, const glm::vec3& h, std::span<std::uint8_t> out) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "kernels/reference/geometry.hpp"
+#include "src/hit_bits.hpp"
 #include "src/prepared_frames.hpp"
 #include "support/conformance.hpp"
 #include "support/generators.hpp"
@@ -102,9 +103,36 @@ void require_bits(const glint::test::Soa& s, const std::vector<glm::vec3>& hs, c
 
 TEST_CASE("prepared frames as bits: every method, random and adversarial, every range") {
   std::mt19937_64 rng(20261216);
-  const glint::test::Soa random = glint::test::random_corpus(rng, std::min<std::size_t>(glint::test::g_random_count, 100000));
+  const glint::test::Soa random = glint::test::random_corpus(rng, glint::test::g_random_count / 10);  // 10^5; 10^4 with --small (qemu)
   std::vector<glm::vec3> hs;
   for (int i = 0; i < 3; ++i) hs.push_back(glint::test::detail::to_f(glint::test::random_unit_d(rng)));
   require_bits(random, hs, "random");
   require_bits(glint::test::adversarial_corpus(), glint::test::special_vectors(), "adversarial");
+}
+
+// src/hit_bits.hpp against a loop over every bit: counts around words,
+// first near 2^32, words empty, full, with bit 63 alone, sparse and dense;
+// nothing written past the count plus its slack.
+TEST_CASE("set_bit_indices: every count around words, every kind of word") {
+  std::mt19937_64 rng(64);
+  for (std::size_t count : {0, 1, 63, 64, 65, 127, 128, 129, 300, 4096}) {
+    for (int kind = 0; kind < 6; ++kind) {
+      std::vector<std::uint64_t> words((count + 63) / 64);
+      for (std::uint64_t& w : words)
+        w = kind == 0 ? 0 : kind == 1 ? ~0ull : kind == 2 ? 1ull << 63 : kind == 3 ? (rng() & rng() & rng() & rng()) : rng();
+      if (count % 64 && !words.empty()) words.back() &= (1ull << (count % 64)) - 1;  // the contract: bits past count zero
+      for (std::uint32_t first : {0u, 1000u, std::uint32_t(0xFFFFFFFFu - count)}) {
+        std::vector<std::uint32_t> expect;
+        for (std::size_t i = 0; i < count; ++i)
+          if (words[i / 64] >> (i % 64) & 1) expect.push_back(first + std::uint32_t(i));
+        std::vector<std::uint32_t> out(count + glint::detail::kSetBitIndicesSlack + 1, 0xDEADBEEF);
+        const std::size_t k = glint::detail::set_bit_indices(words.data(), count, first, out.data());
+        CAPTURE(count);
+        CAPTURE(kind);
+        REQUIRE(k == expect.size());
+        CHECK(std::equal(expect.begin(), expect.end(), out.begin()));
+        CHECK(out.back() == 0xDEADBEEF);  // past count + slack
+      }
+    }
+  }
 }
