@@ -125,11 +125,12 @@ double required(Check check) {
     case Check::cone: return 0.25;
     case Check::safe_line: return 0.08;
     // spot_corner: spot_relative 8u, spot_absolute 9u (docs/margins.md §5),
-    // the search reaches 0.276. spot_between 11u: 0.12 (the model of
-    // test_spot_enclosure.cpp, 6.3u). spot_arc: the great-circle test's
+    // the search reaches 0.276. spot_between 11u: 0.253 from its built
+    // starts (h on the exact boundary at p's end, p's turn along the arc, h's
+    // against it; docs/margins.md §7). spot_arc: the great-circle test's
     // terms overlap (docs/margins.md §7), 0.058.
     case Check::spot_corner: return 0.25;
-    case Check::spot_between: return 0.1;
+    case Check::spot_between: return 0.25;
     default: return 0.045;  // spot_arc
   }
 }

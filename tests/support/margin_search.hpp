@@ -240,6 +240,9 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
     if (pick < 2.0 / 3.0) return rounding::cone_cells(rng);
   }
   if (check == Check::spot_corner && uniform01(rng) < 0.5) return rounding::spot_corner(rng);
+  // Half the spot_between starts: h on the exact boundary at p's end, p's and
+  // q's roundings chosen to push the computed value below it.
+  if (check == Check::spot_between && uniform01(rng) < 0.5) return rounding::spot_between(rng);
   const Tri t = start_triangle(rng);
   if (check == Check::mesh_beyond) {
     // dir(w_f) a hair inside the cap's radius plus the spot's chord reach.
@@ -328,6 +331,14 @@ inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int
     Case next = k;
     if (check == Check::cone && uniform01(rng) < 0.5) {
       rounding::reround_one(rng, next);  // a turn finer than an ulp's
+    } else if (check == Check::spot_between && uniform01(rng) < 0.5) {
+      // h kept on the exact boundary (at its angle from p) while p or q move.
+      const auto phi = rounding::between_angle(next);
+      if (uniform01(rng) < 0.5) {
+        const int f = uniform_int(rng, 6);
+        *field(next, f) = ulp_step(*field(next, f), uniform01(rng) < 0.5 ? 1 + uniform_int(rng, 4) : -1 - uniform_int(rng, 4));
+      }
+      rounding::reseat_between(rng, next, phi, 1, false);
     } else {
       const int f = random_field(rng, check);
       const int size = 1 << uniform_int(rng, 11);

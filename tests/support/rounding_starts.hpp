@@ -10,7 +10,8 @@
 // tuned to the pair). Triangles and spots go down to a few u, where the
 // disagreement of the two lengths (a rounding across the chord) counts too,
 // and for the cone below a u (cone_cells: the cells of normalize()).
-// mesh_cluster's start (at the end) likewise chooses its inputs' roundings.
+// mesh_cluster's and spot_between's starts (at the end) likewise choose their
+// inputs' roundings.
 // margin_search.hpp draws on these in those checks' branches only.
 #pragma once
 
@@ -18,6 +19,8 @@
 #include <cmath>
 #include <optional>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "generators.hpp"
 #include "glint/glint.hpp"
@@ -289,6 +292,155 @@ inline Case cluster(std::mt19937_64& rng) {
       const auto c = y ? closeness(Check::mesh_cluster, *y) : std::nullopt;
       if (c && (!best || *c > *best)) best = c, k = *y;
     }
+  return k;
+}
+
+// spot_between: docs/margins.md §5 counts the error of (p x h).n at the p end
+// of the arc, for h on the exact boundary H = cos(phi) P + sin(phi) N (the
+// great circle through P perpendicular to the arc; P, Q, N, T the exact
+// directions, the normal and the tangent at P towards Q), as the turns of p
+// (weighted by sin(theta) cos(phi) T + cos(theta) sin(phi) N), of q across the
+// arc (sin(phi)) and of h along it (sin(theta)), plus the arithmetic of
+// n = p x (q - p) and of the products. A start (spot_between below) takes an
+// arc of 1e-3..2.2 rad and h at phi 1e-6..1e-3 or 0.05..1.4 rad (either
+// side); p the float vector of 48 boxes about a direction (at random scales)
+// whose normalization turns most, the arc oriented so that p's turn lies along its weight; q (for
+// the far phi) the float vector of its boxes whose turn and n's arithmetic
+// push (p x H).n furthest below 0; then, of ~10,000 floats next to boundary
+// points about phi, truly past it, the eight whose computed value on edge ab
+// is lowest, and of those the one the check finds closest to a miss; the
+// spot's rim just beyond phi.
+inline truth::V between_boundary(const Case& k, truth::real phi) {
+  const truth::V P = truth::direction(k.a), N = truth::unit(truth::cross(P, truth::direction(k.b)));
+  return std::cos(phi) * P + std::sin(phi) * N;
+}
+// h's angle from p along the exact boundary (0 at p, the sign of N).
+inline truth::real between_angle(const Case& k) {
+  const truth::V P = truth::direction(k.a), N = truth::unit(truth::cross(P, truth::direction(k.b)));
+  const truth::V H = truth::direction(k.h);
+  return std::atan2(truth::dot(H, N), truth::dot(H, P));
+}
+// h re-placed at the boundary point at phi: the best of `tries` float
+// roundings of it at random scales and (all, or one at random) their
+// neighbours a ulp away, truly between (closeness's domain), by the check's
+// closeness; keeps k.h if none. One random candidate is a climbing move of
+// spot_between (margin_search.hpp), after a ulp step of p or q half the time.
+inline std::optional<double> reseat_between(std::mt19937_64& rng, Case& k, truth::real phi, int tries, bool box) {
+  const truth::V H = between_boundary(k, phi);
+  std::optional<double> best;
+  glm::vec3 kept = k.h;
+  for (int i = 0; i < tries; ++i) {
+    const truth::real scale = log_uniform(rng, 0.5, 2.0);
+    const glm::vec3 h0(float(H.x * scale), float(H.y * scale), float(H.z * scale));
+    for (int code = box ? 0 : int(uniform_int(rng, 27)), last = box ? 26 : code; code <= last; ++code) {
+      glm::vec3 h = h0;
+      for (int axis = 0, c = code; axis < 3; ++axis, c /= 3) h[axis] = ulps_from(h0[axis], c % 3 - 1);
+      k.h = h;
+      const auto v = closeness(Check::spot_between, k);
+      if (v && (!best || *v > *best)) best = v, kept = h;
+    }
+  }
+  k.h = kept;
+  return best;
+}
+// The check's value on edge ab alone, its exact side (h truly past p's
+// boundary) taken as given: what the start ranks h's candidates by.
+inline double between_at_p(const reference::SphericalTriangle& t, const glm::vec3& h_in) {
+  const glm::vec3 h = reference::normalize(h_in).n, to_p = h - t.a;
+  const float d_p = std::sqrt(reference::dot(to_p, to_p));
+  const float normal_length = std::sqrt(reference::dot(t.normal_ab, t.normal_ab));
+  return -double(reference::dot(reference::cross(t.a, h), t.normal_ab)) / double(normal_length + d_p);
+}
+inline Case spot_between(std::mt19937_64& rng) {
+  using truth::real;
+  Case k;
+  k.cutoff = uniform01(rng) < 0.5 ? 1.0f / 255.0f : float(log_uniform(rng, 1e-4, 0.5));
+  const bool near = uniform01(rng) < 0.5;
+  const double theta = log_uniform(rng, 1e-3, 2.2);
+  const double phi = (uniform01(rng) < 0.5 ? -1 : 1) * (near ? log_uniform(rng, 1e-6, 1e-3) : uniform(rng, 0.05, 1.4));
+  // p: of boxes about a direction (half the time with components alike in
+  // size, where normalize() turns most) at several scales, the float vector
+  // whose normalization turns furthest.
+  dvec3 D = random_unit_d(rng);
+  if (uniform01(rng) < 0.5) {
+    for (int i = 0; i < 3; ++i) D[i] = (uniform01(rng) < 0.5 ? -1 : 1) * uniform(rng, 0.7, 1.0);
+    D = glm::normalize(D);
+  }
+  const auto turn_of = [](const glm::vec3& v) {
+    const truth::V V = truth::direction(v), n = truth::of(reference::normalize(v).n);
+    return n - truth::dot(n, V) * V;
+  };
+  std::optional<double> widest;
+  glm::vec3 turned{};
+  for (int scale = 0; scale < 48; ++scale) {
+    Case x;
+    x.a = at(rng, D);
+    best_in_box(x, 0, 3, [&](const Case& y) { return std::optional<double>(double(truth::length(turn_of(y.a)))); });
+    const double w = double(truth::length(turn_of(x.a)));
+    if (!widest || w > *widest) widest = w, turned = x.a;
+  }
+  k.a = turned;
+  // The arc oriented so that p's turn tau lies along the weight of p's turn in
+  // the count, sin(theta) cos(phi) T + cos(theta) sin(phi) N: the computed
+  // value then falls by that much.
+  const dvec3 P = test::detail::unit_d(k.a);
+  const truth::V tau_l = turn_of(k.a);
+  dvec3 tau(double(tau_l.x), double(tau_l.y), double(tau_l.z));
+  tau = glm::normalize(tau - glm::dot(tau, P) * P);
+  const dvec3 sigma = glm::cross(P, tau);
+  const double psi = std::atan2(std::cos(theta) * std::sin(phi), std::sin(theta) * std::cos(phi));
+  const dvec3 T = std::cos(psi) * tau - std::sin(psi) * sigma, N = glm::cross(P, T);
+  k.b = at(rng, std::cos(theta) * P + std::sin(theta) * T);
+  k.c = at(rng, glm::normalize(std::cos(theta / 2) * P + std::sin(theta / 2) * T - (phi > 0 ? 0.4 : -0.4) * theta * N));
+  // q (its turn across the arc counts sin(phi)): what its rounding and n's
+  // arithmetic do to (p x H).n over the computed |n| + |H - p| (H exact on
+  // the boundary: its own rounding comes after), the best of its boxes.
+  const auto lowered = [phi](const Case& x) -> std::optional<double> {
+    const reference::SphericalTriangle t = reference::analyse(x.a, x.b, x.c);
+    if (!t.valid || t.degenerate) return std::nullopt;
+    const truth::V H = between_boundary(x, phi), p = truth::of(t.a), n = truth::of(t.normal_ab);
+    return -double(truth::dot(truth::cross(p, H), n) / (truth::length(n) + truth::length(H - p)));
+  };
+  if (!near) {
+    const dvec3 d = test::detail::unit_d(k.b);
+    std::optional<double> best;
+    glm::vec3 chosen = k.b;
+    for (int scale = 0; scale < 8; ++scale) {
+      k.b = at(rng, d);
+      const auto s = best_in_box(k, 1, 3, lowered);
+      if (s && (!best || *s > *best)) best = s, chosen = k.b;
+    }
+    k.b = chosen;
+  }
+  const real rim = std::min(1.5, std::fabs(phi) * (1 + 1e-3) + 1e-5);
+  k.shininess = shininess_for_chord(double(2 * std::sin(rim / 2)), k.cutoff);
+  // h: of the floats next to boundary points about phi at random scales, the
+  // few that rank best on edge ab, then the check's own choice.
+  const reference::SphericalTriangle t = reference::analyse(k.a, k.b, k.c);
+  const truth::V P_ = truth::direction(k.a), Q_ = truth::direction(k.b);
+  const truth::V n_exact = truth::cross(P_, Q_);
+  std::vector<std::pair<double, glm::vec3>> ranked;
+  for (int i = 0; i < 400; ++i) {
+    const real at_phi = near ? phi * uniform(rng, 0.5, 1.5) : phi + uniform(rng, -1e-4, 1e-4);
+    const truth::V H = between_boundary(k, at_phi);
+    const real scale = log_uniform(rng, 0.5, 2.0);
+    const glm::vec3 h0(float(H.x * scale), float(H.y * scale), float(H.z * scale));
+    for (int code = 0; code < 27; ++code) {
+      glm::vec3 h = h0;
+      for (int axis = 0, c = code; axis < 3; ++axis, c /= 3) h[axis] = ulps_from(h0[axis], c % 3 - 1);
+      if (truth::dot(truth::cross(P_, truth::direction(h)), n_exact) < 0) continue;
+      ranked.emplace_back(between_at_p(t, h), h);
+    }
+  }
+  std::sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::optional<double> best;
+  glm::vec3 kept = k.h;
+  for (std::size_t i = 0; i < std::min<std::size_t>(8, ranked.size()); ++i) {
+    k.h = ranked[i].second;
+    const auto v = closeness(Check::spot_between, k);
+    if (v && (!best || *v > *best)) best = v, kept = k.h;
+  }
+  k.h = kept;
   return k;
 }
 
