@@ -85,8 +85,9 @@ constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
 constexpr double kHitSortCost[2] = {10.0, 2.5};  // safe, exact
 
 // The sum over the triangles' caps of their share of the sphere: the hits
-// a uniform h can expect from them (triangles without a cap are the tail's,
-// whose hits the scan's order keeps ascending).
+// a uniform h can expect from them. Triangles without a cap (the culled
+// scan's tail) are left out: no cap bounds their hits, though the sort
+// takes theirs too whenever the blocks found any.
 double expected_cap_hits(const detail::Filings& filings, std::size_t n) {
   double hits = 0;
   for (std::size_t i = 0; i < n; ++i)
