@@ -2,6 +2,7 @@
 // with this ISA's flags (cmake/GlintKernels.cmake) inside its own namespace.
 #define GLINT_ISA_NAMESPACE isa_avx2
 #include "kernels/simd/chords.hpp"
+#include "kernels/simd/filing.hpp"
 #include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
@@ -23,7 +24,8 @@ const Kernels& avx2_kernels() {
                                  &S::place_uniform,     &S::place_varying,
                                  &G::cluster_masks,     &G::place,             &G::masks,
                                  &isa_avx2::IndexKernel::nonzero_indices,
-                                 &isa_avx2::ChordKernel<xsimd::avx2>::chord_tests};
+                                 &isa_avx2::ChordKernel<xsimd::avx2>::chord_tests,
+                                 &isa_avx2::FilingKernel<xsimd::avx2>::file_caps};
   return table;
 }
 

@@ -2,6 +2,7 @@
 // with this ISA's flags (cmake/GlintKernels.cmake) inside its own namespace.
 #define GLINT_ISA_NAMESPACE isa_avx512
 #include "kernels/simd/chords.hpp"
+#include "kernels/simd/filing.hpp"
 #include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
@@ -23,7 +24,8 @@ const Kernels& avx512_kernels() {
                                  &S::place_uniform,     &S::place_varying,
                                  &G::cluster_masks,     &G::place,             &G::masks,
                                  &isa_avx512::IndexKernel::nonzero_indices,
-                                 &isa_avx512::ChordKernel<xsimd::avx512bw>::chord_tests};
+                                 &isa_avx512::ChordKernel<xsimd::avx512bw>::chord_tests,
+                                 &isa_avx512::FilingKernel<xsimd::avx512bw>::file_caps};
   return table;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "glint/glint.hpp"
+#include "kernels/filing_layout.hpp"
 #include "kernels/mesh_layout.hpp"
 #include "kernels/placement_limits.hpp"
 #include "kernels/prepared_layout.hpp"
@@ -66,6 +67,11 @@ struct Kernels {
   // word's bits past n are zero. bits has (n + 63) / 64 words.
   void (*chord_tests)(const float* x, const float* y, const float* z, const float* limit2, std::size_t n,
                       const float h[3], std::uint64_t* bits);
+  // The index's filing caps of a chunk's n triangles (kernels/simd/filing.hpp):
+  // for each, the cap src/index_filing.cpp's scalar filing would compute, bit
+  // for bit, or Verdict::scalar where that code must decide. nullptr in the
+  // scalar table: the scalar filing decides every triangle.
+  void (*file_caps)(Method, const detail::filing::Forms&, std::size_t n, const detail::filing::Caps& out);
 };
 inline constexpr std::size_t kNonzeroIndicesSlack = 8;
 

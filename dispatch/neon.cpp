@@ -3,6 +3,7 @@
 // AArch64, so this TU needs no -m flags (cmake/GlintKernels.cmake).
 #define GLINT_ISA_NAMESPACE isa_neon
 #include "kernels/simd/chords.hpp"
+#include "kernels/simd/filing.hpp"
 #include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
@@ -24,7 +25,8 @@ const Kernels& neon_kernels() {
                                  &S::place_uniform,     &S::place_varying,
                                  &G::cluster_masks,     &G::place,             &G::masks,
                                  &isa_neon::IndexKernel::nonzero_indices,
-                                 &isa_neon::ChordKernel<xsimd::neon64>::chord_tests};
+                                 &isa_neon::ChordKernel<xsimd::neon64>::chord_tests,
+                                 &isa_neon::FilingKernel<xsimd::neon64>::file_caps};
   return table;
 }
 

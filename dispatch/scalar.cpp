@@ -34,7 +34,8 @@ const Kernels& scalar_kernels() {
                                  &place_uniform,        &place_varying,
                                  &r::mesh_cluster_masks, &r::mesh_place,       &r::mesh_masks,
                                  &r::nonzero_indices,
-                                 &r::chord_tests};
+                                 &r::chord_tests,
+                                 nullptr};  // file_caps: src/index_filing.cpp's own scalar code
   return table;
 }
 

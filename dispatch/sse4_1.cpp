@@ -2,6 +2,7 @@
 // with this ISA's flags (cmake/GlintKernels.cmake) inside its own namespace.
 #define GLINT_ISA_NAMESPACE isa_sse4_1
 #include "kernels/simd/chords.hpp"
+#include "kernels/simd/filing.hpp"
 #include "kernels/simd/indices.hpp"
 #include "kernels/simd/mesh.hpp"
 #include "kernels/simd/placement.hpp"
@@ -23,7 +24,8 @@ const Kernels& sse4_1_kernels() {
                                  &S::place_uniform,     &S::place_varying,
                                  &G::cluster_masks,     &G::place,             &G::masks,
                                  &isa_sse4_1::IndexKernel::nonzero_indices,
-                                 &isa_sse4_1::ChordKernel<xsimd::sse4_1>::chord_tests};
+                                 &isa_sse4_1::ChordKernel<xsimd::sse4_1>::chord_tests,
+                                 &isa_sse4_1::FilingKernel<xsimd::sse4_1>::file_caps};
   return table;
 }
 

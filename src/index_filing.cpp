@@ -48,6 +48,27 @@ struct ChunkForms {
     return p;
   }
   prepared::ConeCaps cone() { return {{cones[0], cones[1], cones[2]}, cones[3]}; }
+  filing::Forms forms() {
+    return {{planes[0], planes[1], planes[2], planes[3], planes[4], planes[5], planes[6], planes[7], planes[8]},
+            {planes[9], planes[10], planes[11]},
+            {lines[0], lines[1], lines[2]},
+            {lines[3], lines[4], lines[5]},
+            flags,
+            line_route,
+            plane_route};
+  }
+};
+
+// A chunk's caps as the active ISA's file_caps writes them.
+struct ChunkCaps {
+  std::vector<double> centre[3], radius;
+  std::vector<std::uint8_t> verdict;
+  ChunkCaps() {
+    for (auto& c : centre) c.resize(kChunk);
+    radius.resize(kChunk);
+    verdict.resize(kChunk);
+  }
+  filing::Caps caps() { return {{centre[0].data(), centre[1].data(), centre[2].data()}, radius.data(), verdict.data()}; }
 };
 
 // Where triangle i of the chunk is filed: a cap holding everything `method`
@@ -102,13 +123,24 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris, Threads t
   std::vector<std::vector<std::pair<std::uint32_t, StoredCap>>> seconds(chunks);
   const auto file_chunks = [&](std::size_t begin, std::size_t end) {
     ChunkForms f;
+    ChunkCaps simd;
     for (std::size_t chunk = begin; chunk < end; ++chunk) {
       const std::size_t first = chunk * kChunk, m = std::min(kChunk, n - first);
       const TriangleNormalsView v = slice(tris, first, m);
       if (method == Method::safe) k.prepare_projected(Method::safe, v, f.projected(), f.line_route);
       k.prepare_exact(v, f.exact(), f.plane_route);
       k.prepare_cone(v, f.cone());
+      // The SIMD caps where the ISA has them (bit for bit filing_of's), the
+      // scalar filing for the lanes they leave to it.
+      if (k.file_caps) k.file_caps(method, f.forms(), m, simd.caps());
       for (std::size_t i = 0; i < m; ++i) {
+        if (k.file_caps && simd.verdict[i] != filing::scalar) {
+          out.caps[first + i] = simd.verdict[i] == filing::has_cap
+                                    ? store({Cap{{simd.centre[0][i], simd.centre[1][i], simd.centre[2][i]}, simd.radius[i]}})
+                                    : store({std::nullopt});
+          out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
+          continue;
+        }
         const Filing filing = filing_of(method, f, i);
         out.caps[first + i] = store(filing);
         out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];

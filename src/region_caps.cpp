@@ -20,11 +20,6 @@ namespace {
 using glm::dvec2;
 using glm::dvec3;
 
-// Beyond this a cap is no use to the index (and the arguments below want
-// every corner within 90° of the centre): a corner's cosine to the centre
-// at least 0.17 (~80°), i.e. its chord |c - p|^2 = 2 - 2 c.p at most 1.66.
-constexpr double kLongestChord2 = 2 * (1 - 0.17);
-
 bool finite(double x) { return std::isfinite(x); }
 
 // An upper bound of the arc 2 asin(chord / 2) of a chord in [0, 1.5]
@@ -71,7 +66,7 @@ std::optional<Cap> cap_through(const dvec3* p, int n) {
     off_unit = std::max(off_unit, std::fabs(glm::dot(p[i], p[i]) - 1));
   }
   const double longest = std::sqrt(longest2) + off_unit;
-  if (!(longest * longest <= kLongestChord2)) return std::nullopt;  // also NaN
+  if (!(longest * longest <= filing::longest_chord2)) return std::nullopt;  // also NaN
   return with_slack({{c.x, c.y, c.z}, arc_bound(longest)});
 }
 
