@@ -121,6 +121,7 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris, Threads t
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   // Second caps per chunk, joined in chunk order (they are rare).
   std::vector<std::vector<std::pair<std::uint32_t, StoredCap>>> seconds(chunks);
+  std::vector<std::uint32_t> scalar_filed(chunks, 0);
   const auto file_chunks = [&](std::size_t begin, std::size_t end) {
     ChunkForms f;
     ChunkCaps simd;
@@ -141,6 +142,7 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris, Threads t
           out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
           continue;
         }
+        ++scalar_filed[chunk];
         const Filing filing = filing_of(method, f, i);
         out.caps[first + i] = store(filing);
         out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
@@ -156,6 +158,7 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris, Threads t
                       [&](const tbb::blocked_range<std::size_t>& r) { file_chunks(r.begin(), r.end()); });
   }
   for (auto& s : seconds) out.second.insert(out.second.end(), s.begin(), s.end());
+  for (const std::uint32_t c : scalar_filed) out.scalar_filed += c;
   return out;
 }
 

@@ -31,6 +31,10 @@ struct Filings {
   // prepare(method)'s route of each triangle (prepared::Route: main_pass,
   // to_cone, to_exact), one per triangle.
   AlignedArray<std::uint8_t> route;
+  // How many triangles the scalar filing decided (all of them on the scalar
+  // ISA; on the others, those the SIMD caps leave to it): a statistic, for
+  // the tests.
+  std::size_t scalar_filed = 0;
 };
 
 // The caps of every triangle of `tris` for Method::safe or Method::exact,
