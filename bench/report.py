@@ -191,10 +191,13 @@ def index_targets(md, rows, isas, best):
     md.append("- **Build.** No transcendental function per triangle is left (radii from chords through a proven "
               "upper bound of asin, cells from border tangents: docs/index.md §2), and the records are written once "
               "to uninitialised memory, but the build still runs the three prepare kernels (about 34 scans at their "
-              "in-cache rates), proves each cap in scalar double precision (latency-bound sqrt/divide chains, about "
-              "40% of the time) and first-touches 40 fresh bytes per triangle (tens of scans on this VM). Ten scans "
-              "would need the caps 8 triangles at a time per ISA, a build from the caller's `Prepared`, or threads "
-              "(`IndexOptions::threads`; the `index/<method>/build_threads:2` benchmarks, in the JSON).")
+              "in-cache rates), proves the caps in double precision (now 8 triangles at a time on AVX-512, 4 on "
+              "AVX2: `kernels/simd/filing.hpp`; about a third of the time), finds each cap's cell (a sixth), and "
+              "first-touches 40 fresh bytes per triangle while scattering them into cells (tens of scans on this "
+              "VM). Ten scans (4 ns a triangle at 1M) is less than writing the index's 41 bytes per triangle "
+              "to fresh memory costs here; threads (`IndexOptions::threads`; the `index/<method>/build_threads:2` "
+              "benchmarks, in the JSON) and a build from the caller's `Prepared` would narrow the gap, not close "
+              "it.")
     md.append("- **Memory ≤ 1.5× for `safe`.** Each filed triangle is one 36-byte record of its normals (`query_spot` "
               "needs them: the index copies what it needs) and a 4-byte id: 40 bytes against prepared `safe`'s 26, "
               "1.54× before the cell offsets. No guest entries remain.")

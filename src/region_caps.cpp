@@ -3,6 +3,11 @@
 // the kernels use (reference::normalize: each component within 4.5u of the
 // true direction, |h| = 1 +- 3.5u), dir(h) = h / |h| what the index's cell
 // lookup sees, u = 2^-24.
+//
+// kernels/simd/filing.hpp repeats exact_region, projected_region,
+// cap_through and enclosing lane by lane, operation by operation: a change
+// here must be made there too (tests/conformance_filing.cpp compares the two
+// bit for bit on every ISA).
 #include "region_caps.hpp"
 
 #include <algorithm>

@@ -17,6 +17,10 @@
 
 namespace glint::detail {
 
+// The rounding allowances these caps are proven with (filing::tau_relative,
+// dot_rounding, line_rounding, cone_*, slack) are in kernels/filing_layout.hpp,
+// shared with the SIMD caps of kernels/simd/filing.hpp.
+
 // exact: dot(normal[e], h) >= -tolerance[e] for e = ab, bc, ca.
 std::optional<Cap> exact_region(const float normal[9], const float tolerance[3]);
 // The same region when exact_region() cannot bound it by one cap (thin

@@ -49,8 +49,19 @@ double require_same_filings(const glint::test::Soa& s, Method m, const std::stri
   const std::size_t at = first_cap_mismatch(got, expect, n);
   if (at < n) {
     CAPTURE(s.describe(at));
-    CAPTURE(got.caps[at].radius);
-    CAPTURE(expect.caps[at].radius);
+    const glint::detail::StoredCap &g = got.caps[at], &e = expect.caps[at];
+    CAPTURE(g.centre[0]);
+    CAPTURE(g.centre[1]);
+    CAPTURE(g.centre[2]);
+    CAPTURE(g.radius);
+    CAPTURE(g.holds_inside);
+    CAPTURE(e.centre[0]);
+    CAPTURE(e.centre[1]);
+    CAPTURE(e.centre[2]);
+    CAPTURE(e.radius);
+    CAPTURE(e.holds_inside);
+    CAPTURE(int(got.route[at]));
+    CAPTURE(int(expect.route[at]));
     CHECK(at == n);
   }
   REQUIRE(got.second.size() == expect.second.size());
