@@ -127,11 +127,13 @@ double required(Check check) {
     // spot_corner: spot_relative 8u, spot_absolute 9u (docs/margins.md §5),
     // the search reaches 0.276. spot_between 11u: 0.253 from its built
     // starts (h on the exact boundary at p's end, p's turn along the arc, h's
-    // against it; docs/margins.md §7). spot_arc: the great-circle test's
-    // terms overlap (docs/margins.md §7), 0.058.
+    // against it; docs/margins.md §7). spot_arc: 0.183 from its built starts
+    // (the spot tuned to h's sine, every rounding pushing |n . h| one way);
+    // every rounding at its bound at once would read 0.31, so 0.25 is out of
+    // reach (docs/margins.md §7).
     case Check::spot_corner: return 0.25;
     case Check::spot_between: return 0.25;
-    default: return 0.045;  // spot_arc
+    default: return 0.18;  // spot_arc
   }
 }
 

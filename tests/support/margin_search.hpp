@@ -243,6 +243,9 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
   // Half the spot_between starts: h on the exact boundary at p's end, p's and
   // q's roundings chosen to push the computed value below it.
   if (check == Check::spot_between && uniform01(rng) < 0.5) return rounding::spot_between(rng);
+  // Half the spot_arc starts: the spot tuned to h's sine, every rounding
+  // pushing |n . h| the same way.
+  if (check == Check::spot_arc && uniform01(rng) < 0.5) return rounding::spot_arc(rng);
   const Tri t = start_triangle(rng);
   if (check == Check::mesh_beyond) {
     // dir(w_f) a hair inside the cap's radius plus the spot's chord reach.
@@ -339,6 +342,13 @@ inline std::optional<Found> climb(std::mt19937_64& rng, Check check, Case k, int
         *field(next, f) = ulp_step(*field(next, f), uniform01(rng) < 0.5 ? 1 + uniform_int(rng, 4) : -1 - uniform_int(rng, 4));
       }
       rounding::reseat_between(rng, next, phi, 1, false);
+    } else if (check == Check::spot_arc && uniform01(rng) < 0.5) {
+      // A few ulps of a corner of ab or of h, the spot re-tuned to h's sine.
+      const int f = uniform_int(rng, 9), at = f < 6 ? f : f + 3;
+      const bool up = uniform01(rng) < 0.5;
+      const int steps = 1 + uniform_int(rng, 4);
+      *field(next, at) = ulp_step(*field(next, at), up ? steps : -steps);
+      rounding::tune_arc_spot(next);
     } else {
       const int f = random_field(rng, check);
       const int size = 1 << uniform_int(rng, 11);

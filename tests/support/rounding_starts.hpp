@@ -10,13 +10,16 @@
 // tuned to the pair). Triangles and spots go down to a few u, where the
 // disagreement of the two lengths (a rounding across the chord) counts too,
 // and for the cone below a u (cone_cells: the cells of normalize()).
-// mesh_cluster's and spot_between's starts (at the end) likewise choose their
-// inputs' roundings.
+// mesh_cluster's, spot_between's and spot_arc's starts (at the end) likewise
+// choose their inputs' roundings.
 // margin_search.hpp draws on these in those checks' branches only.
 #pragma once
 
 #include <algorithm>
+#include <bit>
+#include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <random>
 #include <utility>
@@ -442,6 +445,185 @@ inline Case spot_between(std::mt19937_64& rng) {
   }
   k.h = kept;
   return k;
+}
+
+
+// spot_arc: docs/margins.md §5 counts the error of |n . h| (n = p x (q - p))
+// against the exact |det(P, Q, H)| as the turns of p, q and h across the arc
+// (1.70u times |h - q|, |h - p| and |q - p|) plus the arithmetic of q - p,
+// the cross and the dot product, and pays them with the tolerance
+// 7.5u (|h - p| + |h - q| + |q - p|) + 8u |q - p|; the sine limit's own terms
+// are sin(rho) times a few u, so they vanish for a spot tuned to h's exact
+// sine sigma: then the closeness is the signed error over the tolerance,
+// which every rounding can push the same way. A start (spot_arc below) takes
+// an arc of 1e-4..1 rad and a place s along it; its direction, of 64, the one
+// whose arithmetic can add most (arc_arithmetic); p the float vector of 48
+// boxes about it whose normalization turns furthest across the arc, which
+// fixes the sign every other choice pushes; q the float of its boxes at 8
+// scales (then p's box again) whose turn and n's arithmetic push n . H most
+// (H the exact point at s); h, of ~27,000 floats next to points about s a
+// hair off the circle on the error's side (so that |det| grows with it), the
+// eight whose (|n . h| - |det|) / tolerance is largest, each polished by the
+// boxes of p, q and h and their re-roundings at other scales, the spot tuned
+// to its sigma; of those the one the check finds closest to a miss.
+// The spot whose sine is the least at or above sigma (h on the spot's rim).
+inline void tune_arc_spot(Case& k) {
+  const truth::real sigma = truth::great_circle_sine(truth::direction(k.a), truth::direction(k.b), truth::direction(k.h));
+  const auto reaches = [&](std::uint32_t bits) {
+    return std::sin(truth::real(glint::spot_radius({std::bit_cast<float>(bits), k.cutoff}))) >= sigma;
+  };
+  // rho falls as the shininess grows: bisect the bits of positive floats,
+  // which are ordered as the floats are.
+  std::uint32_t lo = std::bit_cast<std::uint32_t>(1.0f), hi = std::bit_cast<std::uint32_t>(FLT_MAX);
+  if (reaches(lo))
+    while (hi - lo > 1) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      (reaches(mid) ? lo : hi) = mid;
+    }
+  k.shininess = std::bit_cast<float>(lo);
+}
+// What the spot_arc check reads on edge ab with the spot tuned to h
+// ((|n . h| - |det(P, Q, H)|) over the tolerance without its sine terms);
+// nullopt when h's foot is not between p and q.
+inline std::optional<double> arc_excess(const reference::SphericalTriangle& t, const Case& k) {
+  const truth::V P = truth::direction(k.a), Q = truth::direction(k.b), H = truth::direction(k.h);
+  if (!truth::foot_between(P, Q, H)) return std::nullopt;
+  const glm::vec3 h = reference::normalize(k.h).n, to_p = h - t.a, to_q = h - t.b;
+  const float d_p = std::sqrt(reference::dot(to_p, to_p)), d_q = std::sqrt(reference::dot(to_q, to_q));
+  const float tolerance = ((d_p + d_q) + t.length_ab) * glint::margins::spot_corner + t.length_ab * glint::margins::spot_edge;
+  const truth::real exact = std::fabs(truth::dot(H, truth::cross(P, Q)));
+  return double((std::fabs(truth::real(reference::dot(t.normal_ab, h))) - exact) / truth::real(tolerance));
+}
+// The most the roundings of n = p x (q - p) and of n . h can add to n . h,
+// in u |q - p|, for a short arc along the unit tangent T at P (h near p): the
+// cross product's products and differences and the dot product's products
+// and first sum, each at its largest; their sizes depend on the arc's
+// direction in the coordinates.
+inline double arc_arithmetic(dvec3 P, dvec3 T) {
+  const dvec3 n = glm::cross(P, T);
+  double sum = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, l = (i + 2) % 3;
+    sum += std::fabs(P[i]) * (std::fabs(P[j] * T[l]) + std::fabs(P[l] * T[j]) + 2 * std::fabs(n[i]));
+  }
+  return sum + std::fabs(n.x * P.x + n.y * P.y);
+}
+inline Case spot_arc(std::mt19937_64& rng) {
+  using truth::real;
+  Case k;
+  k.cutoff = uniform01(rng) < 0.5 ? 1.0f / 255.0f : float(log_uniform(rng, 1e-4, 0.5));
+  const double theta = log_uniform(rng, 1e-4, 1.0), s = uniform(rng, 0.0, 1.0);
+  // The arc's direction: of 64, the one whose arithmetic can add most.
+  dvec3 D, T;
+  double most = -1;
+  for (int i = 0; i < 64; ++i) {
+    dvec3 d = random_unit_d(rng);
+    if (uniform01(rng) < 0.5) {
+      for (int c = 0; c < 3; ++c) d[c] = (uniform01(rng) < 0.5 ? -1 : 1) * uniform(rng, 0.7, 1.0);
+      d = glm::normalize(d);
+    }
+    dvec3 e1, e2;
+    test::detail::frame(d, e1, e2);
+    const double psi = uniform(rng, 0, 2 * test::detail::pi);
+    const dvec3 t = std::cos(psi) * e1 + std::sin(psi) * e2;
+    const double w = arc_arithmetic(d, t);
+    if (w > most) most = w, D = d, T = t;
+  }
+  // p: of boxes about D at 48 scales, the float whose normalization turns
+  // furthest across the arc; the sign it gives det(p, q, h) (alpha_p . (Q x H)
+  // = -sin((1 - s) theta) alpha_p . N) is the one every other choice pushes.
+  const dvec3 N0 = glm::cross(D, T);
+  const auto across = [&](const glm::vec3& v) {
+    const truth::V V = truth::direction(v), n = truth::of(reference::normalize(v).n);
+    return double(truth::dot(n - truth::dot(n, V) * V, truth::V{N0.x, N0.y, N0.z}));
+  };
+  std::optional<double> widest;
+  glm::vec3 turned{};
+  for (int scale = 0; scale < 48; ++scale) {
+    Case x;
+    x.a = at(rng, D);
+    best_in_box(x, 0, 3, [&](const Case& y) { return std::optional<double>(std::fabs(across(y.a))); });
+    const double w = std::fabs(across(x.a));
+    if (!widest || w > *widest) widest = w, turned = x.a;
+  }
+  k.a = turned;
+  const double sign = across(k.a) > 0 ? -1 : 1;
+  const dvec3 P = test::detail::unit_d(k.a), N = glm::normalize(glm::cross(P, T)), Tp = glm::cross(N, P);
+  k.b = at(rng, std::cos(theta) * P + std::sin(theta) * Tp);
+  k.c = at(rng, glm::normalize(std::cos(theta / 2) * P + std::sin(theta / 2) * Tp - 0.5 * theta * N));
+  // n . H for the exact point H at s of the current p and q, signed, over
+  // the tolerance: the turns of p and q and n's arithmetic.
+  const auto pushed = [sign, s](const Case& x) -> std::optional<double> {
+    const reference::SphericalTriangle t = reference::analyse(x.a, x.b, x.c);
+    if (!t.valid) return std::nullopt;
+    const truth::V P_ = truth::direction(x.a), Q_ = truth::direction(x.b);
+    const truth::V T_ = truth::unit(Q_ - truth::dot(P_, Q_) * P_);
+    const real span = std::atan2(truth::length(truth::cross(P_, Q_)), truth::dot(P_, Q_));
+    const truth::V H = std::cos(s * span) * P_ + std::sin(s * span) * T_;
+    const real tolerance = (truth::length(H - truth::of(t.a)) + truth::length(H - truth::of(t.b)) + t.length_ab) *
+                               real(glint::margins::spot_corner) + t.length_ab * real(glint::margins::spot_edge);
+    return double(sign * truth::dot(truth::of(t.normal_ab), H) / tolerance);
+  };
+  {
+    const dvec3 d = test::detail::unit_d(k.b);
+    std::optional<double> best;
+    glm::vec3 chosen = k.b;
+    for (int scale = 0; scale < 8; ++scale) {
+      k.b = at(rng, d);
+      const auto v = best_in_box(k, 1, 3, pushed);
+      if (v && (!best || *v > *best)) best = v, chosen = k.b;
+    }
+    k.b = chosen;
+  }
+  best_in_box(k, 0, 2, pushed);
+  // h: floats next to points about s, a hair off the circle on the error's side.
+  const reference::SphericalTriangle t = reference::analyse(k.a, k.b, k.c);
+  const truth::V P_ = truth::direction(k.a), Q_ = truth::direction(k.b);
+  const truth::V N_ = truth::unit(truth::cross(P_, Q_)), T_ = truth::cross(N_, P_);
+  const real span = std::atan2(truth::length(truth::cross(P_, Q_)), truth::dot(P_, Q_));
+  std::vector<std::pair<double, glm::vec3>> ranked;
+  for (int i = 0; i < 1000; ++i) {
+    const real along = span * std::clamp(s + uniform(rng, -0.02, 0.02), 0.0, 1.0);
+    const real off = sign * span * log_uniform(rng, 1e-6, 1e-3);
+    const truth::V H = truth::unit(std::cos(along) * P_ + std::sin(along) * T_ + off * N_);
+    const real scale = log_uniform(rng, 0.5, 2.0);
+    const glm::vec3 h0(float(H.x * scale), float(H.y * scale), float(H.z * scale));
+    for (int code = 0; code < 27; ++code) {
+      Case x = k;
+      for (int axis = 0, c = code; axis < 3; ++axis, c /= 3) x.h[axis] = ulps_from(h0[axis], c % 3 - 1);
+      if (const auto v = arc_excess(t, x)) ranked.emplace_back(*v, x.h);
+    }
+  }
+  std::sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  // Of the eight best, each polished by the boxes of p, q and h in turn
+  // (scored as the check would read them with the spot tuned), the one the
+  // check finds closest to a miss.
+  const auto excess = [](const Case& x) { return arc_excess(reference::analyse(x.a, x.b, x.c), x); };
+  std::optional<double> best;
+  Case kept = k;
+  for (std::size_t i = 0; i < std::min<std::size_t>(8, ranked.size()); ++i) {
+    Case x = k;
+    x.h = ranked[i].second;
+    auto value = excess(x);
+    for (int round = 0; round < 2; ++round)
+      for (int which : {0, 1, 3}) {
+        value = best_in_box(x, which, 1, excess);
+        // ... and re-rounded: the float vector of its direction at other
+        // scales (every product of its components rounds afresh).
+        glm::vec3* v[4] = {&x.a, &x.b, &x.c, &x.h};
+        for (int i = 0; i < 32; ++i) {
+          Case y = x;
+          glm::vec3* w[4] = {&y.a, &y.b, &y.c, &y.h};
+          *w[which] = at(rng, test::detail::unit_d(*v[which]));
+          const auto e = excess(y);
+          if (e && (!value || *e > *value)) x = y, value = e;
+        }
+      }
+    tune_arc_spot(x);
+    const auto v = closeness(Check::spot_arc, x);
+    if (v && (!best || *v > *best)) best = v, kept = x;
+  }
+  return kept;
 }
 
 }  // namespace glint::test::margins::rounding
