@@ -63,6 +63,23 @@ inline glm::vec3 at(std::mt19937_64& rng, dvec3 unit) {
   return test::detail::to_f(unit * log_uniform(rng, 0.5, 2.0));
 }
 
+// Replaces the vector `which` of k by the best float vector of the boxes of
+// `radius` ulps about its direction at `scales` random scales (each rounds
+// the direction afresh), by score(k); keeps k's if none scores.
+template <class Score>
+void best_at_scales(std::mt19937_64& rng, Case& k, int which, int scales, int radius, Score score) {
+  glm::vec3* v[4] = {&k.a, &k.b, &k.c, &k.h};
+  const dvec3 d = test::detail::unit_d(*v[which]);
+  std::optional<double> best;
+  glm::vec3 chosen = *v[which];
+  for (int scale = 0; scale < scales; ++scale) {
+    *v[which] = at(rng, d);
+    const auto s = best_in_box(k, which, radius, score);
+    if (s && (!best || *s > *best)) best = s, chosen = *v[which];
+  }
+  *v[which] = chosen;
+}
+
 // cone: a triangle of chord 1e-8..1e-4 about its axis whose corner a is the
 // farthest; the corners the float directions of their boxes whose computed
 // chord to the kernel's axis falls shortest of the exact one (that shrinks
@@ -404,17 +421,7 @@ inline Case spot_between(std::mt19937_64& rng) {
     const truth::V H = between_boundary(x, phi), p = truth::of(t.a), n = truth::of(t.normal_ab);
     return -double(truth::dot(truth::cross(p, H), n) / (truth::length(n) + truth::length(H - p)));
   };
-  if (!near) {
-    const dvec3 d = test::detail::unit_d(k.b);
-    std::optional<double> best;
-    glm::vec3 chosen = k.b;
-    for (int scale = 0; scale < 8; ++scale) {
-      k.b = at(rng, d);
-      const auto s = best_in_box(k, 1, 3, lowered);
-      if (s && (!best || *s > *best)) best = s, chosen = k.b;
-    }
-    k.b = chosen;
-  }
+  if (!near) best_at_scales(rng, k, 1, 8, 3, lowered);
   const real rim = std::min(1.5, std::fabs(phi) * (1 + 1e-3) + 1e-5);
   k.shininess = shininess_for_chord(double(2 * std::sin(rim / 2)), k.cutoff);
   // h: of the floats next to boundary points about phi at random scales, the
@@ -564,17 +571,7 @@ inline Case spot_arc(std::mt19937_64& rng) {
                                real(glint::margins::spot_corner) + t.length_ab * real(glint::margins::spot_edge);
     return double(sign * truth::dot(truth::of(t.normal_ab), H) / tolerance);
   };
-  {
-    const dvec3 d = test::detail::unit_d(k.b);
-    std::optional<double> best;
-    glm::vec3 chosen = k.b;
-    for (int scale = 0; scale < 8; ++scale) {
-      k.b = at(rng, d);
-      const auto v = best_in_box(k, 1, 3, pushed);
-      if (v && (!best || *v > *best)) best = v, chosen = k.b;
-    }
-    k.b = chosen;
-  }
+  best_at_scales(rng, k, 1, 8, 3, pushed);
   best_in_box(k, 0, 2, pushed);
   // h: floats next to points about s, a hair off the circle on the error's side.
   const reference::SphericalTriangle t = reference::analyse(k.a, k.b, k.c);
