@@ -13,7 +13,11 @@
 #include <random>
 #include <string>
 
+#include <glm/geometric.hpp>
+
+#include "dispatch/kernels.hpp"
 #include "src/index_filing.hpp"
+#include "src/region_caps.hpp"
 #include "support/conformance.hpp"
 #include "support/generators.hpp"
 #include "support/soa.hpp"
@@ -85,6 +89,99 @@ glint::test::Soa mesh_like(std::mt19937_64& rng, std::size_t n) {
   return s;
 }
 
+// The double bits of a SIMD lane's cap against src/region_caps.cpp's, before
+// the build rounds them to float (which would hide most one-ulp differences:
+// an operation reordered or a constant changed in its last digits).
+bool same_double(double x, double y) { return !std::memcmp(&x, &y, sizeof x); }
+bool same_cap(const glint::detail::Cap& want, double cx, double cy, double cz, double r) {
+  return same_double(want.centre[0], cx) && same_double(want.centre[1], cy) && same_double(want.centre[2], cz) &&
+         same_double(want.radius, r);
+}
+
+struct LaneVerdicts {
+  std::size_t has_cap = 0, no_cap = 0, scalar = 0;
+};
+
+// file_caps of the ISA under test called directly, chunk by chunk, on the
+// prepared forms of `s`; each lane against filing_of's steps
+// (src/index_filing.cpp) done here with src/region_caps.cpp: a decided lane's
+// centre and radius bit for bit in double, and Verdict::scalar exactly where
+// filing_of needs what the lanes do not compute (the cone route, exact's
+// two pieces, an enclosing arc beyond the series).
+LaneVerdicts require_same_lane_caps(const glint::test::Soa& s, Method m, const std::string& corpus) {
+  namespace filing = glint::detail::filing;
+  namespace prepared = glint::prepared;
+  CAPTURE(corpus);
+  CAPTURE(glint::to_string(m));
+  LaneVerdicts count;
+  const glint::dispatch::Kernels& k = glint::dispatch::kernels_for(glint::test::g_isa);
+  if (!k.file_caps) return count;
+  constexpr std::size_t chunk = 2048;
+  glint::detail::AlignedFloats lines(6, chunk), planes(12, chunk), cones(4, chunk);
+  std::vector<std::uint16_t> flags(chunk);
+  std::vector<std::uint8_t> line_route(chunk), plane_route(chunk), verdict(chunk);
+  std::vector<double> centre[3], radius(chunk);
+  for (auto& c : centre) c.resize(chunk);
+  const glint::TriangleNormalsView all = s.view();
+  for (std::size_t first = 0; first < s.size(); first += chunk) {
+    const std::size_t n = std::min(chunk, s.size() - first);
+    const glint::TriangleNormalsView v{all.ax + first, all.ay + first, all.az + first, all.bx + first, all.by + first,
+                                       all.bz + first, all.cx + first, all.cy + first, all.cz + first, n};
+    if (m == Method::safe)
+      k.prepare_projected(Method::safe, v, {{lines[0], lines[1], lines[2]}, {lines[3], lines[4], lines[5]}, flags.data()},
+                          line_route.data());
+    prepared::ExactPlanes p;
+    for (int i = 0; i < 9; ++i) p.normal[i] = planes[i];
+    for (int i = 0; i < 3; ++i) p.tolerance[i] = planes[9 + i];
+    k.prepare_exact(v, p, plane_route.data());
+    const filing::Forms forms{{planes[0], planes[1], planes[2], planes[3], planes[4], planes[5], planes[6], planes[7],
+                               planes[8]},
+                              {planes[9], planes[10], planes[11]},
+                              {lines[0], lines[1], lines[2]},
+                              {lines[3], lines[4], lines[5]},
+                              flags.data(),
+                              line_route.data(),
+                              plane_route.data()};
+    k.file_caps(m, forms, n, {{centre[0].data(), centre[1].data(), centre[2].data()}, radius.data(), verdict.data()});
+    for (std::size_t i = 0; i < n; ++i) {
+      float normal[9], tolerance[3];
+      for (int c = 0; c < 9; ++c) normal[c] = planes[c][i];
+      for (int c = 0; c < 3; ++c) tolerance[c] = planes[9 + c][i];
+      const auto exact = glint::detail::exact_region(normal, tolerance);
+      const bool use_exact = m == Method::exact || line_route[i] == prepared::to_exact;
+      std::optional<glint::detail::Cap> want;
+      bool scalar = plane_route[i] == prepared::to_cone || !exact;
+      if (!scalar && use_exact) want = exact;
+      if (!scalar && !use_exact) {
+        const float kl[3] = {lines[0][i], lines[1][i], lines[2][i]}, bl[3] = {lines[3][i], lines[4][i], lines[5][i]};
+        if (const auto projected = glint::detail::projected_region(kl, bl, flags[i])) {
+          const glm::dvec3 a(projected->centre[0], projected->centre[1], projected->centre[2]);
+          const glm::dvec3 b(exact->centre[0], exact->centre[1], exact->centre[2]);
+          scalar = !(glm::length(a - b) / 2 <= 0.75);  // arc_bound's asin branch
+          want = glint::detail::enclosing(*projected, *exact);
+        }
+      }
+      const std::uint8_t expect = scalar ? filing::scalar : want ? filing::has_cap : filing::no_cap;
+      const bool same = verdict[i] == expect &&
+                        (expect != filing::has_cap ||
+                         same_cap(*want, centre[0][i], centre[1][i], centre[2][i], radius[i]));
+      if (!same) {
+        CAPTURE(first + i);
+        CAPTURE(s.describe(first + i));
+        CAPTURE(int(verdict[i]));
+        CAPTURE(int(expect));
+        CAPTURE(centre[0][i]);
+        CAPTURE(centre[1][i]);
+        CAPTURE(centre[2][i]);
+        CAPTURE(radius[i]);
+        REQUIRE(same);
+      }
+      ++(expect == filing::scalar ? count.scalar : expect == filing::has_cap ? count.has_cap : count.no_cap);
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 TEST_CASE("index filing caps: the ISA's SIMD caps are the scalar filing's, bit for bit") {
@@ -110,4 +207,23 @@ TEST_CASE("index filing caps: the ISA's SIMD caps are the scalar filing's, bit f
     require_same_filings(part, Method::exact, "tails");
   }
   glint::force_isa(glint::test::g_isa);
+}
+
+TEST_CASE("index filing caps: every SIMD lane's double cap is src/region_caps.cpp's, bit for bit") {
+  if (!glint::dispatch::kernels_for(glint::test::g_isa).file_caps) return;  // scalar: no lanes
+  std::mt19937_64 rng(20261217);
+  const glint::test::Soa random = glint::test::random_corpus(rng, glint::test::g_random_count / 10);
+  const glint::test::Soa smooth = mesh_like(rng, glint::test::g_random_count / 10);
+  const glint::test::Soa adversarial = glint::test::adversarial_corpus();
+  for (Method m : {Method::safe, Method::exact}) {
+    for (const auto& [corpus, name] :
+         {std::pair{&random, std::string("random")}, std::pair{&smooth, std::string("mesh-like")},
+          std::pair{&adversarial, std::string("adversarial")}}) {
+      const LaneVerdicts v = require_same_lane_caps(*corpus, m, name);
+      CAPTURE(name);
+      CAPTURE(glint::to_string(m));
+      MESSAGE(name, " ", glint::to_string(m), ": has_cap ", v.has_cap, " no_cap ", v.no_cap, " scalar ", v.scalar);
+      CHECK(v.has_cap > 0);  // the comparison reaches decided lanes
+    }
+  }
 }
