@@ -9,6 +9,7 @@
 // triangles at most a tenth may be left to the scalar filing.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <string>
@@ -100,6 +101,7 @@ bool same_cap(const glint::detail::Cap& want, double cx, double cy, double cz, d
 
 struct LaneVerdicts {
   std::size_t has_cap = 0, no_cap = 0, scalar = 0;
+  std::size_t beyond_series = 0;  // left to the scalar code for enclosing()'s asin alone
 };
 
 // file_caps of the ISA under test called directly, chunk by chunk, on the
@@ -107,8 +109,14 @@ struct LaneVerdicts {
 // (src/index_filing.cpp) done here with src/region_caps.cpp: a decided lane's
 // centre and radius bit for bit in double, and Verdict::scalar exactly where
 // filing_of needs what the lanes do not compute (the cone route, exact's
-// two pieces, an enclosing arc beyond the series).
-LaneVerdicts require_same_lane_caps(const glint::test::Soa& s, Method m, const std::string& corpus) {
+// two pieces, an enclosing arc beyond the series). With line_shift > 0, safe's
+// lines (k, b, code, route) are rotated by that many triangles within each
+// chunk before file_caps sees them: forms no triangle has, but file_caps's
+// contract is per lane on whatever forms it gets, and only lines and planes of
+// different triangles put the two caps' centres far enough apart (chord >
+// 1.5) for enclosing()'s arc to leave the series.
+LaneVerdicts require_same_lane_caps(const glint::test::Soa& s, Method m, const std::string& corpus,
+                                    std::size_t line_shift = 0) {
   namespace filing = glint::detail::filing;
   namespace prepared = glint::prepared;
   CAPTURE(corpus);
@@ -130,6 +138,12 @@ LaneVerdicts require_same_lane_caps(const glint::test::Soa& s, Method m, const s
     if (m == Method::safe)
       k.prepare_projected(Method::safe, v, {{lines[0], lines[1], lines[2]}, {lines[3], lines[4], lines[5]}, flags.data()},
                           line_route.data());
+    if (line_shift % n) {
+      const std::size_t by = line_shift % n;
+      for (int c = 0; c < 6; ++c) std::rotate(lines[c], lines[c] + by, lines[c] + n);
+      std::rotate(flags.begin(), flags.begin() + by, flags.begin() + n);
+      std::rotate(line_route.begin(), line_route.begin() + by, line_route.begin() + n);
+    }
     prepared::ExactPlanes p;
     for (int i = 0; i < 9; ++i) p.normal[i] = planes[i];
     for (int i = 0; i < 3; ++i) p.tolerance[i] = planes[9 + i];
@@ -158,6 +172,7 @@ LaneVerdicts require_same_lane_caps(const glint::test::Soa& s, Method m, const s
           const glm::dvec3 a(projected->centre[0], projected->centre[1], projected->centre[2]);
           const glm::dvec3 b(exact->centre[0], exact->centre[1], exact->centre[2]);
           scalar = !(glm::length(a - b) / 2 <= 0.75);  // arc_bound's asin branch
+          count.beyond_series += scalar;
           want = glint::detail::enclosing(*projected, *exact);
         }
       }
@@ -226,4 +241,12 @@ TEST_CASE("index filing caps: every SIMD lane's double cap is src/region_caps.cp
       CHECK(v.has_cap > 0);  // the comparison reaches decided lanes
     }
   }
+  // Lines and planes of different triangles: far-apart caps, enclosing arcs
+  // beyond the series (which no real triangle's forms reach: its exact
+  // region lies in its lines' cap).
+  const LaneVerdicts mixed = require_same_lane_caps(random, Method::safe, "random, lines of other triangles", 1);
+  MESSAGE("mixed safe: has_cap ", mixed.has_cap, " no_cap ", mixed.no_cap, " scalar ", mixed.scalar, " (beyond series ",
+          mixed.beyond_series, ")");
+  CHECK(mixed.has_cap > 0);
+  CHECK(mixed.beyond_series > 0);
 }
