@@ -7,6 +7,10 @@
 // operation (kernels/simd/filing.hpp), so the proofs of docs/index.md §2
 // cover them unchanged. And the SIMD caps must really decide: on mesh-like
 // triangles at most a tenth may be left to the scalar filing.
+// The stored caps are floats, which hide most one-ulp differences in the
+// double arithmetic and every lane wrongly left to the scalar code (it then
+// writes the right cap itself): the second test calls file_caps directly and
+// compares each lane's double cap and verdict with src/region_caps.cpp's.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -125,7 +129,7 @@ LaneVerdicts require_same_lane_caps(const glint::test::Soa& s, Method m, const s
   const glint::dispatch::Kernels& k = glint::dispatch::kernels_for(glint::test::g_isa);
   if (!k.file_caps) return count;
   constexpr std::size_t chunk = 2048;
-  glint::detail::AlignedFloats lines(6, chunk), planes(12, chunk), cones(4, chunk);
+  glint::detail::AlignedFloats lines(6, chunk), planes(12, chunk);
   std::vector<std::uint16_t> flags(chunk);
   std::vector<std::uint8_t> line_route(chunk), plane_route(chunk), verdict(chunk);
   std::vector<double> centre[3], radius(chunk);
@@ -237,7 +241,7 @@ TEST_CASE("index filing caps: every SIMD lane's double cap is src/region_caps.cp
       const LaneVerdicts v = require_same_lane_caps(*corpus, m, name);
       CAPTURE(name);
       CAPTURE(glint::to_string(m));
-      MESSAGE(name, " ", glint::to_string(m), ": has_cap ", v.has_cap, " no_cap ", v.no_cap, " scalar ", v.scalar);
+      INFO(name, " ", glint::to_string(m), ": has_cap ", v.has_cap, " no_cap ", v.no_cap, " scalar ", v.scalar);
       CHECK(v.has_cap > 0);  // the comparison reaches decided lanes
     }
   }
@@ -245,7 +249,7 @@ TEST_CASE("index filing caps: every SIMD lane's double cap is src/region_caps.cp
   // beyond the series (which no real triangle's forms reach: its exact
   // region lies in its lines' cap).
   const LaneVerdicts mixed = require_same_lane_caps(random, Method::safe, "random, lines of other triangles", 1);
-  MESSAGE("mixed safe: has_cap ", mixed.has_cap, " no_cap ", mixed.no_cap, " scalar ", mixed.scalar, " (beyond series ",
+  INFO("mixed safe: has_cap ", mixed.has_cap, " no_cap ", mixed.no_cap, " scalar ", mixed.scalar, " (beyond series ",
           mixed.beyond_series, ")");
   CHECK(mixed.has_cap > 0);
   CHECK(mixed.beyond_series > 0);
