@@ -58,7 +58,8 @@ target_compile_options(glint_margin_search PRIVATE ${GLINT_NUMERIC_FLAGS})
 # Per-ISA conformance: one test per ISA, labelled with it (ctest -L avx2);
 # exit code 77 = this CPU lacks the ISA = reported as skipped.
 add_executable(glint_conformance conformance.cpp conformance_mesh.cpp conformance_indices.cpp conformance_chords.cpp
-                                 conformance_bits.cpp conformance_filing.cpp)
+                                 conformance_bits.cpp conformance_filing.cpp
+                                 conformance_prepared_bytes.cpp)
 target_link_libraries(glint_conformance PRIVATE glint::glint glint_scene doctest::doctest)
 target_compile_definitions(glint_conformance PRIVATE GLINT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(glint_conformance PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

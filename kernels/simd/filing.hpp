@@ -6,7 +6,8 @@
 // build's: the proofs of docs/index.md §2 hold unchanged. Division and
 // square root are IEEE's on every ISA for double (xsimd's neon64 uses FDIV
 // and FSQRT for double: docs/xsimd.md §6); min and max are written as
-// selects, since xsimd's treat NaN differently per ISA.
+// selects, since xsimd's treat NaN differently per ISA, and -x as negated()
+// (kernels/simd/ieee_ops.hpp: xsimd's AVX-512 minus is 0 - x).
 //
 // The scalar build spends its time in chains of square roots and divisions
 // that wait on each other; here each chain runs for 2 to 8 triangles at once.
@@ -25,6 +26,7 @@
 #include "glint/glint.hpp"
 #include "kernels/filing_layout.hpp"
 #include "kernels/prepared_layout.hpp"
+#include "kernels/simd/ieee_ops.hpp"
 
 #ifndef GLINT_ISA_NAMESPACE
 #error "kernels/simd is compiled per ISA: define GLINT_ISA_NAMESPACE before including it"
@@ -111,7 +113,7 @@ struct FilingKernel {
     ok = ok & (scale > D(0.0)) & (xsimd::abs(det) >= D(1e-9) * scale);
     const D sign = xsimd::select(det > D(0.0), D(1.0), D(-1.0));
     const V3 pushed = add(add(times(delta[0], w[0]), times(delta[1], w[1])), times(delta[2], w[2]));
-    const V3 x0 = {-pushed.x / det, -pushed.y / det, -pushed.z / det};
+    const V3 x0 = {negated(pushed.x) / det, negated(pushed.y) / det, negated(pushed.z) / det};
     const D x0_2 = dot(x0, x0);
     ok = ok & (x0_2 < D(0.81));
     V3 corner[3];
@@ -121,7 +123,7 @@ struct FilingKernel {
       const D wl = length(w[e]);
       const V3 unit = times(sign / wl, w[e]);
       const D b = dot(x0, unit);
-      const D t = -b + xsimd::sqrt(b * b - x0_2 + D(1.0));
+      const D t = negated(b) + xsimd::sqrt(b * b - x0_2 + D(1.0));
       corner[e] = add(x0, times(t, unit));
       s = s + delta[e] * wl * inverse_det / t;
     }
@@ -141,8 +143,8 @@ struct FilingKernel {
     for (int l = 0; l < 3; ++l) {
       ok = ok & finite(k[l]) & finite(b[l]);
       const D delta = D(detail::filing::line_rounding) * (xsimd::abs(k[l]) + D(4.0) * xsimd::abs(b[l]));
-      gx[l] = xsimd::select(steep[l], sigma[l], -k[l]);
-      gy[l] = xsimd::select(steep[l], -k[l], sigma[l]);
+      gx[l] = xsimd::select(steep[l], sigma[l], negated(k[l]));
+      gy[l] = xsimd::select(steep[l], negated(k[l]), sigma[l]);
       c[l] = b[l] - delta;
       g_length[l] = xsimd::sqrt(gx[l] * gx[l] + gy[l] * gy[l]);
     }

@@ -27,7 +27,7 @@ struct V2 {
 
 template <class F> V3<F> operator+(const V3<F>& a, const V3<F>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 template <class F> V3<F> operator-(const V3<F>& a, const V3<F>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class F> V3<F> operator-(const V3<F>& a) { return {-a.x, -a.y, -a.z}; }
+template <class F> V3<F> operator-(const V3<F>& a) { return {negated(a.x), negated(a.y), negated(a.z)}; }
 template <class F> V3<F> operator/(const V3<F>& a, const F& s) {
   return {divide(a.x, s), divide(a.y, s), divide(a.z, s)};
 }

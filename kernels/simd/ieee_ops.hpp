@@ -19,14 +19,19 @@
 //
 // The other xsimd operations the kernels use are exact on NEON as on x86:
 // + - * (vaddq/vsubq/vmulq_f32; kept unfused by -ffp-contract=off, since GCC's
-// arm_neon.h writes them as plain C operators), unary - and abs (vnegq,
-// vabsq_f32: sign bit only), comparisons (vceqq/vcltq/vcleq/vcgtq/vcgeq_f32,
+// arm_neon.h writes them as plain C operators), abs (vabsq_f32: sign bit only), comparisons (vceqq/vcltq/vcleq/vcgtq/vcgeq_f32,
 // != as NOT of ==: true for NaN as on x86 and in C++), select (vbslq_f32, a
 // bitwise blend), the mask logic (vandq/vorrq/vmvnq_u32), any (vmaxvq_u32)
 // and batch_cast<int32_t> of small integral floats (vcvtq_s32_f32, exact). xsimd's
 // min and max (vminq/vmaxq_f32, which treat NaN unlike x86's minps) are not
 // used: kernels/simd/geometry.hpp takes larger/smaller with select, as the
 // reference does.
+//
+// Unary minus is not used either: xsimd 8.1's AVX-512 negation is 0 - x
+// (xsimd_avx512f.hpp's generic neg), which turns +0 into +0 and keeps a NaN's
+// sign, where the scalar -x flips the sign bit of every value (SSE, AVX and
+// NEON flip it too). Prepared data stored -k as +0 on AVX-512 where the
+// reference stored -0. negated() flips the sign bit on every ISA.
 #pragma once
 
 #include <xsimd/xsimd.hpp>
@@ -36,6 +41,13 @@
 #endif
 
 namespace glint::GLINT_ISA_NAMESPACE {
+
+// -x as C++ computes it for a float or double: the sign bit flipped, zeros
+// and NaNs included.
+template <class T, class A>
+xsimd::batch<T, A> negated(const xsimd::batch<T, A>& x) {
+  return x ^ xsimd::batch<T, A>(T(-0.0));
+}
 
 #if defined(__aarch64__)
 template <class A>

@@ -37,7 +37,7 @@ SphericalTriangle<F> analyse_units(const Unit<F>& ua, const Unit<F>& ub, const U
   t.length_ab = square_root(dot(t.ab, t.ab));
   t.length_bc = square_root(dot(t.bc, t.bc));
   t.length_ca = square_root(dot(t.ca, t.ca));
-  t.det = -dot(t.normal_ab, t.ca);
+  t.det = negated(dot(t.normal_ab, t.ca));
   const F perimeter = (t.length_ab + t.length_bc) + t.length_ca;
   const F det_error = (perimeter + F(3.0f * margins::exact_length_slack)) * F(2.0f * margins::exact_corner) +
                       (t.length_ab * t.length_ca) * F(margins::degenerate_area);
@@ -119,8 +119,8 @@ template <class F> EdgePlanes<F> exact_planes(const SphericalTriangle<F>& t) {
 
 template <class F>
 typename F::batch_bool_type exact_test(const EdgePlanes<F>& e, const V3<F>& h) {
-  return (dot(e.normal[0], h) >= -e.tolerance[0]) & (dot(e.normal[1], h) >= -e.tolerance[1]) &
-         (dot(e.normal[2], h) >= -e.tolerance[2]);
+  return (dot(e.normal[0], h) >= negated(e.tolerance[0])) & (dot(e.normal[1], h) >= negated(e.tolerance[1])) &
+         (dot(e.normal[2], h) >= negated(e.tolerance[2]));
 }
 
 template <class F>
@@ -194,7 +194,7 @@ template <class F>
 typename F::batch_bool_type safe_decidable(const SphericalTriangle<F>& t, const Projection<F>& p) {
   const auto inside = [&](const V3<F>& n) {
     const F w = along_axis(n, p);
-    return xsimd::select(p.positive, w, -w) > F(margins::safe_min_axis);
+    return xsimd::select(p.positive, w, negated(w)) > F(margins::safe_min_axis);
   };
   return inside(t.a) & inside(t.b) & inside(t.c);
 }

@@ -30,8 +30,8 @@ struct PlacementKernel {
   static M reaches_arc_interior(const V3<F>& p, const V3<F>& q, const V3<F>& normal, const F& length,
                                 const F& d_p, const F& d_q, const V3<F>& h, const Limits& s) {
     const F normal_length = square_root(dot(normal, normal));
-    const M between = (dot(cross(p, h), normal) >= -(F(margins::spot_between) * (normal_length + d_p))) &
-                      (dot(cross(h, q), normal) >= -(F(margins::spot_between) * (normal_length + d_q)));
+    const M between = (dot(cross(p, h), normal) >= negated(F(margins::spot_between) * (normal_length + d_p))) &
+                      (dot(cross(h, q), normal) >= negated(F(margins::spot_between) * (normal_length + d_q)));
     const M near = smaller(d_p, d_q) <= (s.reach_chord + length) + F(margins::spot_absolute);
     const F tolerance = ((d_p + d_q) + length) * F(margins::spot_corner) + length * F(margins::spot_edge) +
                         s.reach_sine * (F(margins::spot_normal) + length * F(margins::spot_normal_per_length));

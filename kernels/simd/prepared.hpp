@@ -51,8 +51,8 @@ struct PreparedKernel {
         const F primary = xsimd::select(steep, u, v);
         const F field = (xsimd::select(keep, zero, one) + (primary + primary)) + xsimd::select(steep, zero, F(8.0f));
         code = code + field * F(float(1u << (prepared::line_shift0 + 4 * l)));
-        L::store(out.k[l] + i, xsimd::select(keep, lines.line[l].k, -lines.line[l].k), n);
-        L::store(out.b[l] + i, xsimd::select(keep, lines.line[l].b, -lines.line[l].b), n);
+        L::store(out.k[l] + i, xsimd::select(keep, lines.line[l].k, negated(lines.line[l].k)), n);
+        L::store(out.b[l] + i, xsimd::select(keep, lines.line[l].b, negated(lines.line[l].b)), n);
       }
       const I flags = xsimd::batch_cast<std::int32_t>(code);
       L::store_flags(out.flags + i, flags, n);
