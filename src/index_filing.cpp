@@ -135,17 +135,16 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris, Threads t
       // scalar filing for the lanes they leave to it.
       if (k.file_caps) k.file_caps(method, f.forms(), m, simd.caps());
       for (std::size_t i = 0; i < m; ++i) {
+        out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
         if (k.file_caps && simd.verdict[i] != filing::scalar) {
           out.caps[first + i] = simd.verdict[i] == filing::has_cap
                                     ? store({Cap{{simd.centre[0][i], simd.centre[1][i], simd.centre[2][i]}, simd.radius[i]}})
                                     : store({std::nullopt});
-          out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
           continue;
         }
         ++scalar_filed[chunk];
         const Filing filing = filing_of(method, f, i);
         out.caps[first + i] = store(filing);
-        out.route[first + i] = method == Method::safe ? f.line_route[i] : f.plane_route[i];
         if (filing.cap && filing.antipodal)
           seconds[chunk].emplace_back(std::uint32_t(first + i), store({filing.antipodal, filing.holds_inside}));
       }

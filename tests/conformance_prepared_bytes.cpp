@@ -43,6 +43,19 @@ std::pair<int, std::size_t> first_difference(const Arrays& x, const Arrays& y, s
   return first_difference(x, y, n, [](std::size_t) { return false; });
 }
 
+// CHECKs that no array differs; on failure names the array, the triangle and
+// both values.
+void check_no_difference(std::pair<int, std::size_t> found, const Arrays& x, const Arrays& y,
+                         const glint::test::Soa& s, const char* what) {
+  const auto [array, at] = found;
+  const std::string where = array >= 0 ? std::string(what) + ": array " + std::to_string(array) + ", " +
+                                             s.describe(at) + ", reference " + std::to_string(x.a[std::size_t(array)][at]) +
+                                             ", ISA's " + std::to_string(y.a[std::size_t(array)][at])
+                                       : "";
+  CAPTURE(where);
+  CHECK(array == -1);
+}
+
 void require_same_bytes(const glint::test::Soa& s, const std::string& corpus) {
   CAPTURE(corpus);
   const std::size_t n = s.size();
@@ -59,13 +72,9 @@ void require_same_bytes(const glint::test::Soa& s, const std::string& corpus) {
     // no frame reads (kernels/prepared_layout.hpp): the reference leaves NaN
     // there, the SIMD paths whatever their selects give. The code itself
     // must match (below).
-    const auto [array, at] = first_difference(x, y, n, [&](std::size_t j) { return (fx[j] & glint::prepared::accept_all) != 0; });
-    CAPTURE(array);
-    CAPTURE(at);
-    const std::string where = array >= 0 ? s.describe(at) : "";
-    CAPTURE(where);
-    if (array >= 0) MESSAGE("reference " << x[array][at] << ", ISA's " << y[array][at]);
-    CHECK(array == -1);
+    check_no_difference(
+        first_difference(x, y, n, [&](std::size_t j) { return (fx[j] & glint::prepared::accept_all) != 0; }), x, y,
+        s, "prepare_projected");
     // The code: whole, except that an accept_all triangle's other bits are
     // read by no frame either (its line bits follow its NaN lines).
     const auto code_differs = [&](std::size_t j) {
@@ -89,22 +98,14 @@ void require_same_bytes(const glint::test::Soa& s, const std::string& corpus) {
     for (int i = 0; i < 3; ++i) px.tolerance[i] = x[9 + i], py.tolerance[i] = y[9 + i];
     ref.prepare_exact(s.view(), px, rx.data());
     simd.prepare_exact(s.view(), py, ry.data());
-    const auto [array, at] = first_difference(x, y, n);
-    CAPTURE(array);
-    CAPTURE(at);
-    if (array >= 0) CAPTURE(s.describe(at));
-    CHECK_MESSAGE(array == -1, "prepare_exact");
+    check_no_difference(first_difference(x, y, n), x, y, s, "prepare_exact");
     CHECK(rx == ry);
   }
   {
     Arrays x(4, n), y(4, n);
     ref.prepare_cone(s.view(), {{x[0], x[1], x[2]}, x[3]});
     simd.prepare_cone(s.view(), {{y[0], y[1], y[2]}, y[3]});
-    const auto [array, at] = first_difference(x, y, n);
-    CAPTURE(array);
-    CAPTURE(at);
-    if (array >= 0) CAPTURE(s.describe(at));
-    CHECK_MESSAGE(array == -1, "prepare_cone");
+    check_no_difference(first_difference(x, y, n), x, y, s, "prepare_cone");
   }
 }
 
