@@ -98,13 +98,14 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // margins (exact_corner, exact_edge, degenerate_area, exact_length_slack),
 // place's corner margins (spot_relative, spot_absolute), glint::Mesh's
 // turn_absolute, turn_relative, limit_relative, beyond_* and cluster_cosine,
-// and the index's filing allowances (src/region_caps.hpp).
-// The others are held at the level the search reaches today, below the goal
-// (docs/margins.md §7): a margin loosened past that still fails. safe's
-// margin gets its teeth from its proof instead (test_safe_enclosure.cpp): the
-// closeness of safe_line is h's rounding over what the hull's leaves of the
-// margin, and one normalization and one intercept never round more than ~3.3u
-// of the 8.2u the proof must allow them.
+// and the index's filing allowances (src/region_caps.hpp), and the
+// great-circle test's spot_corner, spot_edge since spot_corner's recount
+// (docs/margins.md §5). safe's is held at the level the search reaches today,
+// below the goal (docs/margins.md §7): a margin loosened past that still
+// fails. Its closeness is the share of mu that the hull point's, b's and h's
+// roundings use, (e_J + r_b - e_h) / mu, and real roundings reach ~7.8u of
+// the 37u (about 4u at a hull point, 3.6u at h), short of the 30.2u §4 must
+// allow; safe's margin gets its teeth from its proof (test_safe_enclosure.cpp).
 double required(Check check) {
   switch (check) {
     case Check::exact_edge:
@@ -123,17 +124,17 @@ double required(Check check) {
     // less than the 2.1u a quarter of the margin leaves, so that cut is caught
     // by the proof's enclosure (test_cone_enclosure.cpp), not here.
     case Check::cone: return 0.25;
-    case Check::safe_line: return 0.08;
+    case Check::safe_line: return 0.20;
     // spot_corner: spot_relative 8u, spot_absolute 9u (docs/margins.md §5),
     // the search reaches 0.276. spot_between 11u: 0.253 from its built
     // starts (h on the exact boundary at p's end, p's turn along the arc, h's
-    // against it; docs/margins.md §7). spot_arc: 0.183 from its built starts
-    // (the spot tuned to h's sine, every rounding pushing |n . h| one way);
-    // every rounding at its bound at once would read 0.31, so 0.25 is out of
-    // reach (docs/margins.md §7).
+    // against it; docs/margins.md §7). spot_arc, spot_corner 3.5u: 0.281 from
+    // its built starts (the spot tuned to h's sine, every rounding pushing
+    // |n . h| one way).
     case Check::spot_corner: return 0.25;
     case Check::spot_between: return 0.25;
-    default: return 0.18;  // spot_arc
+    case Check::spot_arc: return 0.25;
+    default: return 0.25;
   }
 }
 

@@ -223,14 +223,15 @@ namespace {
 struct ArcShares {
   real great_circle, normal;
 };
-ArcShares arc_shares(glm::vec3 p_in, glm::vec3 q_in, glm::vec3 h_in, real reach_sine, const std::vector<int>* signs,
-                     std::size_t* operations) {
+ArcShares arc_shares(glm::vec3 p_in, glm::vec3 q_in, glm::vec3 h_in, real reach_sine, real reach_chord2,
+                     const std::vector<int>* signs, std::size_t* operations) {
   using glint::margins::spot_corner, glint::margins::spot_edge, glint::margins::spot_normal,
       glint::margins::spot_normal_per_length;
   Rounding r{signs};
   const R3 p = normalized(of(p_in), r), q = normalized(of(q_in), r), h = normalized(of(h_in), r);
   const R3 to_p = minus(h, p, r), to_q = minus(h, q, r);
-  const real d_p = r(std::sqrt(dot(to_p, to_p, r))), d_q = r(std::sqrt(dot(to_q, to_q, r)));
+  const real p2 = dot(to_p, to_p, r), q2 = dot(to_q, to_q, r);
+  const real d_p = r(std::sqrt(p2)), d_q = r(std::sqrt(q2));
   const R3 edge = minus(q, p, r);
   const R3 n = cross(p, edge, r);
   const real length = r(std::sqrt(dot(edge, edge, r)));
@@ -241,6 +242,10 @@ ArcShares arc_shares(glm::vec3 p_in, glm::vec3 q_in, glm::vec3 h_in, real reach_
   const real limit = r(r(reach_sine * normal_length) + tolerance);
   const real value = std::fabs(dot(n, h, r));
   if (operations) *operations = r.next;
+  // A corner the spot reaches by its own test makes the triangle crossing
+  // whatever this test says; spot_corner's count relies on both failing
+  // (docs/margins.md §5), so such a rounding is outside the domain.
+  if (p2 <= reach_chord2 || q2 <= reach_chord2) return {-INFINITY, -INFINITY};
   return {(value - (limit - (corners + edges))) / (corners + edges), (value - (limit - normals)) / normals};
 }
 
@@ -249,17 +254,19 @@ ArcShares arc_shares(glm::vec3 p_in, glm::vec3 q_in, glm::vec3 h_in, real reach_
 TEST_CASE("place's great-circle margins cover the worst rounding their proof allows (enclosure), and a quarter of spot_corner and spot_edge does not") {
   using namespace glint::test;
   const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int wanted = small && *small && std::string(small) != "0" ? 200 : 1000;
+  const int wanted = small && *small && std::string(small) != "0" ? 200 : 5000;
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   real worst_great_circle = -INFINITY, worst_normal = -INFINITY;
   int inputs = 0;
   for (int i = 0; inputs < wanted && i < 100000; ++i) {
-    // An arc of 1e-5 to 2 rad, the foot of h on it, h 1e-8 to 1 rad off.
+    // An arc of 1e-5 to 2 rad (a quarter of them 1e-7 to 1e-5, a few u to a
+    // few hundred: there the corners' tests leave spot_corner's count its
+    // least computed chords, 9u), the foot of h on it, h 1e-8 to 1 rad off.
     const glm::vec3 p_in = random_input(random_direction(rng, uniform(rng) < 0.5), rng);
     const R3 P = direction(p_in);
     const R3 side = unit(cross_exact(P, random_direction(rng, false)));
-    const real theta = real(std::pow(10.0, -5 + 5.3 * uniform(rng)));
+    const real theta = real(uniform(rng) < 0.25 ? std::pow(10.0, -7 + 2 * uniform(rng)) : std::pow(10.0, -5 + 5.3 * uniform(rng)));
     const glm::vec3 q_in = random_input(plus(scaled(P, std::cos(theta)), scaled(side, std::sin(theta))), rng);
     const R3 Q = direction(q_in);
     const R3 N = unit(cross_exact(P, Q)), tangent = unit(cross_exact(N, P));
@@ -278,15 +285,16 @@ TEST_CASE("place's great-circle margins cover the worst rounding their proof all
     if (!(spot.shininess > 0) || !std::isfinite(spot.shininess) || !(std::sin(glint::spot_radius(spot)) >= sine))
       continue;
     ++inputs;
-    const real reach_sine = glint::detail::spot_limits(spot).reach_sine;
+    const glint::placement::SpotLimits limits = glint::detail::spot_limits(spot);
+    const real reach_sine = limits.reach_sine, reach_chord2 = limits.reach_chord2;
     std::size_t operations = 0;
-    arc_shares(p_in, q_in, h_in, reach_sine, nullptr, &operations);
+    arc_shares(p_in, q_in, h_in, reach_sine, reach_chord2, nullptr, &operations);
     for (int start = 0; start < 2; ++start) {
       worst_great_circle = std::max(worst_great_circle, worst_signs(operations, [&](const std::vector<int>& s) {
-                                      return arc_shares(p_in, q_in, h_in, reach_sine, &s, nullptr).great_circle;
+                                      return arc_shares(p_in, q_in, h_in, reach_sine, reach_chord2, &s, nullptr).great_circle;
                                     }, rng));
       worst_normal = std::max(worst_normal, worst_signs(operations, [&](const std::vector<int>& s) {
-                                return arc_shares(p_in, q_in, h_in, reach_sine, &s, nullptr).normal;
+                                return arc_shares(p_in, q_in, h_in, reach_sine, reach_chord2, &s, nullptr).normal;
                               }, rng));
     }
   }

@@ -149,17 +149,41 @@ inline std::optional<double> cone(const Case& k) {
   return double((computed - farthest) / (std::sqrt(real(cap.limit2)) - farthest));
 }
 
-// safe: for h inside, h' on the kept side of each line: exactly, the signed
-// g(x) = primary - k secondary over the spherical triangle is at least its
-// minimum there, so the line's margin is that minimum minus its b.
+// safe: for h inside, the share of each line's margin mu that rounding used.
+// Write g(x) = w . x for the line's kept side (w = s (primary - k secondary),
+// the float k) and X_J for the least of the nine exact hull points (built
+// from the inputs' exact directions; docs/margins.md §4). Exactly,
+// K = g(ĥ') - g(X_J) >= 0 (the hull holds the projected triangle for any k);
+// without rounding the kernel's kept value s side_value(h', line) would be
+// K + mu. So (K + mu - kept) / mu = (e_J + r_b - e_h) / mu is the rounding
+// §4 counts (the hull point's error, b's, h's) over the margin that pays for
+// it, wherever h is: above 1 the margin failed to cover it (a miss when h
+// sits at X_J). Lines whose X_J is another edge's far corner are left out:
+// there a first-order part of X_J's error is paid by the gap between that
+// point and the arc (§4, "When the far corner is another edge's"), which
+// this measure does not see.
 inline std::optional<double> safe_line(const Case& k) {
   const auto d = decided(k);
   const auto pr = d && truly_inside(k) ? projected(*d) : std::nullopt;
   if (!pr) return std::nullopt;
   const ref::Projection& p = pr->p;
   const ref::BoundingLines& lines = pr->lines;
+  const real mu = ref::projected_construction(d->t, p).safe_margin;
   const glm::vec2 hp = ref::project(d->h.n, p.axis);
-  const V A = truth::direction(k.a), B = truth::direction(k.b), C = truth::direction(k.c);
+  const V H = truth::direction(k.h);
+  const V corner[3] = {truth::direction(k.a), truth::direction(k.b), truth::direction(k.c)};
+  // The exact hull (projected_construction()'s order): the corners, then each
+  // edge's far corners M -/+ (q - p)/2, M the exact bisector; in 3D, since g
+  // ignores the projection axis.
+  V hull[9];
+  for (int i = 0; i < 3; ++i) {
+    const V& from = corner[i];
+    const V& to = corner[(i + 1) % 3];
+    const V m = truth::unit(from + to), half_chord = real(0.5) * (to - from);
+    hull[i] = from;
+    hull[3 + 2 * i] = m - half_chord;
+    hull[4 + 2 * i] = m + half_chord;
+  }
   std::optional<double> worst;
   for (int l = 0; l < 3; ++l) {
     const ref::Line& line = lines.line[l];
@@ -170,10 +194,15 @@ inline std::optional<double> safe_line(const Case& k) {
     const int first = (p.axis + 1) % 3, second = (p.axis + 2) % 3;
     w[line.steep ? first : second] = s;
     w[line.steep ? second : first] = -s * real(line.k);
-    const real least = truth::triangle_minimum({w[0], w[1], w[2]}, A, B, C);
-    const real margin = least - s * real(line.b);
+    const V W{w[0], w[1], w[2]};
+    int least = 0;
+    for (int j = 1; j < 9; ++j)
+      if (truth::dot(W, hull[j]) < truth::dot(W, hull[least])) least = j;
+    // Line l is edge l's (a'b', b'c', c'a'): its far corners are 3 + 2l, 4 + 2l.
+    if (least >= 3 && (least - 3) / 2 != l) continue;
+    const real K = truth::dot(W, H) - truth::dot(W, hull[least]);
     const real kept = s * real(ref::side_value(hp, line));
-    worst = best(worst, (margin - kept) / margin);
+    worst = best(worst, double((K + mu - kept) / mu));
   }
   return worst;
 }
@@ -227,7 +256,12 @@ inline std::optional<double> spot_arc(const Case& k, bool between_part) {
     const real sine = std::sin(real(spot->rho));
     if (!truth::foot_between(P, Q, H) || truth::great_circle_sine(P, Q, H) > sine) continue;
     const glm::vec3 to_p = h.n - p, to_q = h.n - q;
-    const float d_p = std::sqrt(ref::dot(to_p, to_p)), d_q = std::sqrt(ref::dot(to_q, to_q));
+    const float p2 = ref::dot(to_p, to_p), q2 = ref::dot(to_q, to_q);
+    // Where a corner's own test reaches it the triangle is crossing whatever
+    // the arc test says, and spot_corner's count relies on both failing
+    // (docs/margins.md §5).
+    if (!between_part && (p2 <= spot->limits.reach_chord2 || q2 <= spot->limits.reach_chord2)) continue;
+    const float d_p = std::sqrt(p2), d_q = std::sqrt(q2);
     const float normal_length = std::sqrt(ref::dot(n, n));
     if (between_part) {
       // Exactly, (P x H).(P x Q) >= 0 and (H x Q).(P x Q) >= 0.

@@ -145,7 +145,7 @@ inline glm::vec3 short_significand(glm::vec3 v) {
 // h exactly at a corner (an odd multiple of its input: the same direction,
 // normalized with other roundings) or on edge ab. The climb then finds the
 // roundings that lift the corner and lower h.
-inline Case start_safe_aligned(std::mt19937_64& rng) {
+inline Case start_safe_aligned(std::mt19937_64& rng, double shortest = 1e-5, double longest = 1e-4) {
   dvec3 n;
   for (int i = 0; i < 3; ++i) n[i] = (uniform01(rng) < 0.5 ? -1 : 1) * uniform(rng, 0.85, 1.15);
   n = glm::normalize(n);
@@ -159,7 +159,7 @@ inline Case start_safe_aligned(std::mt19937_64& rng) {
   // (across)' . n' = -across_w n_w: the side of the chord n' points to.
   const double towards_n = -across[w] * n[w] > 0 ? 1.0 : -1.0;
   const double side = uniform01(rng) < 0.8 ? towards_n : -towards_n;
-  const double L = log_uniform(rng, 1e-5, 1e-4);
+  const double L = log_uniform(rng, shortest, longest);
   const auto corner = [&](dvec3 d) {
     const double scale = uniform01(rng) < 0.5 ? 1.0 : log_uniform(rng, 1e-3, 1e3);
     return short_significand(to_f(glm::normalize(d) * scale));
@@ -200,6 +200,30 @@ inline Case start_safe_aligned(std::mt19937_64& rng) {
   return k;
 }
 
+// safe_line's share of the margin, (e_J + r_b - e_h) / mu
+// (margin_checks.hpp), does not depend on where h is, only on how the hull
+// point X_J and h round: start_safe_aligned's triangle, h anywhere inside,
+// then each vector's rounding chosen by rescaling it (the same direction at
+// another scale rounds otherwise): the best of 300 scales per corner and
+// 1,000 for h, three rounds.
+inline Case start_safe_rescaled(std::mt19937_64& rng) {
+  Case k = start_safe_aligned(rng, 5e-3, 0.3);
+  const dvec3 A = test::detail::unit_d(k.a), B = test::detail::unit_d(k.b), C = test::detail::unit_d(k.c);
+  const double wa = uniform01(rng), wb = uniform01(rng), wc = uniform01(rng);
+  k.h = to_f(glm::normalize(wa * A + wb * B + wc * C) * log_uniform(rng, 1e-3, 1e3));
+  auto value = closeness(Check::safe_line, k);
+  for (int round = 0; round < 3; ++round)
+    for (int v = 0; v < 4; ++v)
+      for (int i = 0; i < (v == 3 ? 1000 : 300); ++i) {
+        Case next = k;
+        glm::vec3* vs[4] = {&next.a, &next.b, &next.c, &next.h};
+        *vs[v] = to_f(test::detail::to_d(*vs[v]) * log_uniform(rng, 0.5, 2.0));
+        const auto c = closeness(Check::safe_line, next);
+        if (c && (!value || *c > *value)) k = next, value = c;
+      }
+  return k;
+}
+
 // h placed where `check`'s margin is needed, a hair inside (or, for the
 // caps, outside: they bound what the kernel accepts).
 inline Case start_case(std::mt19937_64& rng, Check check) {
@@ -229,7 +253,11 @@ inline Case start_case(std::mt19937_64& rng, Check check) {
     k.h = to_f(dir * uniform(rng, 0.05, 2.0));
     return k;
   }
-  if (check == Check::safe_line && uniform01(rng) < 0.5) return start_safe_aligned(rng);
+  if (check == Check::safe_line) {
+    const double pick = uniform01(rng);
+    if (pick < 0.25) return start_safe_aligned(rng);
+    if (pick < 0.6) return start_safe_rescaled(rng);
+  }
   // Half the cone and spot_corner starts: the worst roundings of normalize()
   // chosen and aimed along the chord (rounding_starts.hpp); a third of the
   // cone's, the cells of normalize() around a direction, h and the axis in
