@@ -78,13 +78,14 @@ namespace glint::margins {
 
 // place()'s great-circle distance test: the far form of exact's tolerance
 // (docs/margins.md §5; h is not inside there, so the near form's compensation
-// does not apply). spot_corner pays the turns of p, q and h (1.70u each
-// times the true |h - q|, |h - p|, |q - p|). The test decides only when both
-// corner tests fail (else the triangle is crossing already), so the computed
-// |h - p|, |h - q| are at least spot_absolute = 9u and a true chord is at
-// most 1.378 times its computed one (3.4u of turns is 0.378 of 9u); with
-// |q - p|'s own 3.4u the turns need 2.67u times the computed chords
-// (docs/margins.md §5); 3.5u (1.31x). spot_edge the arithmetic of q - p, the cross and the dot product
+// does not apply). spot_corner pays the turns of p, q and h, 1.70u each times
+// the true |h - q|, |h - p|, |q - p|, out of the computed chords it
+// multiplies. The test decides only when both corner tests fail (else the
+// triangle is crossing already), so the computed |h - p|, |h - q| are at
+// least spot_absolute = 9u, and a true chord is at most 1.378 times its
+// computed one (3.4u of turns is 0.378 of 9u): with |q - p|'s own 3.4u the
+// turns need 2.67u (|h - p| + |h - q|) + 1.70u |q - p|; 3.5u (1.31x).
+// spot_edge pays the arithmetic of q - p, the cross and the dot product
 // ((5.16 + |h - p|) u |q - p| <= 7.16u |q - p|; 8u, 1.12x).
 inline constexpr float spot_corner = 3.5f * u;
 inline constexpr float spot_edge = 8.0f * u;

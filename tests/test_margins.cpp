@@ -104,7 +104,7 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // below the goal (docs/margins.md §7): a margin loosened past that still
 // fails. Its closeness is the share of mu that the hull point's, b's and h's
 // roundings use, (e_J + r_b - e_h) / mu, and real roundings reach ~7.8u of
-// the 37u (about 4u at a hull point, 3.6u at h), short of the 30.2u §4 must
+// the 37u (about 4u at a hull point, 3.6u at h), short of the 30.2u docs/margins.md §4 must
 // allow; safe's margin gets its teeth from its proof (test_safe_enclosure.cpp).
 double required(Check check) {
   switch (check) {

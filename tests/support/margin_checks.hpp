@@ -156,11 +156,11 @@ inline std::optional<double> cone(const Case& k) {
 // K = g(ĥ') - g(X_J) >= 0 (the hull holds the projected triangle for any k);
 // without rounding the kernel's kept value s side_value(h', line) would be
 // K + mu. So (K + mu - kept) / mu = (e_J + r_b - e_h) / mu is the rounding
-// §4 counts (the hull point's error, b's, h's) over the margin that pays for
+// docs/margins.md §4 counts (the hull point's error, b's, h's) over the margin that pays for
 // it, wherever h is: above 1 the margin failed to cover it (a miss when h
 // sits at X_J). Lines whose X_J is another edge's far corner are left out:
 // there a first-order part of X_J's error is paid by the gap between that
-// point and the arc (§4, "When the far corner is another edge's"), which
+// point and the arc (docs/margins.md §4, "When the far corner is another edge's"), which
 // this measure does not see.
 inline std::optional<double> safe_line(const Case& k) {
   const auto d = decided(k);
