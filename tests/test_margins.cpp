@@ -103,9 +103,10 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // (docs/margins.md §5). safe's is held at the level the search reaches today,
 // below the goal (docs/margins.md §7): a margin loosened past that still
 // fails. Its closeness is the share of mu that the hull point's, b's and h's
-// roundings use, (e_J + r_b - e_h) / mu, and real roundings reach ~7.8u of
-// the 37u (about 4u at a hull point, 3.6u at h), short of the 30.2u docs/margins.md §4 must
-// allow; safe's margin gets its teeth from its proof (test_safe_enclosure.cpp).
+// roundings use, (e_J + r_b - e_h) / mu, and real roundings reach 8.1u of
+// the 37u (about 4u at a hull point, 3.6u at h), while 0.25 would need a
+// margin below the 32.6u docs/margins.md §4 proves for a small triangle; a
+// quarter of safe's margin is caught by its proof (test_safe_enclosure.cpp).
 double required(Check check) {
   switch (check) {
     case Check::exact_edge:
