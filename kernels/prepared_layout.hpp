@@ -12,7 +12,10 @@
 // Triangles the main form cannot decide (degenerate ones: the cone rule;
 // those safe cannot decide in projection: exact) are routed at prepare time
 // to a side table holding that form for just them, evaluated after the main
-// pass. Hostile triangles (non-finite, zero) are encoded to accept always.
+// pass. Their main form rejects every h (projected: k' = 0, b' = +inf on
+// every line; exact: zero normals, tolerance -inf), so a frame writing bits
+// only sets the side table's hits (src/prepared.cpp, set_side_hits). Hostile
+// triangles (non-finite, zero) are encoded to accept always.
 #pragma once
 
 #include <cstdint>

@@ -83,6 +83,14 @@ constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
 // 11K dragon's safe index chose the culled scan at an estimate of 0.93 of
 // the plain scan and measured 0.6-0.75x of its speed.
 constexpr double kHitSortCost[2] = {10.0, 2.5};  // safe, exact
+// With the sort counted the estimate is still low by up to ~1.25x near the
+// plain scan's cost: the 11K dragon's safe culled scan promised 0.96 of the
+// plain scan and measured 1.19x its time (AVX-512; its hits' runs are short
+// and many). The culled scan must promise 0.85 of the plain scan; the next
+// closest on the real meshes of docs/performance.md are exact's on the
+// bunny (0.80 promised, measured half the scan's time) and safe's on the
+// 48K dragon (0.45).
+constexpr double kPlainMargin = 0.85;
 
 // The sum over the triangles' caps of their share of the sphere: the hits
 // a uniform h can expect from them. Triangles without a cap (the culled
@@ -494,7 +502,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
       const int m = method == Method::exact;
       const double cost = blocks->estimated_cost(method);
       const double sorted_cost = cost + kHitSortCost[m] * expected_cap_hits(filings, n);
-      if (cost < kBlocksMargin[m] * cells_cost && sorted_cost < plain_cost) plan = IndexPlan::culled_scan;
+      if (cost < kBlocksMargin[m] * cells_cost && sorted_cost < kPlainMargin * plain_cost) plan = IndexPlan::culled_scan;
     }
   }
   if (plan == IndexPlan::culled_scan || plan == IndexPlan::plain_scan) {

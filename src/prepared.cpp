@@ -148,8 +148,10 @@ struct GatheredH {
   VectorsView view() const { return {x.data(), y.data(), z.data(), x.size()}; }
 };
 
+constexpr std::size_t kSideRun = 4096;
+
 // The side table entries of triangles [first, first + count) of one form,
-// evaluated in runs of up to 4096 (a stack buffer, no allocation; one run
+// evaluated in runs of up to kSideRun (a stack buffer, no allocation; one run
 // per block of the index's scan, as a kernel call's partial last block
 // costs a copy of each array); each run's bytes and their triangles'
 // positions go to replace(positions, bytes, m), to replace the main frame's
@@ -159,7 +161,7 @@ void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std:
                 Replace&& replace) {
   const auto begin = std::lower_bound(index.begin(), index.end(), std::uint32_t(first));
   const auto end = std::lower_bound(begin, index.end(), std::uint32_t(first + count));
-  constexpr std::size_t run_length = 4096;
+  constexpr std::size_t run_length = kSideRun;
   std::uint8_t side[run_length];
   for (auto at = begin; at < end; at += std::ptrdiff_t(std::min<std::size_t>(run_length, std::size_t(end - at)))) {
     const std::size_t j = std::size_t(at - index.begin()), m = std::min<std::size_t>(run_length, std::size_t(end - at));
@@ -168,25 +170,21 @@ void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std:
   }
 }
 
-// Side verdicts into the bits of triangles from `first` on. Positions
-// ascend, so a word's replacements gather in registers (the bits to clear,
-// the bits to set) and the word is read and written once: a store per
-// entry would chain each entry through store-to-load forwarding of the
-// same word.
-void replace_bits(std::uint64_t* words, std::size_t first, const std::uint32_t* positions, const std::uint8_t* side,
-                  std::size_t m) {
-  std::size_t word = 0;
-  std::uint64_t clear = 0, set = 0;
-  for (std::size_t e = 0; e < m; ++e) {
-    const std::size_t at = positions[e] - first;
-    if (at / 64 != word) {
-      words[word] = (words[word] & ~clear) | set;
-      word = at / 64, clear = 0, set = 0;
-    }
-    clear |= std::uint64_t{1} << (at % 64);
-    set |= std::uint64_t(side[e] != 0) << (at % 64);
+// Side verdicts into the bits of triangles from `first` on. A side-table
+// triangle's main form rejects every h (prepare stores lines or planes that
+// no h passes: kernels/prepared_layout.hpp), so its main bit is already 0
+// and only the side table's hits are set: the few nonzero of its m bytes,
+// found by the dispatched nonzero_indices, each OR'd into its word. Clearing
+// and setting every entry's bit cost the scan of a mesh with many side
+// entries (the spider: an eighth of its triangles) a sixth of its time.
+void set_side_hits(std::uint64_t* words, std::size_t first, const std::uint32_t* positions, const std::uint8_t* side,
+                   std::size_t m) {
+  std::uint32_t hit[kSideRun + dispatch::kNonzeroIndicesSlack];  // m <= kSideRun
+  const std::size_t hits = dispatch::active_kernels().nonzero_indices(side, m, 0, hit);
+  for (std::size_t e = 0; e < hits; ++e) {
+    const std::size_t at = positions[hit[e]] - first;
+    words[at / 64] |= std::uint64_t{1} << (at % 64);
   }
-  words[word] = (words[word] & ~clear) | set;  // m > 0 (side_range's runs are never empty)
 }
 
 // The main frame over triangles [first, first + count): the method's
@@ -304,7 +302,7 @@ void detail::PreparedFrames::detect_range_bits(const Prepared& p, const float u[
   main_range_bits(p, u, first, count, words);
   replace_side_verdicts(p, *p.data_, u, first, count, [words, first](const std::uint32_t* positions, const std::uint8_t* side,
                                                            std::size_t m) {
-    replace_bits(words, first, positions, side, m);
+    set_side_hits(words, first, positions, side, m);
   });
 }
 

@@ -3,7 +3,7 @@
 // which the index's scans read as indices, against the bytes of the fused
 // scalar reference (detect_range_bits) and of the ISA's own byte frame
 // (main_range_bits, whose side-route triangles hold the main frame's
-// verdict). Every method, random and adversarial triangles, special h,
+// verdict, 0 for every h). Every method, random and adversarial triangles, special h,
 // whole ranges and ranges at every awkward start and length; each word
 // written whole (bits past the count zero) and none written past
 // (count + 63) / 64.
@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "kernels/prepared_layout.hpp"
 #include "kernels/reference/geometry.hpp"
 #include "src/hit_bits.hpp"
 #include "src/prepared_frames.hpp"
@@ -83,6 +84,13 @@ void require_bits(const glint::test::Soa& s, const std::vector<glm::vec3>& hs, c
       glint::detect(m, s.view(), h, expect);
       glint::force_isa(glint::test::g_isa);
       if (s.size()) PreparedFrames::main_range(p, u, 0, s.size(), main_bytes.data());
+      // A side-table triangle's main form rejects every h: detect_range_bits
+      // only sets its side hits (src/prepared.cpp, set_side_hits).
+      for (const std::uint8_t route : {glint::prepared::to_cone, glint::prepared::to_exact})
+        for (const std::uint32_t at : PreparedFrames::side_positions(p, route)) {
+          CAPTURE(at);
+          CHECK(main_bytes[at] == 0);
+        }
       for (auto [first, count] : ranges(s.size(), rng)) {
         CAPTURE(first);
         CAPTURE(count);

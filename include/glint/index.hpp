@@ -54,10 +54,10 @@ namespace glint {
 //   the plain scan also 10 or 2.5 per expected hit, for sorting them (the
 //   sum over the caps of their share of the sphere);
 // - the plain scan: the triangle count.
-// The culled scan is kept where its estimate is below the plain scan's and
-// below half the cells' for safe, a quarter for exact (it holds more memory
-// than cells); else the cheaper
-// of cells and the plain scan. The
+// The culled scan is kept where its estimate is below 0.85 of the plain
+// scan's (the estimate runs up to ~1.25x low there) and below half the
+// cells' for safe, a quarter for exact (it holds more memory than cells);
+// else the cheaper of cells and the plain scan. The
 // culled scan is planned only where the cells' estimate is above 1/32 of the
 // plain scan's (smooth meshes, where cells win, skip the sort). A level whose triangles cost
 // less to scan than to visit joins the overflow list.

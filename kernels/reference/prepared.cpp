@@ -81,34 +81,39 @@ void prepare_projected(Method method, const TriangleNormalsView& v, const prepar
     const SphericalTriangle t = triangle_at(v, i);
     const Projection p = method == Method::paper_xoy ? xoy_projection(t) : dominant_projection(t);
     const BoundingLines lines = method == Method::safe ? safe_lines(t, p) : paper_lines(t, p);
-    bool steep[3], keep[3];
-    for (int l = 0; l < 3; ++l) {
-      steep[l] = lines.line[l].steep;
-      keep[l] = lines.keep_positive[l];
-      // Folded by the kept side's sign (kernels/prepared_layout.hpp).
-      out.k[l][i] = keep[l] ? lines.line[l].k : -lines.line[l].k;
-      out.b[l][i] = keep[l] ? lines.line[l].b : -lines.line[l].b;
-    }
-    out.flags[i] = std::uint16_t(prepared::code_of(p.axis, p.positive, steep, keep) |
-                                 bit_if(!t.valid, prepared::accept_all));
     route[i] = !t.valid ? prepared::main_pass
                : t.degenerate ? prepared::to_cone
                : method == Method::safe && !safe_decidable(t, p) ? prepared::to_exact
                                                                   : prepared::main_pass;
+    const bool side = route[i] != prepared::main_pass;
+    bool steep[3], keep[3];
+    for (int l = 0; l < 3; ++l) {
+      steep[l] = lines.line[l].steep;
+      keep[l] = lines.keep_positive[l];
+      // Folded by the kept side's sign (kernels/prepared_layout.hpp); a
+      // side-table triangle's lines reject every h (k' = 0, b' = +inf).
+      out.k[l][i] = side ? 0.0f : keep[l] ? lines.line[l].k : -lines.line[l].k;
+      out.b[l][i] = side ? INFINITY : keep[l] ? lines.line[l].b : -lines.line[l].b;
+    }
+    out.flags[i] = std::uint16_t(prepared::code_of(p.axis, p.positive, steep, keep) |
+                                 bit_if(!t.valid, prepared::accept_all));
   }
 }
 
 void prepare_exact(const TriangleNormalsView& v, const prepared::ExactPlanes& out, std::uint8_t* route) {
   for (std::size_t i = 0; i < v.count; ++i) {
     const SphericalTriangle t = triangle_at(v, i);
+    // A degenerate triangle goes to the cone table; its planes here reject
+    // every h (zero normals, tolerance -inf: 0 >= +inf fails).
+    const bool side = t.valid && t.degenerate;
     const EdgePlanes e = exact_planes(t);
     for (int l = 0; l < 3; ++l) {
-      out.normal[3 * l][i] = e.normal[l].x;
-      out.normal[3 * l + 1][i] = e.normal[l].y;
-      out.normal[3 * l + 2][i] = e.normal[l].z;
-      out.tolerance[l][i] = e.tolerance[l];
+      out.normal[3 * l][i] = side ? 0.0f : e.normal[l].x;
+      out.normal[3 * l + 1][i] = side ? 0.0f : e.normal[l].y;
+      out.normal[3 * l + 2][i] = side ? 0.0f : e.normal[l].z;
+      out.tolerance[l][i] = side ? -INFINITY : e.tolerance[l];
     }
-    if (route) route[i] = t.valid && t.degenerate ? prepared::to_cone : prepared::main_pass;
+    if (route) route[i] = side ? prepared::to_cone : prepared::main_pass;
   }
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include "../prepared_layout.hpp"
@@ -46,19 +47,25 @@ struct PreparedKernel {
       const F v = xsimd::select(p.axis_z, one, xsimd::select(p.axis_y, zero, F(2.0f)));  // (axis + 2) % 3
       F code = (axis + axis) + xsimd::select(p.positive, zero, one) +
                xsimd::select(t.valid, zero, F(float(prepared::accept_all)));
+      const M to_cone = t.valid & t.degenerate;
+      const M undecidable = method == Method::safe ? !safe_decidable(t, p) : !(F(0.0f) == F(0.0f));
+      const M to_exact = t.valid & (!t.degenerate) & undecidable;
+      // A side-table triangle's lines reject every h (k' = 0, b' = +inf).
+      const M side = to_cone | to_exact;
+      const F rejects(std::numeric_limits<float>::infinity());
       for (int l = 0; l < 3; ++l) {
         const auto steep = lines.line[l].steep, keep = lines.keep_positive[l];
         const F primary = xsimd::select(steep, u, v);
         const F field = (xsimd::select(keep, zero, one) + (primary + primary)) + xsimd::select(steep, zero, F(8.0f));
         code = code + field * F(float(1u << (prepared::line_shift0 + 4 * l)));
-        L::store(out.k[l] + i, xsimd::select(keep, lines.line[l].k, negated(lines.line[l].k)), n);
-        L::store(out.b[l] + i, xsimd::select(keep, lines.line[l].b, negated(lines.line[l].b)), n);
+        const F k = xsimd::select(keep, lines.line[l].k, negated(lines.line[l].k));
+        const F b = xsimd::select(keep, lines.line[l].b, negated(lines.line[l].b));
+        L::store(out.k[l] + i, xsimd::select(side, zero, k), n);
+        L::store(out.b[l] + i, xsimd::select(side, rejects, b), n);
       }
       const I flags = xsimd::batch_cast<std::int32_t>(code);
       L::store_flags(out.flags + i, flags, n);
-      const M to_cone = t.valid & t.degenerate;
-      const M undecidable = method == Method::safe ? !safe_decidable(t, p) : !(F(0.0f) == F(0.0f));
-      store_route(route + i, to_cone, t.valid & (!t.degenerate) & undecidable, n);
+      store_route(route + i, to_cone, to_exact, n);
     }
   }
 
@@ -68,13 +75,17 @@ struct PreparedKernel {
       const std::size_t n = std::min(width, v.count - i);
       const SphericalTriangle<F> t = K::load_triangle(v, i, n);
       const EdgePlanes<F> e = exact_planes(t);
+      // A degenerate triangle goes to the cone table; its planes here reject
+      // every h (zero normals, tolerance -inf).
+      const M side = t.valid & t.degenerate;
+      const F zero(0.0f), rejects(-std::numeric_limits<float>::infinity());
       for (int l = 0; l < 3; ++l) {
-        L::store(out.normal[3 * l] + i, e.normal[l].x, n);
-        L::store(out.normal[3 * l + 1] + i, e.normal[l].y, n);
-        L::store(out.normal[3 * l + 2] + i, e.normal[l].z, n);
-        L::store(out.tolerance[l] + i, e.tolerance[l], n);
+        L::store(out.normal[3 * l] + i, xsimd::select(side, zero, e.normal[l].x), n);
+        L::store(out.normal[3 * l + 1] + i, xsimd::select(side, zero, e.normal[l].y), n);
+        L::store(out.normal[3 * l + 2] + i, xsimd::select(side, zero, e.normal[l].z), n);
+        L::store(out.tolerance[l] + i, xsimd::select(side, rejects, e.tolerance[l]), n);
       }
-      if (route) store_route(route + i, t.valid & t.degenerate, !(F(0.0f) == F(0.0f)), n);
+      if (route) store_route(route + i, side, !(F(0.0f) == F(0.0f)), n);
     }
   }
 
