@@ -29,6 +29,13 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kChordPad = 1e-6, kChordScale = 1 + 1e-5;
 // Positions a kernel call covers (a stack buffer of bytes and indices).
 constexpr std::size_t kRun = 4096;
+// Positions of the tail (all of the plain scan) a frame call covers, its
+// bits on the stack and its indices in a per-thread buffer. Each call costs
+// the main frame's and both side tables' setup, their partial last blocks
+// and a search of each side index: on the 11K dragon (a plain scan of three
+// 4096-position calls) about 0.35 µs a call, a quarter of the query, which
+// one call of up to 16384 takes back (AVX-512 `safe`, 4.07 -> 3.38 µs).
+constexpr std::size_t kTailRun = 16384;
 // Blocks tested at a time (a word of bits per 64).
 constexpr std::size_t kTestChunk = 4096;
 // The culled scan asks for the data of the run kPrefetchRuns ahead of the
@@ -342,10 +349,19 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
     scan_run(*runs[r].group, runs[r].begin, runs[r].end);
   }
   const std::size_t from_blocks = hits.size();
-  for (std::size_t at = s.blocked; at < s.order.size(); at += kRun) {
-    const std::size_t count = std::min(kRun, s.order.size() - at);
-    PreparedFrames::detect_range_bits(prepared, unit_h, at, count, words);
-    collect_bits(at, count);
+  if (s.blocked < s.order.size()) {
+    std::uint64_t tail_words[kTailRun / 64];
+    thread_local std::vector<std::uint32_t> tail_found;
+    if (tail_found.size() < kTailRun + kSetBitIndicesSlack) tail_found.resize(kTailRun + kSetBitIndicesSlack);
+    for (std::size_t at = s.blocked; at < s.order.size(); at += kTailRun) {
+      const std::size_t count = std::min(kTailRun, s.order.size() - at);
+      PreparedFrames::detect_range_bits(prepared, unit_h, at, count, tail_words);
+      std::uint32_t* const out = tail_found.data();
+      const std::size_t kept = set_bit_indices(tail_words, count, std::uint32_t(at), out);
+      if (!in_order)
+        for (std::size_t j = 0; j < kept; ++j) out[j] = s.order[out[j]];
+      hits.insert(hits.end(), out, out + kept);
+    }
   }
   if (from_blocks == 0) return;  // the tail alone ascends
   if (hits.size() <= 32)

@@ -74,7 +74,8 @@ namespace glint {
 // The index copies what it needs: the view may be destroyed after build().
 // const members are safe to call from many threads at once (the culled
 // scan sorts its hits in a per-thread bitmap that grows to the largest
-// index the thread has queried: n / 8 bytes).
+// index the thread has queried: n / 8 bytes; the scans gather indices in a
+// per-thread buffer of 64 KiB).
 
 // How queries are answered (see above).
 enum class IndexStrategy : std::uint8_t {
