@@ -269,34 +269,42 @@ struct PreparedKernel {
     });
   }
 
+  // exact's and cone's frames in the projected frame's shape: local copies
+  // of the arrays and of h, for_each_block's constant full-block width, the
+  // test inlined. Written as plain loops calling exact_test(), GCC kept the
+  // planes and h in stack slots and reloaded them per block: on the teapot's
+  // 53-entry exact side table, 3 ns an entry, a fifth of its safe scan.
   template <class H, class Sink>
-  static void frame_exact(const prepared::ExactPlanes& d, std::size_t count, const H& hs, Sink out) {
-    for (std::size_t i = 0; i < count; i += width) {
-      const std::size_t n = std::min(width, count - i);
+  static void frame_exact(const prepared::ExactPlanes& planes, std::size_t count, const H& h_source, Sink out) {
+    const prepared::ExactPlanes d = planes;
+    const H hs = h_source;
+    for_each_block(count, [&](std::size_t i, auto n) __attribute__((always_inline)) {
       V3<F> h;
       M h_ok;
       hs.at(i, n, h, h_ok);
-      EdgePlanes<F> e;
+      M passes(true);
+#pragma GCC unroll 3
       for (int l = 0; l < 3; ++l) {
-        e.normal[l] = {L::load(d.normal[3 * l] + i, n), L::load(d.normal[3 * l + 1] + i, n),
-                       L::load(d.normal[3 * l + 2] + i, n)};
-        e.tolerance[l] = L::load(d.tolerance[l] + i, n);
+        const V3<F> normal{L::load(d.normal[3 * l] + i, n), L::load(d.normal[3 * l + 1] + i, n),
+                           L::load(d.normal[3 * l + 2] + i, n)};
+        passes = passes & (dot(normal, h) >= negated(L::load(d.tolerance[l] + i, n)));
       }
-      out.put(i, exact_test(e, h) | (!h_ok), n);
-    }
+      out.put(i, passes | (!h_ok), n);
+    });
   }
 
   template <class H, class Sink>
-  static void frame_cone(const prepared::ConeCaps& d, std::size_t count, const H& hs, Sink out) {
-    for (std::size_t i = 0; i < count; i += width) {
-      const std::size_t n = std::min(width, count - i);
+  static void frame_cone(const prepared::ConeCaps& caps, std::size_t count, const H& h_source, Sink out) {
+    const prepared::ConeCaps d = caps;
+    const H hs = h_source;
+    for_each_block(count, [&](std::size_t i, auto n) __attribute__((always_inline)) {
       V3<F> h;
       M h_ok;
       hs.at(i, n, h, h_ok);
       const ConeCap<F> c{{L::load(d.axis[0] + i, n), L::load(d.axis[1] + i, n), L::load(d.axis[2] + i, n)},
                          L::load(d.limit2 + i, n)};
       out.put(i, cone_test(c, h) | (!h_ok), n);
-    }
+    });
   }
 
   static UniformH uniform(const float unit_h[3]) {
