@@ -84,10 +84,13 @@ namespace glint::margins {
 // triangle is crossing already), so the computed |h - p|, |h - q| are at
 // least spot_absolute = 9u, and a true chord is at most 1.378 times its
 // computed one (3.4u of turns is 0.378 of 9u): with |q - p|'s own 3.4u the
-// turns need 2.67u (|h - p| + |h - q|) + 1.70u |q - p|; 3.5u (1.31x).
-// spot_edge pays the arithmetic of q - p, the cross and the dot product
-// ((5.16 + |h - p|) u |q - p| <= 7.16u |q - p|; 8u, 1.12x).
-inline constexpr float spot_corner = 3.5f * u;
+// turns need 2.67u (|h - p| + |h - q|) + 1.70u |q - p| to first order, and
+// their second-order part (alpha_q - alpha_p) x (alpha_h - alpha_p), at most
+// 7.5u^2, adds 0.42u at the least chords: 3.08u; 4u (1.30x; the
+// static_assert below ties it to spot_absolute). spot_edge pays the
+// arithmetic of q - p, the cross and the dot product, relative to the
+// computed vectors ((5.16 + |h - p|) u |q - p| <= 7.16u |q - p|; 8u, 1.12x).
+inline constexpr float spot_corner = 4.0f * u;
 inline constexpr float spot_edge = 8.0f * u;
 
 // place(): the spot is the cap of angular radius rho around h. A corner or
@@ -113,6 +116,12 @@ inline constexpr float spot_edge = 8.0f * u;
 // 9.17u (|n| + |h - p|) over every arc and h; 11u, 1.2x (docs/margins.md §5).
 inline constexpr float spot_relative = 8.0f * u;
 inline constexpr float spot_absolute = 9.0f * u;
+// spot_corner's count (above) rests on the computed chords of a corner the
+// spot does not reach being at least spot_absolute.
+static_assert(double(spot_corner) >= 1.25 * (1.70 * double(u) * (1 + 3.4 * double(u) / double(spot_absolute)) +
+                                             1.70 * double(u) * 3.4 * double(u) / (2 * double(spot_absolute)) +
+                                             7.5 * double(u) * double(u) / (2 * double(spot_absolute))),
+              "spot_corner no longer covers the great-circle test's turns at the least computed chords");
 inline constexpr float spot_normal = 16.0f * u;
 inline constexpr float spot_normal_per_length = 10.0f * u;
 inline constexpr float spot_between = 11.0f * u;

@@ -129,7 +129,7 @@ double required(Check check) {
     // spot_corner: spot_relative 8u, spot_absolute 9u (docs/margins.md §5),
     // the search reaches 0.276. spot_between 11u: 0.253 from its built
     // starts (h on the exact boundary at p's end, p's turn along the arc, h's
-    // against it; docs/margins.md §7). spot_arc, spot_corner 3.5u: 0.281 from
+    // against it; docs/margins.md §7). spot_arc, spot_corner 4u: 0.264 from
     // its built starts (the spot tuned to h's sine, every rounding pushing
     // |n . h| one way).
     case Check::spot_corner: return 0.25;

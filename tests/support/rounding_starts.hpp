@@ -459,7 +459,7 @@ inline Case spot_between(std::mt19937_64& rng) {
 // against the exact |det(P, Q, H)| as the turns of p, q and h across the arc
 // (1.70u times |h - q|, |h - p| and |q - p|) plus the arithmetic of q - p,
 // the cross and the dot product, and pays them with the tolerance
-// 3.5u (|h - p| + |h - q| + |q - p|) + 8u |q - p|; the sine limit's own terms
+// 4u (|h - p| + |h - q| + |q - p|) + 8u |q - p|; the sine limit's own terms
 // are sin(rho) times a few u, so they vanish for a spot tuned to h's exact
 // sine sigma: then the closeness is the signed error over the tolerance,
 // which every rounding can push the same way. A start (spot_arc below) takes
