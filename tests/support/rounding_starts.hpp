@@ -195,6 +195,9 @@ inline float shininess_for_chord(double D, float cutoff) {
   const double cosine = std::cos(rho);
   float n = cosine < 1 ? float(std::log(double(cutoff)) / std::log(cosine) * (1 + 1e-5))
                        : float(std::log(1 / double(cutoff)) * 2 / (rho * rho) * (1 + 1e-5));
+  // A chord below ~1e-19 needs a shininess past float's range: returned as
+  // it is (infinite), which every caller skips as an invalid Spot.
+  if (!std::isfinite(n) || !(n > 0.0f)) return n;
   const auto chord = [&](float x) { return 2.0 * std::sin(glint::spot_radius({x, cutoff}) / 2.0); };
   for (int i = 0; i < 1024 && chord(n) < D; ++i) n = std::nextafter(n, 0.0f);
   return n;
