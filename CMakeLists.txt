@@ -19,6 +19,17 @@ option(GLINT_BUILD_PYTHON "Build the Python bindings (needs pybind11, Python hea
 # benchmarks' real meshes and the mesh fuzz targets need it. OFF where there is no assimp for the target (the
 # AArch64 cross build, scripts/cross-test): the rest of the suite still builds.
 option(GLINT_MESH_IO "Build mesh import (needs assimp)" ON)
+# Smaller inputs in the tests, for runs 10-50x slower than native: emulated
+# (the AArch64 cross build under qemu) or sanitized. Every test case, code
+# path, adversarial input and ISA is still run; only the counts of random
+# triangles, probes and search steps shrink (GLINT_TEST_SMALL=1 in every
+# test's environment, --small for the conformance tests).
+if(CMAKE_CROSSCOMPILING OR CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(GLINT_SMALL_TESTS_DEFAULT ON)
+else()
+  set(GLINT_SMALL_TESTS_DEFAULT OFF)
+endif()
+option(GLINT_SMALL_TESTS "Smaller test inputs (default ON when cross-compiling or sanitizing)" ${GLINT_SMALL_TESTS_DEFAULT})
 if(NOT GLINT_MESH_IO AND (GLINT_BUILD_TOOLS OR GLINT_FUZZ OR GLINT_BUILD_BENCH))
   message(FATAL_ERROR "GLINT_BUILD_TOOLS, GLINT_BUILD_BENCH (its real meshes) and GLINT_FUZZ need GLINT_MESH_IO=ON (mesh import)")
 endif()

@@ -70,6 +70,18 @@ target_compile_options(glint PRIVATE ${GLINT_NUMERIC_FLAGS} -Wall -Wextra)
 # its -m flags and the CPU check of cpu_features_x86.cpp; on AArch64, NEON is
 # baseline (no flags, no check). The other family's ISAs are absent from the
 # build (GLINT_ABSENT_ISAS): the tests check that they are refused.
+# The kernels' entry points are [[gnu::flatten]] (docs/xsimd.md §4), except in
+# sanitized builds: there GCC's instrumentation of the flattened functions took
+# 50x a Release build's compile time (5.5 min for the AVX-512 object alone
+# under ASan + UBSan, against 7 s), and the bytes do not depend on it.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(GLINT_FLATTEN_DEFAULT OFF)
+else()
+  set(GLINT_FLATTEN_DEFAULT ON)
+endif()
+option(GLINT_FLATTEN_KERNELS "inline everything into the SIMD kernels' entry points (off by default when sanitizing)"
+       ${GLINT_FLATTEN_DEFAULT})
+
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set(GLINT_ISA_SOURCES
     sse4_1 dispatch/sse4_1.cpp "-msse4.1"
@@ -102,6 +114,7 @@ while(GLINT_ISA_SOURCES)
   # -Wno-(maybe-)uninitialized: GCC 12 warns inside avx512fintrin.h through xsimd's select.
   target_compile_options(glint_isa_${isa} PRIVATE ${GLINT_NUMERIC_FLAGS} ${flags} -O2
                          -Wall -Wextra -Wno-maybe-uninitialized -Wno-uninitialized)
+  target_compile_definitions(glint_isa_${isa} PRIVATE GLINT_FLATTEN_KERNELS=$<BOOL:${GLINT_FLATTEN_KERNELS}>)
   set_target_properties(glint_isa_${isa} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_sources(glint PRIVATE $<TARGET_OBJECTS:glint_isa_${isa}>)
   list(APPEND GLINT_ISA_OBJECTS $<TARGET_OBJECTS:glint_isa_${isa}>)

@@ -29,13 +29,13 @@ set_tests_properties(test_mesh_threads test_index_threads PROPERTIES LABELS thre
 # (a fresh build, as in CI): they bound the wall time, most of all emulated.
 set_tests_properties(test_guarantees PROPERTIES COST 100)
 set_tests_properties(test_index PROPERTIES COST 90)
-# Under emulation (~30x slower) the index test runs a sixteenth of its probes
-# of every kind (tests/test_index.cpp), the margins test a tenth of its fresh
-# search and near-boundary corpus; natively and sanitized, all of them.
-# The Mesh tests' double-precision oracle (libm's atan2, asin) is slower
-# still under emulation: they take smaller meshes there too.
-if(CMAKE_CROSSCOMPILING)
-  set_tests_properties(test_index test_margins test_mesh test_mesh_threads PROPERTIES ENVIRONMENT GLINT_TEST_SMALL=1)
+# GLINT_SMALL_TESTS (emulated and sanitized runs, 10-50x slower): the index
+# test runs a sixteenth of its probes of every kind (tests/test_index.cpp),
+# the margins test a tenth of its fresh search and near-boundary corpus, the
+# enclosure and oracle tests a fifth or a third of their inputs, the Mesh
+# tests smaller meshes; natively, all of them.
+if(GLINT_SMALL_TESTS)
+  set_property(TEST ${GLINT_TEST_FILES} test_index_threads APPEND PROPERTY ENVIRONMENT GLINT_TEST_SMALL=1)
 endif()
 
 # Thread safety: concurrent calls and force_isa/reset_isa racing with them.
@@ -65,9 +65,13 @@ target_compile_definitions(glint_conformance PRIVATE GLINT_TEST_DATA="${CMAKE_CU
 target_include_directories(glint_conformance PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 # The corpora are computed: the same on every target only with the same flags.
 target_compile_options(glint_conformance PRIVATE ${GLINT_NUMERIC_FLAGS})
-set(GLINT_CONFORMANCE_ARGS "" CACHE STRING "extra arguments of the conformance tests (e.g. --small)")
+set(GLINT_CONFORMANCE_ARGS "" CACHE STRING "extra arguments of the conformance tests")
+set(glint_conformance_size)
+if(GLINT_SMALL_TESTS)
+  set(glint_conformance_size --small)  # 10^5 random triangles, not 10^6; every adversarial case still
+endif()
 foreach(isa IN LISTS GLINT_ISAS)
-  add_test(NAME conformance.${isa} COMMAND glint_conformance ${isa} ${GLINT_CONFORMANCE_ARGS})
+  add_test(NAME conformance.${isa} COMMAND glint_conformance ${isa} ${glint_conformance_size} ${GLINT_CONFORMANCE_ARGS})
   set_tests_properties(conformance.${isa} PROPERTIES LABELS "conformance;${isa}" SKIP_RETURN_CODE 77 COST 200)
 endforeach()
 

@@ -67,7 +67,7 @@ struct Kernel {
   }
 
   // h is unit length and valid (the caller handles a hostile uniform h).
-  [[gnu::flatten]] static void detect_uniform(Method method, const TriangleNormalsView& v, const float unit_h[3],
+  GLINT_FLATTEN static void detect_uniform(Method method, const TriangleNormalsView& v, const float unit_h[3],
                              std::uint8_t* out) {
     const V3<F> h{F(unit_h[0]), F(unit_h[1]), F(unit_h[2])};
     const M all = F(0.0f) == F(0.0f);
@@ -77,7 +77,7 @@ struct Kernel {
     }
   }
 
-  [[gnu::flatten]] static void detect_varying(Method method, const TriangleNormalsView& v, const VectorsView& hv,
+  GLINT_FLATTEN static void detect_varying(Method method, const TriangleNormalsView& v, const VectorsView& hv,
                              std::uint8_t* out) {
     for (std::size_t i = 0; i < v.count; i += width) {
       const std::size_t n = std::min(width, v.count - i);

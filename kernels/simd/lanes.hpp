@@ -14,6 +14,18 @@
 #error "kernels/simd is compiled per ISA: define GLINT_ISA_NAMESPACE before including it"
 #endif
 
+// The kernels' entry points inline everything they call, so that no xsimd
+// batch goes through the stack between helpers (docs/xsimd.md §4). Off in
+// sanitized builds (cmake/GlintKernels.cmake, GLINT_FLATTEN_KERNELS): there
+// the instrumented, flattened functions took ASan + UBSan 50x the compile
+// time of a Release build, and speed is not what those builds are for. The
+// bytes are the same either way (-ffp-contract=off holds whatever is inlined).
+#if !defined(GLINT_FLATTEN_KERNELS) || GLINT_FLATTEN_KERNELS
+#define GLINT_FLATTEN [[gnu::flatten]]
+#else
+#define GLINT_FLATTEN
+#endif
+
 namespace glint::detail {
 // One byte (0 or 1) per bit of an 8-bit mask, little-endian: byte i = bit i.
 // Data defined once in dispatch/byte_of_bit.cpp, shared by every ISA.

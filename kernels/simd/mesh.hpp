@@ -143,7 +143,7 @@ struct MeshKernel {
     }
   };
 
-  [[gnu::flatten]] static void cluster_masks(const mesh::Clusters& k, std::size_t first, std::size_t count, const mesh::Frame& f,
+  GLINT_FLATTEN static void cluster_masks(const mesh::Clusters& k, std::size_t first, std::size_t count, const mesh::Frame& f,
                             std::uint64_t* out) {
     for (std::size_t i = first; i < first + count; i += width) {
       const V3<F> centre = load3(k.px, k.py, k.pz, i), axis = load3(k.ax, k.ay, k.az, i);
@@ -175,7 +175,7 @@ struct MeshKernel {
     }
   };
 
-  [[gnu::flatten]] static void place(const mesh::Triangles& t, std::size_t first, std::size_t count, const mesh::Frame& f,
+  GLINT_FLATTEN static void place(const mesh::Triangles& t, std::size_t first, std::size_t count, const mesh::Frame& f,
                     std::uint8_t* out) {
     for (std::size_t i = first; i < first + count; i += width) {
       const Block b(t, i);
@@ -191,7 +191,7 @@ struct MeshKernel {
     }
   }
 
-  [[gnu::flatten]] static void masks(const mesh::Triangles& t, std::size_t first, std::size_t count, const mesh::Frame& f,
+  GLINT_FLATTEN static void masks(const mesh::Triangles& t, std::size_t first, std::size_t count, const mesh::Frame& f,
                     std::uint64_t lights, std::uint64_t* out) {
     for (std::size_t i = first; i < first + count; i += width) {
       const Block b(t, i);

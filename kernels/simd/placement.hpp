@@ -68,7 +68,7 @@ struct PlacementKernel {
     L::store_placements(out, f.covering, f.inside, f.crossing, n);
   }
 
-  [[gnu::flatten]] static void place_uniform(const TriangleNormalsView& v, const float unit_h[3], const placement::SpotLimits& s,
+  GLINT_FLATTEN static void place_uniform(const TriangleNormalsView& v, const float unit_h[3], const placement::SpotLimits& s,
                             std::uint8_t* out) {
     const V3<F> h{F(unit_h[0]), F(unit_h[1]), F(unit_h[2])};
     const M all = F(0.0f) == F(0.0f);
@@ -79,7 +79,7 @@ struct PlacementKernel {
     }
   }
 
-  [[gnu::flatten]] static void place_varying(const TriangleNormalsView& v, const VectorsView& hv, const placement::SpotLimits& s,
+  GLINT_FLATTEN static void place_varying(const TriangleNormalsView& v, const VectorsView& hv, const placement::SpotLimits& s,
                             std::uint8_t* out) {
     const Limits limits = Limits::broadcast(s);
     for (std::size_t i = 0; i < v.count; i += width) {

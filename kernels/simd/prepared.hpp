@@ -32,7 +32,7 @@ struct PreparedKernel {
 
   // ---- prepare ----------------------------------------------------------
 
-  [[gnu::flatten]] static void prepare_projected(Method method, const TriangleNormalsView& v,
+  GLINT_FLATTEN static void prepare_projected(Method method, const TriangleNormalsView& v,
                                 const prepared::ProjectedLines& out, std::uint8_t* route) {
     for (std::size_t i = 0; i < v.count; i += width) {
       const std::size_t n = std::min(width, v.count - i);
@@ -69,7 +69,7 @@ struct PreparedKernel {
     }
   }
 
-  [[gnu::flatten]] static void prepare_exact(const TriangleNormalsView& v, const prepared::ExactPlanes& out,
+  GLINT_FLATTEN static void prepare_exact(const TriangleNormalsView& v, const prepared::ExactPlanes& out,
                             std::uint8_t* route) {
     for (std::size_t i = 0; i < v.count; i += width) {
       const std::size_t n = std::min(width, v.count - i);
@@ -89,7 +89,7 @@ struct PreparedKernel {
     }
   }
 
-  [[gnu::flatten]] static void prepare_cone(const TriangleNormalsView& v, const prepared::ConeCaps& out) {
+  GLINT_FLATTEN static void prepare_cone(const TriangleNormalsView& v, const prepared::ConeCaps& out) {
     for (std::size_t i = 0; i < v.count; i += width) {
       const std::size_t n = std::min(width, v.count - i);
       const ConeCap<F> c = cone_cap(K::load_triangle(v, i, n));
