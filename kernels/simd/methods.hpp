@@ -68,8 +68,11 @@ template <class F> ConeCap<F> cone_cap(const SphericalTriangle<F>& t) {
   return {pick(bounds_nothing, zero, axis.n), xsimd::select(bounds_nothing, F(INFINITY), limit2)};
 }
 
+// cone_test and exact_test are also the prepared frames' per-block tests
+// (kernels/simd/prepared.hpp): always inlined, so that their batches stay in
+// registers there too (docs/xsimd.md §4).
 template <class F>
-typename F::batch_bool_type cone_test(const ConeCap<F>& cap, const V3<F>& h) {
+[[gnu::always_inline]] inline typename F::batch_bool_type cone_test(const ConeCap<F>& cap, const V3<F>& h) {
   const V3<F> to_h = h - cap.axis;
   return dot(to_h, to_h) <= cap.limit2;
 }
@@ -118,7 +121,7 @@ template <class F> EdgePlanes<F> exact_planes(const SphericalTriangle<F>& t) {
 }
 
 template <class F>
-typename F::batch_bool_type exact_test(const EdgePlanes<F>& e, const V3<F>& h) {
+[[gnu::always_inline]] inline typename F::batch_bool_type exact_test(const EdgePlanes<F>& e, const V3<F>& h) {
   return (dot(e.normal[0], h) >= negated(e.tolerance[0])) & (dot(e.normal[1], h) >= negated(e.tolerance[1])) &
          (dot(e.normal[2], h) >= negated(e.tolerance[2]));
 }

@@ -271,9 +271,10 @@ struct PreparedKernel {
 
   // exact's and cone's frames in the projected frame's shape: local copies
   // of the arrays and of h, for_each_block's constant full-block width, the
-  // test inlined. Written as plain loops calling exact_test(), GCC kept the
-  // planes and h in stack slots and reloaded them per block: on the teapot's
-  // 53-entry exact side table, 3 ns an entry, a fifth of its safe scan.
+  // fused kernels' own tests (always inlined). Written as plain loops calling
+  // an out-of-line exact_test(), GCC kept the planes and h in stack slots and
+  // reloaded them per block: on the teapot's 53-entry exact side table, 3 ns
+  // an entry, a fifth of its safe scan.
   template <class H, class Sink>
   static void frame_exact(const prepared::ExactPlanes& planes, std::size_t count, const H& h_source, Sink out) {
     const prepared::ExactPlanes d = planes;
@@ -282,14 +283,14 @@ struct PreparedKernel {
       V3<F> h;
       M h_ok;
       hs.at(i, n, h, h_ok);
-      M passes(true);
+      EdgePlanes<F> e;
 #pragma GCC unroll 3
       for (int l = 0; l < 3; ++l) {
-        const V3<F> normal{L::load(d.normal[3 * l] + i, n), L::load(d.normal[3 * l + 1] + i, n),
-                           L::load(d.normal[3 * l + 2] + i, n)};
-        passes = passes & (dot(normal, h) >= negated(L::load(d.tolerance[l] + i, n)));
+        e.normal[l] = {L::load(d.normal[3 * l] + i, n), L::load(d.normal[3 * l + 1] + i, n),
+                       L::load(d.normal[3 * l + 2] + i, n)};
+        e.tolerance[l] = L::load(d.tolerance[l] + i, n);
       }
-      out.put(i, passes | (!h_ok), n);
+      out.put(i, exact_test(e, h) | (!h_ok), n);
     });
   }
 
