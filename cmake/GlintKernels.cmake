@@ -59,17 +59,6 @@ find_package(TBB REQUIRED CONFIG)
 target_link_libraries(glint PRIVATE meshoptimizer::meshoptimizer TBB::tbb)
 target_compile_options(glint PRIVATE ${GLINT_NUMERIC_FLAGS} -Wall -Wextra)
 
-# One translation unit per ISA, each with its own flags and namespace. They are
-# built at -O2 in every build type: at -O0 the ISA objects would each emit
-# out-of-line copies of the same inline functions (xsimd's, the standard
-# library's) and the linker would keep one, possibly an AVX-512 copy called
-# from the SSE path. tests/check_isa_symbols.cmake verifies none is shared
-# (docs/xsimd.md §3, §4).
-#
-# Which ISAs: those of the target processor. x86-64 has three, each needing
-# its -m flags and the CPU check of cpu_features_x86.cpp; on AArch64, NEON is
-# baseline (no flags, no check). The other family's ISAs are absent from the
-# build (GLINT_ABSENT_ISAS): the tests check that they are refused.
 # The kernels' entry points are [[gnu::flatten]] (docs/xsimd.md §4), except in
 # sanitized builds: there GCC's instrumentation of the flattened functions took
 # 50x a Release build's compile time (5.5 min for the AVX-512 object alone
@@ -82,6 +71,17 @@ endif()
 option(GLINT_FLATTEN_KERNELS "inline everything into the SIMD kernels' entry points (off by default when sanitizing)"
        ${GLINT_FLATTEN_DEFAULT})
 
+# One translation unit per ISA, each with its own flags and namespace. They are
+# built at -O2 in every build type: at -O0 the ISA objects would each emit
+# out-of-line copies of the same inline functions (xsimd's, the standard
+# library's) and the linker would keep one, possibly an AVX-512 copy called
+# from the SSE path. tests/check_isa_symbols.cmake verifies none is shared
+# (docs/xsimd.md §3, §4).
+#
+# Which ISAs: those of the target processor. x86-64 has three, each needing
+# its -m flags and the CPU check of cpu_features_x86.cpp; on AArch64, NEON is
+# baseline (no flags, no check). The other family's ISAs are absent from the
+# build (GLINT_ABSENT_ISAS): the tests check that they are refused.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set(GLINT_ISA_SOURCES
     sse4_1 dispatch/sse4_1.cpp "-msse4.1"
