@@ -120,14 +120,17 @@ TEST_CASE("prepared frames as bits: every method, random and adversarial, every 
 
 // src/hit_bits.hpp against a loop over every bit: counts around words,
 // first near 2^32, words empty, full, with bit 63 alone, sparse and dense;
-// nothing written past the count plus its slack.
+// words mostly empty (the bunny's scan: a hit in one word of six); nothing
+// written past the count plus its slack.
 TEST_CASE("set_bit_indices: every count around words, every kind of word") {
   std::mt19937_64 rng(64);
-  for (std::size_t count : {0, 1, 63, 64, 65, 127, 128, 129, 300, 4096}) {
-    for (int kind = 0; kind < 6; ++kind) {
+  for (std::size_t count : {0, 1, 63, 64, 65, 127, 128, 129, 300, 4096, 4097, 4160, 16384}) {
+    for (int kind = 0; kind < 7; ++kind) {
       std::vector<std::uint64_t> words((count + 63) / 64);
       for (std::uint64_t& w : words)
-        w = kind == 0 ? 0 : kind == 1 ? ~0ull : kind == 2 ? 1ull << 63 : kind == 3 ? (rng() & rng() & rng() & rng()) : rng();
+        w = kind == 0 ? 0 : kind == 1 ? ~0ull : kind == 2 ? 1ull << 63 : kind == 3 ? (rng() & rng() & rng() & rng())
+                : kind == 6 ? (rng() % 6 == 0 ? rng() & rng() & rng() : 0)
+                            : rng();
       if (count % 64 && !words.empty()) words.back() &= (1ull << (count % 64)) - 1;  // the contract: bits past count zero
       for (std::uint32_t first : {0u, 1000u, std::uint32_t(0xFFFFFFFFu - count)}) {
         std::vector<std::uint32_t> expect;
