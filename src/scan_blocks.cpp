@@ -384,12 +384,19 @@ void sort_by_bitmap(std::size_t n, std::vector<std::uint32_t>& hits) {
     summary[i >> 12] |= std::uint64_t{1} << ((i >> 6) & 63);
   }
   const std::size_t total = hits.size();
-  hits.resize(total + 4);  // the walk writes up to 4 past its count
+  hits.resize(total + 2);  // the walk writes up to 2 past its count
   std::uint32_t* out = hits.data();
   std::size_t k = 0;
-  // Four set bits per step whether or not they are there (tzcnt of
+  // Two set bits per step whether or not they are there (tzcnt of
   // bits | 1 << 63 stays defined; k advances only past real ones): a word
-  // with at most four bits, the common case, costs no mispredicted exit.
+  // with at most two bits, the common case, costs no mispredicted exit.
+  // The hits' ids are spread over the mesh (their positions, not their ids,
+  // are neighbours), about 1.2 to a used word on the scanned dragons and
+  // the engine: four steps (set_bit_indices' count, for scans' denser
+  // words) cost an eighth to a quarter more here (the pre-sort hits of 200
+  // queries, dumped: 4.5 against 4.0 ns a hit on the 202K dragon, 3.3
+  // against 2.6 on the engine; 5.0 and 3.7 with the steps' loop rolled, as
+  // -O2 had left it).
   constexpr std::uint64_t top = std::uint64_t{1} << 63;
   for (std::size_t s = 0; s < summary_count; ++s) {
     for (std::uint64_t used = summary[s]; used; used &= used - 1) {
@@ -398,7 +405,8 @@ void sort_by_bitmap(std::size_t n, std::vector<std::uint32_t>& hits) {
       std::uint64_t bits = words[w];
       words[w] = 0;
       do {
-        for (int r = 0; r < 4; ++r) {
+#pragma GCC unroll 2  // -O2 keeps loops rolled
+        for (int r = 0; r < 2; ++r) {
           out[k] = base + std::uint32_t(__builtin_ctzll(bits | top));
           k += bits != 0;
           bits &= bits - 1;

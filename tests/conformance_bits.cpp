@@ -18,6 +18,7 @@
 #include "kernels/reference/geometry.hpp"
 #include "src/hit_bits.hpp"
 #include "src/prepared_frames.hpp"
+#include "src/scan_blocks.hpp"
 #include "support/conformance.hpp"
 #include "support/generators.hpp"
 #include "support/soa.hpp"
@@ -145,5 +146,48 @@ TEST_CASE("set_bit_indices: every count around words, every kind of word") {
         CHECK(out.back() == 0xDEADBEEF);  // past count + slack
       }
     }
+  }
+}
+
+// src/scan_blocks.cpp's sort of the culled scan's hits against std::sort:
+// distinct ids in any order, a word of 1 to 64 of them, ids at the ends of
+// words and of the 4096-id summary words, n from 1 to past 2^20; one thread's
+// calls in a row, larger and smaller n mixed (its bitmap must be all zero
+// again after each call, whatever it held).
+TEST_CASE("sort_by_bitmap: distinct ids in any order, words of every density, calls in a row") {
+  std::mt19937_64 rng(4096);
+  for (int call = 0; call < 400; ++call) {
+    const std::size_t n = call % 7 == 0 ? 1 + rng() % 64 : call % 7 == 1 ? (std::size_t{1} << 20) + rng() % 100000
+                                                                          : 1 + rng() % 300000;
+    std::vector<std::uint32_t> ids;
+    const int kind = call % 5;
+    if (kind == 0) {  // sparse, uniform
+      for (std::size_t m = rng() % 2000; m; --m) ids.push_back(std::uint32_t(rng() % n));
+    } else if (kind == 1) {  // whole words, and their neighbours
+      for (int w = int(rng() % 20); w; --w) {
+        const std::size_t base = (rng() % ((n + 63) / 64)) * 64;
+        for (std::size_t i = base; i < std::min(n, base + 64); ++i) ids.push_back(std::uint32_t(i));
+      }
+    } else if (kind == 2) {  // the ends: 0, n - 1, words' and summary words' first and last ids
+      for (std::size_t i : {std::size_t{0}, n - 1, std::size_t{63}, std::size_t{64}, std::size_t{4095},
+                            std::size_t{4096}, std::size_t{4159}, n / 2})
+        if (i < n) ids.push_back(std::uint32_t(i));
+    } else if (kind == 3) {  // clustered runs of 1 to 8 bits a word
+      for (int r = int(rng() % 300); r; --r) {
+        const std::size_t at = rng() % n;
+        for (std::size_t j = 0, len = 1 + rng() % 8; j < len && at + j < n; ++j) ids.push_back(std::uint32_t(at + j));
+      }
+    } else {  // dense: most of a small n
+      for (std::size_t i = 0; i < n && i < 5000; ++i)
+        if (rng() % 4) ids.push_back(std::uint32_t(i));
+    }
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    std::vector<std::uint32_t> hits = ids;
+    std::shuffle(hits.begin(), hits.end(), rng);
+    glint::detail::sort_by_bitmap(n, hits);
+    CAPTURE(call);
+    CAPTURE(n);
+    REQUIRE(hits == ids);
   }
 }
