@@ -83,6 +83,9 @@ constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
 // 11K dragon's safe index chose the culled scan at an estimate of 0.93 of
 // the plain scan and measured 0.6-0.75x of its speed.
 constexpr double kHitSortCost[2] = {10.0, 2.5};  // safe, exact
+// The triangles every h hits (ScanBlocks::always) are merged into each
+// query's hits, about 2 ns apiece (the 202K dragon's 924: 1.9 us; AVX-512).
+constexpr double kAlwaysMergeCost[2] = {5.0, 1.0};  // safe, exact
 // With the sort counted the estimate is still low by up to ~1.25x near the
 // plain scan's cost: the 11K dragon's safe culled scan promised 0.96 of the
 // plain scan and measured 1.19x its time (AVX-512; its hits' runs are short
@@ -353,13 +356,14 @@ void keep_for_scan_strategy(NormalIndex::Data& d, Method method, const TriangleN
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
   for (int c = 0; c < 9; ++c) std::copy(src[c], src[c] + n, d.overflow_normals[c]);
   every_index(n, d.overflow_ids);
-  if (scan.blocks() == 0) {  // the plain scan: triangle order
+  if (scan.in_order()) {  // the plain scan: triangle order
     d.overflow_prepared = prepare(method, d.overflow_view());
   } else {
-    AlignedFloats ordered(9, n);
+    const std::size_t scanned = scan.order.size();  // (scan.always is not)
+    AlignedFloats ordered(9, scanned);
     for (int c = 0; c < 9; ++c)
-      for (std::size_t k = 0; k < n; ++k) ordered[c][k] = src[c][scan.order[k]];
-    d.overflow_prepared = prepare(method, view_of(ordered, n));
+      for (std::size_t k = 0; k < scanned; ++k) ordered[c][k] = src[c][scan.order[k]];
+    d.overflow_prepared = prepare(method, view_of(ordered, scanned));
   }
   scan.bind(d.overflow_prepared);
   d.scan = std::move(scan);
@@ -496,12 +500,13 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const double cells_cost = kScanMargin * query_cost, plain_cost = double(n);
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
     if (cells_cost * kPlanFloor > plain_cost) {
-      blocks = detail::ScanBlocks::plan(method, filings);
+      blocks = detail::ScanBlocks::plan(method, filings, tris);
       // Against the plain scan, whose hits ascend as found, the culled scan's
       // sort counts too; the cells sort theirs as well.
       const int m = method == Method::exact;
       const double cost = blocks->estimated_cost(method);
-      const double sorted_cost = cost + kHitSortCost[m] * expected_cap_hits(filings, n);
+      const double sorted_cost =
+          cost + kHitSortCost[m] * expected_cap_hits(filings, n) + kAlwaysMergeCost[m] * double(blocks->always.size());
       if (cost < kBlocksMargin[m] * cells_cost && sorted_cost < kPlainMargin * plain_cost) plan = IndexPlan::culled_scan;
     }
   }
@@ -511,7 +516,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     if (plan == IndexPlan::plain_scan)
       blocks = detail::ScanBlocks::plain(n);
     else if (!blocks)
-      blocks = detail::ScanBlocks::plan(method, filings);
+      blocks = detail::ScanBlocks::plan(method, filings, tris);
     keep_for_scan_strategy(d, method, tris, std::move(*blocks));
     return index;
   }

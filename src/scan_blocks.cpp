@@ -128,7 +128,7 @@ std::optional<glm::dvec3> block_centre(const std::vector<Cap>& members) {
 }  // namespace
 
 std::size_t ScanBlocks::bytes() const {
-  return (order.size() + first.size()) * sizeof(std::uint32_t) + groups.size() * sizeof(Group) +
+  return (order.size() + always.size() + first.size()) * sizeof(std::uint32_t) + groups.size() * sizeof(Group) +
          (x.size() + y.size() + z.size() + limit2.size()) * sizeof(float);
 }
 
@@ -140,8 +140,14 @@ ScanBlocks ScanBlocks::plain(std::size_t n) {
   return s;
 }
 
-ScanBlocks ScanBlocks::plan(Method method, const Filings& filings) {
+// reference::normalize(v).ok: every component finite, not all zero.
+bool normalizable(float x, float y, float z) {
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && (x != 0 || y != 0 || z != 0);
+}
+
+ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const TriangleNormalsView& tris) {
   const std::size_t n = filings.caps.size();
+  if (tris.count != n) throw std::logic_error("glint::NormalIndex::build: filings and triangles differ in count");
   // A second cap matters to query when it is exact's second piece of the
   // region its kernel tests: method exact, or safe's exact side table. For
   // safe's main pass, safe's own region is one piece, which the first cap
@@ -150,9 +156,14 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings) {
   for (const auto& second : filings.second)
     two_pieces[second.first] = method == Method::exact || filings.route[second.first] != prepared::main_pass;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;  // (key, triangle)
-  std::vector<std::uint32_t> tail;
+  std::vector<std::uint32_t> tail, always;
   keyed.reserve(n);
   for (std::size_t t = 0; t < n; ++t) {
+    if (!normalizable(tris.ax[t], tris.ay[t], tris.az[t]) || !normalizable(tris.bx[t], tris.by[t], tris.bz[t]) ||
+        !normalizable(tris.cx[t], tris.cy[t], tris.cz[t])) {
+      always.push_back(std::uint32_t(t));
+      continue;
+    }
     const StoredCap& cap = filings.caps[t];
     if (cap.radius < 0 || two_pieces[t]) {
       tail.push_back(std::uint32_t(t));
@@ -167,7 +178,8 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings) {
 
   ScanBlocks s;
   s.blocked = keyed.size();
-  s.order.resize(n);
+  s.order.resize(n - always.size());
+  s.always = std::move(always);
   for (std::size_t k = 0; k < keyed.size(); ++k) s.order[k] = keyed[k].second;
   std::copy(tail.begin(), tail.end(), s.order.begin() + std::ptrdiff_t(s.blocked));
   // Blocks of kScanBlockSize positions, in groups of one route.
@@ -272,7 +284,7 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
   std::uint32_t found[kRun + dispatch::kNonzeroIndicesSlack];
   // found[0, kept) are positions: append their triangles (the plain scan's
   // positions are its triangles).
-  const bool in_order = s.blocks() == 0;
+  const bool in_order = s.in_order();
   const auto append = [&](std::size_t kept) {
     if (!in_order)
       for (std::size_t j = 0; j < kept; ++j) found[j] = s.order[found[j]];
@@ -363,11 +375,30 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
       hits.insert(hits.end(), out, out + kept);
     }
   }
-  if (from_blocks == 0) return;  // the tail alone ascends
-  if (hits.size() <= 32)
-    std::sort(hits.begin(), hits.end());
-  else
-    sort_by_bitmap(s.order.size(), hits);
+  if (from_blocks > 0) {  // (else the tail alone, ascending)
+    if (hits.size() <= 32)
+      std::sort(hits.begin(), hits.end());
+    else
+      sort_by_bitmap(s.triangles(), hits);
+  }
+  if (!s.always.empty()) merge_ascending(s.always, hits);
+}
+
+// From the back, in place: hits[0, m) stay where they are until overtaken.
+// The source of each step is a select, not a branch: which list holds the
+// next largest index is a coin toss where they interleave.
+void merge_ascending(const std::vector<std::uint32_t>& more, std::vector<std::uint32_t>& hits) {
+  std::size_t i = hits.size(), j = more.size(), k = i + j;
+  hits.resize(k);
+  std::uint32_t* const out = hits.data();
+  while (i > 0 && j > 0) {
+    const std::uint32_t x = out[i - 1], y = more[j - 1];
+    const bool from_hits = x > y;
+    out[--k] = from_hits ? x : y;
+    i -= from_hits;
+    j -= !from_hits;
+  }
+  std::copy(more.begin(), more.begin() + std::ptrdiff_t(j), out);  // (hits[0, i) are in place)
 }
 
 // A word per 64 indices and a summary bit per word, so that the walk costs

@@ -23,6 +23,14 @@ struct ScanBlocks {
   // are the blocks; [blocked, order.size()) the tail, ascending triangles.
   std::vector<std::uint32_t> order;
   std::size_t blocked = 0;
+  // The triangles detect() accepts for every h, ascending, and in no
+  // position: a corner that is zero or not finite (the prepared forms
+  // encode such a triangle to accept always: kernels/prepared_layout.hpp).
+  // The query merges them into its hits without scanning them; on the
+  // decimated dragons (924 of 202K corners with zero normals) they were
+  // 83% of a safe query's hits (docs/index.md §1, "The scan's blocks").
+  // Empty for the plain scan, whose positions are the triangles.
+  std::vector<std::uint32_t> always;
   // Block b holds positions [first[b], first[b + 1]) (first has one entry
   // more). Blocks come in groups of one prepared route (prepared::Route),
   // consecutive: a side route's group holds consecutive entries of that side
@@ -39,6 +47,10 @@ struct ScanBlocks {
   std::vector<float> x, y, z, limit2;
 
   std::size_t blocks() const { return limit2.size(); }
+  std::size_t triangles() const { return order.size() + always.size(); }
+  // The positions are the triangles (no block, none left out): the plain
+  // scan, or a plan that found no block to make.
+  bool in_order() const { return blocked == 0 && always.empty(); }
   std::size_t bytes() const;
 
   // The scan order and blocks for the triangles of `filings` (filed for
@@ -46,8 +58,9 @@ struct ScanBlocks {
   // its centre lies (cube face, Hilbert order on a 1024 x 1024 grid), cut into
   // blocks within each route, each with a cap measured from a centre that
   // makes it narrow (the members' minimax); the rest (no cap, or two pieces
-  // of the region its kernel tests) is the tail.
-  static ScanBlocks plan(Method method, const Filings& filings);
+  // of the region its kernel tests) is the tail, but for `always` (read
+  // from `tris`, the triangles filed).
+  static ScanBlocks plan(Method method, const Filings& filings, const TriangleNormalsView& tris);
   // Every triangle in scan order, as the tail alone (a plain scan).
   static ScanBlocks plain(std::size_t n);
   // After prepare() of the triangles in scan order: each side group's first
@@ -61,12 +74,16 @@ struct ScanBlocks {
 };
 
 // hits = the ascending triangles whose prepared byte (prepared: the
-// triangles in blocks.order) is nonzero for the unit h; the blocks whose cap
-// misses dir(h) are skipped, so the answer equals the full scan's.
+// triangles in blocks.order) is nonzero for the unit h, and blocks.always;
+// the blocks whose cap misses dir(h) are skipped, so the answer equals the
+// full scan's.
 void scan_blocks(const ScanBlocks& blocks, const Prepared& prepared, const float unit_h[3],
                  std::vector<std::uint32_t>& hits);
 
 // Sorts distinct indices below n (a two-level bitmap, per thread).
 void sort_by_bitmap(std::size_t n, std::vector<std::uint32_t>& hits);
+// hits = the union of the ascending hits and the ascending `more`, which
+// share no index, ascending.
+void merge_ascending(const std::vector<std::uint32_t>& more, std::vector<std::uint32_t>& hits);
 
 }  // namespace glint::detail

@@ -537,6 +537,56 @@ TEST_CASE("index: the culled scan equals the detect scan, every ISA") {
     }
 }
 
+// Triangles with a corner that is zero or not finite: detect() accepts them
+// for every h, and the culled scan merges them into its hits without
+// scanning them (ScanBlocks::always). As on a decimated scan (the 202K
+// dragon: 924 zero vertex normals), a noisy sphere with one triangle in 20
+// given such a corner, spread over the ids, one in 200 given a denormal or
+// huge corner (which normalizes: not always-hit); also a mesh of them alone,
+// and one of them but for one wide triangle last (no cap, so no block: the
+// tail alone, at position 0 though it is triangle 300).
+TEST_CASE("index: the culled scan returns the always-hit triangles without scanning them, every ISA") {
+  const float nan = NAN, inf = INFINITY;
+  const glm::vec3 hostile[] = {glm::vec3(0.0f), glm::vec3(-0.0f, 0.0f, -0.0f), glm::vec3(nan, 0, 1),
+                               glm::vec3(0, inf, 0), glm::vec3(-inf, 1, 1), glm::vec3(nan)};
+  const glm::vec3 normalizable[] = {glm::vec3(1e-45f, 0, 0), glm::vec3(3e38f, -3e38f, 3e38f), glm::vec3(0, 0, 1e-40f)};
+  std::mt19937_64 rng(924);
+  Soup noisy = noisy_sphere(4, 0.1, 11), mixed;
+  std::size_t always = 0;
+  for (std::size_t t = 0; t < noisy.size(); ++t) {
+    glm::vec3 corner[3] = {noisy.corner(t, 0), noisy.corner(t, 1), noisy.corner(t, 2)};
+    if (rng() % 20 == 0) {
+      corner[rng() % 3] = hostile[rng() % std::size(hostile)];
+      ++always;
+    } else if (rng() % 200 == 0) {
+      corner[rng() % 3] = normalizable[rng() % std::size(normalizable)];
+    }
+    mixed.push(corner[0], corner[1], corner[2]);
+  }
+  REQUIRE(always > mixed.size() / 30);
+  Soup only, one;
+  for (int i = 0; i < 300; ++i) only.push(hostile[i % 6], glm::vec3(0, 0, 1), hostile[(i / 6) % 6]);
+  one = only;
+  one.push(glm::vec3(1, 0, 0.2f), glm::vec3(0, 1, 0.2f), glm::vec3(-1, -1, 0.2f));
+  for (Method m : {Method::safe, Method::exact}) {
+    CAPTURE(glint::to_string(m));
+    const NormalIndex index = NormalIndex::build(m, mixed.view(), kCulled);
+    REQUIRE(index.strategy() == glint::IndexStrategy::scan);
+    REQUIRE(index.scan_blocks() >= mixed.size() / 2 / 64);
+    CHECK(index.overflow_count() >= always);
+    check_queries(mixed, m, kCulled, 600, 16);
+    for (const Soup* s : {&only, &one}) {
+      const NormalIndex alone = NormalIndex::build(m, s->view(), kCulled);
+      CHECK(alone.overflow_count() == s->size());
+      CHECK(alone.scan_blocks() == 0);
+      check_queries(*s, m, kCulled, 100, 4);
+    }
+    std::vector<std::uint32_t> hits;
+    CHECK(NormalIndex::build(m, only.view(), kCulled).query({0.3f, -0.2f, 0.9f}, hits) == 300);
+    CHECK(NormalIndex::build(m, one.view(), kCulled).query({0, 0, -1}, hits) == 300);  // the wide one faces +z
+  }
+}
+
 // Every triangle accepts h at its own corners, which lie on its cap's edge
 // or inside: the probes that find a block's cap too small. On the noisy
 // sphere the blocks are tight (a few degrees) and their members' corners

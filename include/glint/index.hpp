@@ -38,7 +38,9 @@ namespace glint {
 // cut into blocks of 64 with one bounding cap each; a query tests the
 // blocks' caps against h (a float squared chord each), scans only the
 // blocks whose cap holds h, plus a tail of the triangles with no single cap,
-// and sorts the hits. strategy() == IndexStrategy::scan, scan_blocks() > 0.
+// sorts the hits, and merges in the triangles detect() accepts for every h
+// (a corner zero or not finite), which it never scans.
+// strategy() == IndexStrategy::scan, scan_blocks() > 0.
 // The plain scan (scan_blocks() == 0) scans every triangle in order.
 //
 // The rule (IndexPlan::automatic, resolution 0): estimate a query's cost in
@@ -146,8 +148,9 @@ class NormalIndex {
   std::uint32_t resolution() const noexcept;      // R of the finest level (0: empty or scan)
   std::size_t levels() const noexcept;            // levels of cells (0: empty or scan)
   std::size_t filed_entries() const noexcept;     // records in cells (a sliver's two caps: two)
-  std::size_t overflow_count() const noexcept;    // triangles every query scans, whatever h (the
-                                                  // overflow list; the culled scan's tail; all)
+  std::size_t overflow_count() const noexcept;    // triangles every query scans or returns,
+                                                  // whatever h (the overflow list; the culled
+                                                  // scan's tail and its always-hit triangles; all)
   std::size_t largest_cell() const noexcept;      // most triangles in one cell
   std::size_t scan_blocks() const noexcept;       // IndexStrategy::scan: blocks it may skip (0: plain scan)
 
