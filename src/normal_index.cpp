@@ -214,6 +214,9 @@ struct NormalIndex::Data {
   std::vector<std::uint32_t> overflow_ids;  // ascending
   AlignedFloats spot_normals;               // filed, but scanned by every query_spot too
   std::vector<std::uint32_t> spot_ids;      // ascending
+  // Cells: the triangles every h hits (detail::always_hit), in no cell and
+  // not scanned: merged into every query's and query_spot's answer.
+  std::vector<std::uint32_t> always_ids;  // ascending
   std::size_t largest_cell = 0;
   // IndexStrategy::scan: overflow_normals / overflow_ids hold every triangle
   // in order (query_spot's scan), overflow_prepared holds them in the order
@@ -475,7 +478,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
       s = none;
     }
     if (s == none) {
-      overflow.push_back(std::uint32_t(t));
+      (detail::always_hit(tris, t) ? d.always_ids : overflow).push_back(std::uint32_t(t));
     } else {
       records += 1 + has_second;
       if (!caps[t].holds_inside) spot_only.push_back(std::uint32_t(t));
@@ -484,7 +487,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   }
   if (records > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error(std::string(who) + ": more than 2^32 - 1 cell entries");
-  double query_cost = double(overflow.size());
+  double query_cost = double(overflow.size()) + kAlwaysMergeCost[method == Method::exact] * double(d.always_ids.size());
   for (std::size_t l = 0; l < d.levels.size(); ++l) {
     Level& level = d.levels[l];
     if (folded[l]) level.count = 0;
@@ -513,6 +516,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   if (plan == IndexPlan::culled_scan || plan == IndexPlan::plain_scan) {
     d.strategy = IndexStrategy::scan;
     d.levels.clear();
+    d.always_ids.clear();  // (the culled scan keeps its own: ScanBlocks::always)
     if (plan == IndexPlan::plain_scan)
       blocks = detail::ScanBlocks::plain(n);
     else if (!blocks)
@@ -590,6 +594,7 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
   // Each triangle once, but a sliver's two caps may both be visited.
   std::sort(hits.begin(), hits.end());
   hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+  if (!d.always_ids.empty()) detail::merge_ascending(d.always_ids, hits);
   return hits.size();
 }
 
@@ -648,13 +653,15 @@ std::size_t NormalIndex::query_spot(const glm::vec3& h, Spot spot, std::vector<s
     std::sort(lit.begin(), lit.end());
     lit.erase(std::unique(lit.begin(), lit.end()), lit.end());
   }
+  if (!d.always_ids.empty()) detail::merge_ascending(d.always_ids, lit);  // place(): outside_crossing
   return lit.size();
 }
 
 std::size_t NormalIndex::memory_bytes() const noexcept {
   if (!data_) return 0;
   const Data& d = *data_;
-  const std::size_t words = d.ids.size() + d.cell_begin.size() + d.overflow_ids.size() + d.spot_ids.size();
+  const std::size_t words =
+      d.ids.size() + d.cell_begin.size() + d.overflow_ids.size() + d.spot_ids.size() + d.always_ids.size();
   std::size_t tables = 0;
   for (const Level& level : d.levels) tables += level.map.table_bytes();
   return sizeof(Data) + d.levels.size() * sizeof(Level) + tables + d.records.size() * sizeof(float) +
@@ -672,7 +679,7 @@ std::size_t NormalIndex::levels() const noexcept { return data_ ? data_->levels.
 std::size_t NormalIndex::filed_entries() const noexcept { return data_ ? data_->ids.size() : 0; }
 std::size_t NormalIndex::overflow_count() const noexcept {
   if (!data_) return 0;
-  if (data_->strategy == IndexStrategy::cells) return data_->overflow_ids.size();
+  if (data_->strategy == IndexStrategy::cells) return data_->overflow_ids.size() + data_->always_ids.size();
   return data_->count - data_->scan.blocked;  // the tail (everything for the plain scan)
 }
 std::size_t NormalIndex::scan_blocks() const noexcept { return data_ ? data_->scan.blocks() : 0; }

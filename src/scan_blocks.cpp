@@ -141,8 +141,13 @@ ScanBlocks ScanBlocks::plain(std::size_t n) {
 }
 
 // reference::normalize(v).ok: every component finite, not all zero.
-bool normalizable(float x, float y, float z) {
+static bool normalizable(float x, float y, float z) {
   return std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && (x != 0 || y != 0 || z != 0);
+}
+
+bool always_hit(const TriangleNormalsView& tris, std::size_t t) {
+  return !normalizable(tris.ax[t], tris.ay[t], tris.az[t]) || !normalizable(tris.bx[t], tris.by[t], tris.bz[t]) ||
+         !normalizable(tris.cx[t], tris.cy[t], tris.cz[t]);
 }
 
 ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const TriangleNormalsView& tris) {
@@ -159,8 +164,7 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
   std::vector<std::uint32_t> tail, always;
   keyed.reserve(n);
   for (std::size_t t = 0; t < n; ++t) {
-    if (!normalizable(tris.ax[t], tris.ay[t], tris.az[t]) || !normalizable(tris.bx[t], tris.by[t], tris.bz[t]) ||
-        !normalizable(tris.cx[t], tris.cy[t], tris.cz[t])) {
+    if (always_hit(tris, t)) {
       always.push_back(std::uint32_t(t));
       continue;
     }

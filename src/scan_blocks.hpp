@@ -80,6 +80,11 @@ struct ScanBlocks {
 void scan_blocks(const ScanBlocks& blocks, const Prepared& prepared, const float unit_h[3],
                  std::vector<std::uint32_t>& hits);
 
+// Triangle t has a corner that is zero or not finite (reference::triangle_at
+// says it is not valid): prepare encodes it to accept every h, so detect()
+// says 1 and place() outside_crossing for every h.
+bool always_hit(const TriangleNormalsView& tris, std::size_t t);
+
 // Sorts distinct indices below n (a two-level bitmap, per thread).
 void sort_by_bitmap(std::size_t n, std::vector<std::uint32_t>& hits);
 // hits = the union of the ascending hits and the ascending `more`, which

@@ -538,14 +538,15 @@ TEST_CASE("index: the culled scan equals the detect scan, every ISA") {
 }
 
 // Triangles with a corner that is zero or not finite: detect() accepts them
-// for every h, and the culled scan merges them into its hits without
-// scanning them (ScanBlocks::always). As on a decimated scan (the 202K
+// for every h (place(): outside_crossing), and the culled scan and the cells
+// merge them into their hits without scanning them (ScanBlocks::always,
+// Data::always_ids). As on a decimated scan (the 202K
 // dragon: 924 zero vertex normals), a noisy sphere with one triangle in 20
 // given such a corner, spread over the ids, one in 200 given a denormal or
 // huge corner (which normalizes: not always-hit); also a mesh of them alone,
 // and one of them but for one wide triangle last (no cap, so no block: the
 // tail alone, at position 0 though it is triangle 300).
-TEST_CASE("index: the culled scan returns the always-hit triangles without scanning them, every ISA") {
+TEST_CASE("index: the always-hit triangles come back without a scan, culled scan and cells, every ISA") {
   const float nan = NAN, inf = INFINITY;
   const glm::vec3 hostile[] = {glm::vec3(0.0f), glm::vec3(-0.0f, 0.0f, -0.0f), glm::vec3(nan, 0, 1),
                                glm::vec3(0, inf, 0), glm::vec3(-inf, 1, 1), glm::vec3(nan)};
@@ -575,6 +576,13 @@ TEST_CASE("index: the culled scan returns the always-hit triangles without scann
     REQUIRE(index.scan_blocks() >= mixed.size() / 2 / 64);
     CHECK(index.overflow_count() >= always);
     check_queries(mixed, m, kCulled, 600, 16);
+    for (const glint::IndexOptions cells : {glint::IndexOptions{0, glint::IndexPlan::cells}, glint::IndexOptions{16}}) {
+      const NormalIndex filed = NormalIndex::build(m, mixed.view(), cells);
+      REQUIRE(filed.strategy() == glint::IndexStrategy::cells);
+      CHECK(filed.overflow_count() >= always);
+      check_queries(mixed, m, cells, 300, 16);
+      check_spots(mixed, m, 100, 16, cells);
+    }
     for (const Soup* s : {&only, &one}) {
       const NormalIndex alone = NormalIndex::build(m, s->view(), kCulled);
       CHECK(alone.overflow_count() == s->size());
