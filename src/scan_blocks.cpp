@@ -388,9 +388,13 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
   if (!s.always.empty()) merge_ascending(s.always, hits);
 }
 
-// From the back, in place: hits[0, m) stay where they are until overtaken.
+// From the back, in place: hits[0, i) stay where they are until overtaken.
 // The source of each step is a select, not a branch: which list holds the
-// next largest index is a coin toss where they interleave.
+// next largest index is a coin toss where they interleave. A search for
+// each hit's place (eight entries at a time, the entries between two hits
+// moved as one copy) ran 2x faster on one input repeated, but 1.1x slower
+// in the 202K dragon's queries, whose hits differ with every h: its loop
+// exits mispredict.
 void merge_ascending(const std::vector<std::uint32_t>& more, std::vector<std::uint32_t>& hits) {
   std::size_t i = hits.size(), j = more.size(), k = i + j;
   hits.resize(k);

@@ -191,3 +191,29 @@ TEST_CASE("sort_by_bitmap: distinct ids in any order, words of every density, ca
     REQUIRE(hits == ids);
   }
 }
+
+// src/scan_blocks.cpp's merge of the always-hit triangles into a query's
+// sorted hits: disjoint ascending lists of every size from 0, one all below
+// or all above the other, interleaved one by one and in runs longer than
+// the merge's eight-entry steps.
+TEST_CASE("merge_ascending: disjoint ascending lists, every shape") {
+  std::mt19937_64 rng(8);
+  for (int call = 0; call < 600; ++call) {
+    const std::size_t total = call < 20 ? std::size_t(call) : std::size_t(rng() % 3000);
+    std::vector<std::uint32_t> hits, more;
+    const int shape = call % 4;
+    for (std::size_t i = 0; i < total; ++i) {
+      const bool to_hits = shape == 0   ? rng() % 2 == 0                           // one by one
+                           : shape == 1 ? (i / (1 + rng() % 40)) % 2 == 0          // runs
+                           : shape == 2 ? i < total / 3                            // hits below
+                                        : i >= total - total / 5;                  // hits above
+      (to_hits ? hits : more).push_back(std::uint32_t(3 * i + rng() % 3));
+    }
+    std::vector<std::uint32_t> expect = hits;
+    expect.insert(expect.end(), more.begin(), more.end());
+    std::sort(expect.begin(), expect.end());
+    glint::detail::merge_ascending(more, hits);
+    CAPTURE(call);
+    REQUIRE(hits == expect);
+  }
+}
