@@ -65,12 +65,16 @@ inline constexpr float safe_min_axis = 0.25f;
 // safe: each line's intercept is pushed out by
 //   mu = safe_absolute + safe_per_bisector / min(|A+B|, |B+C|, |C+A|)
 // in projected coordinates. It covers the errors of the one hull point that
-// sets b (a far corner, at most 20.3u + 4.8u/|A+B|: its bisector's
-// normalization and the corners' direction errors, which the bisector
-// divides by |A+B|), of g(h') (8.8u) and of b - mu (u): a bound of
-// 30.2u + 4.8u/|A+B|, times 1.13 and 1.25 (docs/margins.md §4).
-inline constexpr float safe_absolute = 34.0f * u;
-inline constexpr float safe_per_bisector = 6.0f * u;
+// sets b (a far corner: its bisector's normalization and the corners',
+// whose turns the bisector divides by |A+B|; 13.6u for a small triangle),
+// of g(h') (6.69u) and of b - mu (u). Each normalization is split into its
+// scaling, which moves g in proportion to g, and its turn, which g sees
+// only across the point: 5.19u, not 6.85u. The bound stays below 22.75u +
+// 3u/|A+B| (21.3u for a small triangle, 28.7u at |A+B| = 1/2); the margin
+// is at least 1.11 times it for every |A+B| in [1/2, 2] (docs/margins.md §4;
+// it was 34u + 6u/|A+B| on a looser count).
+inline constexpr float safe_absolute = 25.0f * u;
+inline constexpr float safe_per_bisector = 3.5f * u;
 
 }  // namespace glint::margins
 

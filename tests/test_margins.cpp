@@ -100,13 +100,12 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // turn_absolute, turn_relative, limit_relative, beyond_* and cluster_cosine,
 // and the index's filing allowances (src/region_caps.hpp), and the
 // great-circle test's spot_corner, spot_edge since spot_corner's recount
-// (docs/margins.md §5). safe's is held at the level the search reaches today,
-// below the goal (docs/margins.md §7): a margin loosened past that still
-// fails. Its closeness is the share of mu that the hull point's, b's and h's
-// roundings use, (e_J + r_b - e_h) / mu, and real roundings reach 8.1u of
-// the 37u (about 4u at a hull point, 3.6u at h), while 0.25 would need a
-// margin below the 32.6u docs/margins.md §4 proves for a small triangle; a
-// quarter of safe's margin is caught by its proof (test_safe_enclosure.cpp).
+// (docs/margins.md §5), and safe's since its recount (docs/margins.md §4:
+// 25u + 3.5u/S, was 34u + 6u/S). safe's closeness is the share of mu that
+// the hull point's, b's and h's roundings use, (e_J + r_b - e_h) / mu; real
+// roundings reach 8.1u of a small triangle's 26.75u (about 4u at a hull
+// point, 3.6u at h). A quarter of safe's margin is also caught by its proof
+// (test_safe_enclosure.cpp).
 double required(Check check) {
   switch (check) {
     case Check::exact_edge:
@@ -125,7 +124,7 @@ double required(Check check) {
     // less than the 2.1u a quarter of the margin leaves, so that cut is caught
     // by the proof's enclosure (test_cone_enclosure.cpp), not here.
     case Check::cone: return 0.25;
-    case Check::safe_line: return 0.20;
+    case Check::safe_line: return 0.25;
     // spot_corner: spot_relative 8u, spot_absolute 9u (docs/margins.md §5),
     // the search reaches 0.276. spot_between 11u: 0.253 from its built
     // starts (h on the exact boundary at p's end, p's turn along the arc, h's

@@ -1,8 +1,7 @@
 // Teeth for safe's rounding margin from its proof (docs/margins.md §4 and §7,
 // "Enclosures"). The worst-case corpus (test_margins.cpp, check safe_line)
-// finds inputs whose rounding uses ~3u of safe's 34u: the float operations
-// of a real input rarely all round the worst way, so a margin cut to a
-// quarter still passes it. Here the margin is checked against the model its
+// finds inputs whose rounding uses ~8u of a small triangle's 26.75u: the
+// float operations of a real input rarely all round the worst way. Here the margin is checked against the model its
 // proof counts: safe's construction (kernels/reference/projection.cpp,
 // safe_hull and safe_lines, with normalize() of geometry.hpp) is re-evaluated
 // in long double from the same float inputs with every rounding replaced by a
