@@ -74,7 +74,7 @@ constexpr double kScanMargin = 4.0;
 // high for exact on smooth meshes).
 constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
 // What that estimate leaves out: the culled scan's hits come in scan order
-// and are sorted (sort_by_bitmap, about 5 ns a hit), which the plain scan's
+// and are sorted (sort_by_bitmap, about 4 ns a hit), which the plain scan's
 // need not be. Per expected hit, in prepared-scan triangles on AVX-512: 10
 // for safe (its scan costs about 0.35 ns a triangle in cache), 2.5 for
 // exact (1.8 ns). A triangle's expected hits for uniform h are at most its
@@ -220,7 +220,8 @@ struct NormalIndex::Data {
   std::size_t largest_cell = 0;
   // IndexStrategy::scan: overflow_normals / overflow_ids hold every triangle
   // in order (query_spot's scan), overflow_prepared holds them in the order
-  // of scan.order, and query runs scan_blocks (src/scan_blocks.hpp).
+  // of scan.order (all but scan.always), and query runs scan_blocks
+  // (src/scan_blocks.hpp).
   detail::ScanBlocks scan;
 
   TriangleNormalsView overflow_view() const { return view_of(overflow_normals, overflow_ids.size()); }
@@ -351,7 +352,7 @@ void keep_for_scans(NormalIndex::Data& d, Method method, const TriangleNormalsVi
 }
 
 // IndexStrategy::scan: every triangle's normals in order (query_spot), and
-// prepared in the scan order of `scan`.
+// prepared in the scan order of `scan` (all but its always-hit triangles).
 void keep_for_scan_strategy(NormalIndex::Data& d, Method method, const TriangleNormalsView& tris,
                             detail::ScanBlocks scan) {
   const std::size_t n = tris.count;
@@ -451,7 +452,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   // the mesh (it is read by every query).
   std::vector<bool> folded(d.levels.size(), false);
   std::size_t overflow_count = 0;
-  for (std::size_t t = 0; t < n; ++t) overflow_count += slot[t] == none;
+  for (std::size_t t = 0; t < n; ++t) overflow_count += slot[t] == none && !detail::always_hit(tris, t);
   std::vector<std::size_t> by_size(d.levels.size());
   std::iota(by_size.begin(), by_size.end(), std::size_t{0});
   std::sort(by_size.begin(), by_size.end(), [&](std::size_t a, std::size_t b) { return d.levels[a].count < d.levels[b].count; });
@@ -487,7 +488,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   }
   if (records > std::numeric_limits<std::uint32_t>::max())
     throw std::length_error(std::string(who) + ": more than 2^32 - 1 cell entries");
-  double query_cost = double(overflow.size()) + kAlwaysMergeCost[method == Method::exact] * double(d.always_ids.size());
+  double query_cost = double(overflow.size());
   for (std::size_t l = 0; l < d.levels.size(); ++l) {
     Level& level = d.levels[l];
     if (folded[l]) level.count = 0;
@@ -500,16 +501,18 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   IndexPlan plan = options.resolution ? IndexPlan::cells : options.plan;
   std::optional<detail::ScanBlocks> blocks;
   if (plan == IndexPlan::automatic) {
-    const double cells_cost = kScanMargin * query_cost, plain_cost = double(n);
+    const int m = method == Method::exact;
+    // The always-hit triangles' merge, which the cells and the culled scan
+    // both pay (known, so outside the cells' margin for memory latency).
+    const double merge_cost = kAlwaysMergeCost[m] * double(d.always_ids.size());
+    const double cells_cost = kScanMargin * query_cost + merge_cost, plain_cost = double(n);
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
     if (cells_cost * kPlanFloor > plain_cost) {
       blocks = detail::ScanBlocks::plan(method, filings, tris);
       // Against the plain scan, whose hits ascend as found, the culled scan's
       // sort counts too; the cells sort theirs as well.
-      const int m = method == Method::exact;
-      const double cost = blocks->estimated_cost(method);
-      const double sorted_cost =
-          cost + kHitSortCost[m] * expected_cap_hits(filings, n) + kAlwaysMergeCost[m] * double(blocks->always.size());
+      const double cost = blocks->estimated_cost(method) + merge_cost;
+      const double sorted_cost = cost + kHitSortCost[m] * expected_cap_hits(filings, n);
       if (cost < kBlocksMargin[m] * cells_cost && sorted_cost < kPlainMargin * plain_cost) plan = IndexPlan::culled_scan;
     }
   }

@@ -178,6 +178,10 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
     const std::uint64_t octave = std::uint64_t(std::clamp(std::ilogb(c.radius) + 21, 0, 31));
     keyed.emplace_back(std::uint64_t(filings.route[t]) << 40 | octave << 32 | curve_key(c.centre), std::uint32_t(t));
   }
+  // No block to make (every triangle without one cap, or always hit): the
+  // plain scan, whose positions are the triangles (scan_blocks() == 0 says
+  // so; the always-hit ones are scanned with the rest).
+  if (keyed.empty()) return plain(n);
   std::sort(keyed.begin(), keyed.end());
 
   ScanBlocks s;

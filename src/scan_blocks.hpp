@@ -49,7 +49,7 @@ struct ScanBlocks {
   std::size_t blocks() const { return limit2.size(); }
   std::size_t triangles() const { return order.size() + always.size(); }
   // The positions are the triangles (no block, none left out): the plain
-  // scan, or a plan that found no block to make.
+  // scan, which is also what plan() returns when it finds no block to make.
   bool in_order() const { return blocked == 0 && always.empty(); }
   std::size_t bytes() const;
 

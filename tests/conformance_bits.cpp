@@ -194,8 +194,8 @@ TEST_CASE("sort_by_bitmap: distinct ids in any order, words of every density, ca
 
 // src/scan_blocks.cpp's merge of the always-hit triangles into a query's
 // sorted hits: disjoint ascending lists of every size from 0, one all below
-// or all above the other, interleaved one by one and in runs longer than
-// the merge's eight-entry steps.
+// or all above the other, interleaved one by one and in runs (longer than
+// the eight entries a chunked search, tried, stepped by).
 TEST_CASE("merge_ascending: disjoint ascending lists, every shape") {
   std::mt19937_64 rng(8);
   for (int call = 0; call < 600; ++call) {

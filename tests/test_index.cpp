@@ -543,9 +543,11 @@ TEST_CASE("index: the culled scan equals the detect scan, every ISA") {
 // Data::always_ids). As on a decimated scan (the 202K
 // dragon: 924 zero vertex normals), a noisy sphere with one triangle in 20
 // given such a corner, spread over the ids, one in 200 given a denormal or
-// huge corner (which normalizes: not always-hit); also a mesh of them alone,
-// and one of them but for one wide triangle last (no cap, so no block: the
-// tail alone, at position 0 though it is triangle 300).
+// huge corner (which normalizes: not always-hit), built on the calling
+// thread and on oneTBB's, query and query_spot; also a mesh of them alone,
+// and one of them but for one wide triangle last (no cap): a culled plan
+// that finds no block to make is the plain scan, its positions the
+// triangles.
 TEST_CASE("index: the always-hit triangles come back without a scan, culled scan and cells, every ISA") {
   const float nan = NAN, inf = INFINITY;
   const glm::vec3 hostile[] = {glm::vec3(0.0f), glm::vec3(-0.0f, 0.0f, -0.0f), glm::vec3(nan, 0, 1),
@@ -576,6 +578,10 @@ TEST_CASE("index: the always-hit triangles come back without a scan, culled scan
     REQUIRE(index.scan_blocks() >= mixed.size() / 2 / 64);
     CHECK(index.overflow_count() >= always);
     check_queries(mixed, m, kCulled, 600, 16);
+    check_spots(mixed, m, 100, 16, kCulled);
+    glint::IndexOptions threaded = kCulled;
+    threaded.threads = glint::Threads::all;
+    check_queries(mixed, m, threaded, 100, 16);
     for (const glint::IndexOptions cells : {glint::IndexOptions{0, glint::IndexPlan::cells}, glint::IndexOptions{16}}) {
       const NormalIndex filed = NormalIndex::build(m, mixed.view(), cells);
       REQUIRE(filed.strategy() == glint::IndexStrategy::cells);

@@ -103,8 +103,8 @@ void require_accepted(Method m, const Soa& s, const char* what, std::size_t unif
 // (docs/margins.md §5), and safe's since its recount (docs/margins.md §4:
 // 25u + 3.5u/S, was 34u + 6u/S). safe's closeness is the share of mu that
 // the hull point's, b's and h's roundings use, (e_J + r_b - e_h) / mu; real
-// roundings reach 8.1u of a small triangle's 26.75u (about 4u at a hull
-// point, 3.6u at h). A quarter of safe's margin is also caught by its proof
+// roundings reach about 7.8u of a small triangle's 26.75u (0.291). A
+// quarter of safe's margin is also caught by its proof
 // (test_safe_enclosure.cpp).
 double required(Check check) {
   switch (check) {

@@ -28,19 +28,22 @@ namespace glint {
 // centre. A query visits, at every level, the cells within that level's cap
 // radius of h (about 3 x 3 of them), and an overflow list scanned in
 // prepared form: triangles whose region cannot be bounded by a cap of at
-// most ~80 degrees (hostile normals, very wide or ill-conditioned triangles).
+// most ~80 degrees (very wide or ill-conditioned triangles). Triangles with
+// a corner that is zero or not finite, which detect() accepts for every h
+// (place(): outside_crossing), are in no cell and not scanned: every
+// answer merges them in.
 //
 // The culled scan. Where cells cannot pay off (noisy scans, CAD parts with
 // wide smooth facets, small meshes: a tail of wide caps forces the cells
-// coarse), the index keeps every triangle prepared in an order where
+// coarse), the index keeps every other triangle prepared in an order where
 // neighbours have similar caps (grouped by prepared route, then by cap
 // radius in octaves, then by the cap centre's cube face and Hilbert index),
 // cut into blocks of 64 with one bounding cap each; a query tests the
 // blocks' caps against h (a float squared chord each), scans only the
 // blocks whose cap holds h, plus a tail of the triangles with no single cap,
-// sorts the hits, and merges in the triangles detect() accepts for every h
-// (a corner zero or not finite), which it never scans.
-// strategy() == IndexStrategy::scan, scan_blocks() > 0.
+// sorts the hits, and merges in the triangles detect() accepts for every h,
+// which it never scans. strategy() == IndexStrategy::scan, scan_blocks() > 0
+// (a plan that finds no block to make is the plain scan).
 // The plain scan (scan_blocks() == 0) scans every triangle in order.
 //
 // The rule (IndexPlan::automatic, resolution 0): estimate a query's cost in
@@ -49,12 +52,14 @@ namespace glint {
 //   9 / (6 R^2) of that level's triangles, each costing 12 for safe and 4
 //   for exact: the fused kernel on staged normals against a prepared
 //   triangle), plus 512 per level holding triangles, plus the overflow list,
-//   all times four (the sum runs up to ~3x low on scanned meshes);
+//   all times four (the sum runs up to ~3x low on scanned meshes), plus 5
+//   (safe) or 1 (exact) per always-hit triangle, merged into every answer;
 // - the culled scan: over 128 fixed directions, 1.5 per triangle in a
 //   scanned block, 200 (safe) or 100 (exact) per run of neighbouring
-//   scanned blocks, 0.2 or 0.1 per block test, 1 per tail triangle; against
-//   the plain scan also 10 or 2.5 per expected hit, for sorting them (the
-//   sum over the caps of their share of the sphere);
+//   scanned blocks, 0.2 or 0.1 per block test, 1 per tail triangle, the
+//   same merge as the cells'; against the plain scan also 10 or 2.5 per
+//   expected hit, for sorting them (the sum over the caps of their share of
+//   the sphere);
 // - the plain scan: the triangle count.
 // The culled scan is kept where its estimate is below 0.85 of the plain
 // scan's (the estimate runs up to ~1.25x low there) and below half the

@@ -105,7 +105,8 @@ triangles.)")
       .def_property_readonly("filed_entries", &NormalIndex::filed_entries,
                              "Sum over cells of their triangle counts.")
       .def_property_readonly("overflow_count", &NormalIndex::overflow_count,
-                             "Triangles every query scans whatever h (the overflow list; the culled scan's tail; all).")
+                             "Triangles every query scans or returns whatever h (the overflow list; the culled scan's "
+                             "tail and its always-hit triangles; all).")
       .def_property_readonly("largest_cell", &NormalIndex::largest_cell, "Most triangles in one cell.")
       .def("__repr__", [](const NormalIndex& i) {
         return "<glint.NormalIndex " + std::string(to_string(i.method())) + ", " + std::to_string(i.size()) +
