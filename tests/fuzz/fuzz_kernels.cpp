@@ -336,7 +336,11 @@ void check_guarantees(const Case& c, const Results& r, double rho) {
       // conditioned: a non-degenerate triangle with no near-antipodal corners.
       if (place == Placement::outside && inside.has_value() && !*inside) {
         const double ab = angle_between(a, b), bc = angle_between(b, cc), ca = angle_between(cc, a);
-        if (std::max({ab, bc, ca}) < 170.0 * kDeg) {
+        // Non-degenerate as well: two corners apart by more than 1e-6 rad
+        // each (a corner pair 1e-57 rad apart once gave spot_geometry an
+        // arbitrary side, and a distance of 0.955 rad to an arc 2.2 rad away:
+        // regressions/kernels/degenerate-pair-distance).
+        if (std::max({ab, bc, ca}) < 170.0 * kDeg && std::min({ab, bc, ca}) > 1e-6) {
           const auto g = glint::test::spot_geometry(a, b, cc, h);
           if (g.to_triangle < rho * (1.0 - 1e-5) - 1e-6)
             fail(c, "place(" + std::string(kHName[hk]) + ") gives outside, but the spot (radius " +
