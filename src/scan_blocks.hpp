@@ -27,7 +27,7 @@ struct ScanBlocks {
   // position: a corner that is zero or not finite (the prepared forms
   // encode such a triangle to accept always: kernels/prepared_layout.hpp).
   // The query merges them into its hits without scanning them; on the
-  // decimated dragons (924 of 202K corners with zero normals) they were
+  // decimated dragons (924 of 202K triangles, a corner normal zero) they were
   // 83% of a safe query's hits (docs/index.md §1, "The scan's blocks").
   // Empty for the plain scan, whose positions are the triangles.
   std::vector<std::uint32_t> always;
