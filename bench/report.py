@@ -208,7 +208,7 @@ def index_targets(md, rows, isas, best):
               "on the 202K dragon about 5,000 `safe` triangles whose region reaches the rim of the projection's "
               "hemisphere, where no cap is proven), about 1.5× a streaming scan per triangle in the blocks it scans "
               "(short runs far apart), about 100 ns per run of blocks, sorting its hits (about 4 ns a hit) and "
-              "merging in the triangles every h hits (a corner normal zero or not finite, about 2 ns each: 924 of "
+              "merging in the triangles every h hits (a corner normal zero or not finite, about 1 ns each: 924 of "
               "the 202K dragon's 1,115 hits a query, 432 of the 48K dragon's 550; they are never scanned). The "
               "culled scan keeps the prepared data and a copy of the normals: about 2.5× the prepared data for "
               "`safe`, 1.9× for `exact`.")

@@ -29,6 +29,7 @@ add_library(glint STATIC
   src/region_caps.cpp
   src/normal_index.cpp
   src/index_filing.cpp
+  src/ranked_ids.cpp
   src/scan_blocks.cpp
   kernels/reference/mesh.cpp
   src/mesh_build.cpp

@@ -84,8 +84,10 @@ constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
 // the plain scan and measured 0.6-0.75x of its speed.
 constexpr double kHitSortCost[2] = {10.0, 2.5};  // safe, exact
 // The triangles every h hits (ScanBlocks::always) are merged into each
-// query's hits, about 2 ns apiece (the 202K dragon's 924: 1.9 us; AVX-512).
-constexpr double kAlwaysMergeCost[2] = {5.0, 1.0};  // safe, exact
+// query's hits (src/ranked_ids.cpp), about 1.1 ns apiece (924 into 190 hits,
+// 512 different queries: 1.0-1.35 us on AVX-512; the select merge it
+// replaced took 2 ns).
+constexpr double kAlwaysMergeCost[2] = {3.0, 0.6};  // safe, exact
 // With the sort counted the estimate is still low by up to ~1.25x near the
 // plain scan's cost: the 11K dragon's safe culled scan promised 0.96 of the
 // plain scan and measured 1.19x its time (AVX-512; its hits' runs are short
@@ -216,7 +218,7 @@ struct NormalIndex::Data {
   std::vector<std::uint32_t> spot_ids;      // ascending
   // Cells: the triangles every h hits (detail::always_hit), in no cell and
   // not scanned: merged into every query's and query_spot's answer.
-  std::vector<std::uint32_t> always_ids;  // ascending
+  detail::RankedIds always_ids;
   std::size_t largest_cell = 0;
   // IndexStrategy::scan: overflow_normals / overflow_ids hold every triangle
   // in order (query_spot's scan), overflow_prepared holds them in the order
@@ -468,7 +470,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     while (l + 1 < d.levels.size() && s >= d.levels[l + 1].first) ++l;
     return l;
   };
-  std::vector<std::uint32_t> overflow, spot_only;
+  std::vector<std::uint32_t> overflow, spot_only, always;
   std::size_t records = 0;
   for (std::size_t t = 0, next = 0; t < n; ++t) {
     const bool has_second = next < filings.second.size() && filings.second[next].first == t;
@@ -479,7 +481,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
       s = none;
     }
     if (s == none) {
-      (detail::always_hit(tris, t) ? d.always_ids : overflow).push_back(std::uint32_t(t));
+      (detail::always_hit(tris, t) ? always : overflow).push_back(std::uint32_t(t));
     } else {
       records += 1 + has_second;
       if (!caps[t].holds_inside) spot_only.push_back(std::uint32_t(t));
@@ -504,7 +506,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const int m = method == Method::exact;
     // The always-hit triangles' merge, which the cells and the culled scan
     // both pay (known, so outside the cells' margin for memory latency).
-    const double merge_cost = kAlwaysMergeCost[m] * double(d.always_ids.size());
+    const double merge_cost = kAlwaysMergeCost[m] * double(always.size());
     const double cells_cost = kScanMargin * query_cost + merge_cost, plain_cost = double(n);
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
     if (cells_cost * kPlanFloor > plain_cost) {
@@ -519,7 +521,6 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   if (plan == IndexPlan::culled_scan || plan == IndexPlan::plain_scan) {
     d.strategy = IndexStrategy::scan;
     d.levels.clear();
-    d.always_ids.clear();  // (the culled scan keeps its own: ScanBlocks::always)
     if (plan == IndexPlan::plain_scan)
       blocks = detail::ScanBlocks::plain(n);
     else if (!blocks)
@@ -557,6 +558,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   for (int c = 0; c < 9; ++c)
     for (std::size_t e = 0; e < spot_only.size(); ++e) d.spot_normals[c][e] = src[c][spot_only[e]];
   d.spot_ids = std::move(spot_only);
+  d.always_ids = detail::RankedIds(always, n);  // (the culled scan keeps its own: ScanBlocks::always)
   keep_for_scans(d, method, tris, overflow);
   return index;
 }
@@ -597,7 +599,7 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
   // Each triangle once, but a sliver's two caps may both be visited.
   std::sort(hits.begin(), hits.end());
   hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
-  if (!d.always_ids.empty()) detail::merge_ascending(d.always_ids, hits);
+  d.always_ids.merge_into(hits);
   return hits.size();
 }
 
@@ -656,7 +658,7 @@ std::size_t NormalIndex::query_spot(const glm::vec3& h, Spot spot, std::vector<s
     std::sort(lit.begin(), lit.end());
     lit.erase(std::unique(lit.begin(), lit.end()), lit.end());
   }
-  if (!d.always_ids.empty()) detail::merge_ascending(d.always_ids, lit);  // place(): outside_crossing
+  d.always_ids.merge_into(lit);  // place(): outside_crossing
   return lit.size();
 }
 
@@ -664,12 +666,12 @@ std::size_t NormalIndex::memory_bytes() const noexcept {
   if (!data_) return 0;
   const Data& d = *data_;
   const std::size_t words =
-      d.ids.size() + d.cell_begin.size() + d.overflow_ids.size() + d.spot_ids.size() + d.always_ids.size();
+      d.ids.size() + d.cell_begin.size() + d.overflow_ids.size() + d.spot_ids.size();
   std::size_t tables = 0;
   for (const Level& level : d.levels) tables += level.map.table_bytes();
   return sizeof(Data) + d.levels.size() * sizeof(Level) + tables + d.records.size() * sizeof(float) +
          words * sizeof(std::uint32_t) + d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() +
-         d.spot_normals.bytes() + d.scan.bytes();
+         d.spot_normals.bytes() + d.scan.bytes() + d.always_ids.bytes();
 }
 
 Method NormalIndex::method() const noexcept { return data_ ? data_->method : Method::safe; }

@@ -128,7 +128,7 @@ std::optional<glm::dvec3> block_centre(const std::vector<Cap>& members) {
 }  // namespace
 
 std::size_t ScanBlocks::bytes() const {
-  return (order.size() + always.size() + first.size()) * sizeof(std::uint32_t) + groups.size() * sizeof(Group) +
+  return (order.size() + first.size()) * sizeof(std::uint32_t) + always.bytes() + groups.size() * sizeof(Group) +
          (x.size() + y.size() + z.size() + limit2.size()) * sizeof(float);
 }
 
@@ -187,7 +187,7 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
   ScanBlocks s;
   s.blocked = keyed.size();
   s.order.resize(n - always.size());
-  s.always = std::move(always);
+  s.always = RankedIds(always, n);
   for (std::size_t k = 0; k < keyed.size(); ++k) s.order[k] = keyed[k].second;
   std::copy(tail.begin(), tail.end(), s.order.begin() + std::ptrdiff_t(s.blocked));
   // Blocks of kScanBlockSize positions, in groups of one route.
@@ -389,28 +389,7 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
     else
       sort_by_bitmap(s.triangles(), hits);
   }
-  if (!s.always.empty()) merge_ascending(s.always, hits);
-}
-
-// From the back, in place: hits[0, i) stay where they are until overtaken.
-// The source of each step is a select, not a branch: which list holds the
-// next largest index is a coin toss where they interleave. A search for
-// each hit's place (eight entries at a time, the entries between two hits
-// moved as one copy) ran 2x faster on one input repeated, but 1.1x slower
-// in the 202K dragon's queries, whose hits differ with every h: its loop
-// exits mispredict.
-void merge_ascending(const std::vector<std::uint32_t>& more, std::vector<std::uint32_t>& hits) {
-  std::size_t i = hits.size(), j = more.size(), k = i + j;
-  hits.resize(k);
-  std::uint32_t* const out = hits.data();
-  while (i > 0 && j > 0) {
-    const std::uint32_t x = out[i - 1], y = more[j - 1];
-    const bool from_hits = x > y;
-    out[--k] = from_hits ? x : y;
-    i -= from_hits;
-    j -= !from_hits;
-  }
-  std::copy(more.begin(), more.begin() + std::ptrdiff_t(j), out);  // (hits[0, i) are in place)
+  s.always.merge_into(hits);
 }
 
 // A word per 64 indices and a summary bit per word, so that the walk costs

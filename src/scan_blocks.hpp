@@ -11,6 +11,7 @@
 
 #include "glint/glint.hpp"
 #include "index_filing.hpp"
+#include "ranked_ids.hpp"
 
 namespace glint::detail {
 
@@ -30,7 +31,7 @@ struct ScanBlocks {
   // decimated dragons (924 of 202K triangles, a corner normal zero) they were
   // 83% of a safe query's hits (docs/index.md §1, "The scan's blocks").
   // Empty for the plain scan, whose positions are the triangles.
-  std::vector<std::uint32_t> always;
+  RankedIds always;
   // Block b holds positions [first[b], first[b + 1]) (first has one entry
   // more). Blocks come in groups of one prepared route (prepared::Route),
   // consecutive: a side route's group holds consecutive entries of that side
@@ -87,8 +88,5 @@ bool always_hit(const TriangleNormalsView& tris, std::size_t t);
 
 // Sorts distinct indices below n (a two-level bitmap, per thread).
 void sort_by_bitmap(std::size_t n, std::vector<std::uint32_t>& hits);
-// hits = the union of the ascending hits and the ascending `more`, which
-// share no index, ascending.
-void merge_ascending(const std::vector<std::uint32_t>& more, std::vector<std::uint32_t>& hits);
 
 }  // namespace glint::detail

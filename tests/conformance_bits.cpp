@@ -12,12 +12,14 @@
 #include <algorithm>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "kernels/prepared_layout.hpp"
 #include "kernels/reference/geometry.hpp"
 #include "src/hit_bits.hpp"
 #include "src/prepared_frames.hpp"
+#include "src/ranked_ids.hpp"
 #include "src/scan_blocks.hpp"
 #include "support/conformance.hpp"
 #include "support/generators.hpp"
@@ -192,28 +194,42 @@ TEST_CASE("sort_by_bitmap: distinct ids in any order, words of every density, ca
   }
 }
 
-// src/scan_blocks.cpp's merge of the always-hit triangles into a query's
+// src/ranked_ids.cpp's merge of the always-hit triangles into a query's
 // sorted hits: disjoint ascending lists of every size from 0, one all below
-// or all above the other, interleaved one by one and in runs (longer than
-// the eight entries a chunked search, tried, stepped by).
-TEST_CASE("merge_ascending: disjoint ascending lists, every shape") {
+// or all above the other, interleaved one by one and in runs (longer and
+// shorter than the kCopy entries each copy moves, and exactly that long),
+// and a bound n just above the largest index or far above it.
+TEST_CASE("RankedIds: rank, and merge_into for disjoint ascending lists of every shape") {
+  using glint::detail::RankedIds;
   std::mt19937_64 rng(8);
-  for (int call = 0; call < 600; ++call) {
+  for (int call = 0; call < 800; ++call) {
     const std::size_t total = call < 20 ? std::size_t(call) : std::size_t(rng() % 3000);
     std::vector<std::uint32_t> hits, more;
-    const int shape = call % 4;
+    const int shape = call % 5;
+    const std::size_t run = shape == 4 ? RankedIds::kCopy : 1 + rng() % 40;
     for (std::size_t i = 0; i < total; ++i) {
-      const bool to_hits = shape == 0   ? rng() % 2 == 0                           // one by one
-                           : shape == 1 ? (i / (1 + rng() % 40)) % 2 == 0          // runs
-                           : shape == 2 ? i < total / 3                            // hits below
-                                        : i >= total - total / 5;                  // hits above
+      const bool to_hits = shape == 0   ? rng() % 2 == 0                // one by one
+                           : shape == 1 ? (i / run) % 2 == 0            // runs
+                           : shape == 2 ? i < total / 3                 // hits below
+                           : shape == 3 ? i >= total - total / 5        // hits above
+                                        : (i % (run + 1)) == run;       // runs of exactly kCopy
       (to_hits ? hits : more).push_back(std::uint32_t(3 * i + rng() % 3));
+    }
+    const std::size_t n = 3 * total + 3 + (call % 3 == 0 ? rng() % 5000 : 0);
+    const RankedIds ranked(more, n);
+    REQUIRE(ranked.size() == more.size());
+    for (int probe = 0; probe < 20 && n > 0; ++probe) {
+      const std::uint32_t t = std::uint32_t(rng() % n);
+      const auto below = std::size_t(std::lower_bound(more.begin(), more.end(), t) - more.begin());
+      REQUIRE(ranked.rank(t) == below);
     }
     std::vector<std::uint32_t> expect = hits;
     expect.insert(expect.end(), more.begin(), more.end());
     std::sort(expect.begin(), expect.end());
-    glint::detail::merge_ascending(more, hits);
+    ranked.merge_into(hits);
     CAPTURE(call);
     REQUIRE(hits == expect);
   }
+  REQUIRE_THROWS_AS(RankedIds({3, 2}, 10), std::logic_error);
+  REQUIRE_THROWS_AS(RankedIds({3, 10}, 10), std::logic_error);
 }
