@@ -7,7 +7,8 @@
 // kernels/simd/filing.hpp repeats exact_region, projected_region,
 // cap_through and enclosing lane by lane, operation by operation: a change
 // here must be made there too (tests/conformance_filing.cpp compares the two
-// bit for bit on every ISA).
+// bit for bit on every ISA). projected_region's rim_region it leaves to this
+// code (the lanes it marks past_rim).
 #include "region_caps.hpp"
 
 #include <algorithm>
@@ -186,7 +187,77 @@ std::optional<CapPair> exact_region_pieces(const float normal[9], const float to
 // x' (linear plus a non-negative multiple of sqrt(1 - |x'|^2)), so its
 // minimum over Q is at a vertex: the cap through the three lifted vertices
 // holds every accepted h.
-std::optional<Cap> projected_region(const float k[3], const float b[3], std::uint16_t flags) {
+namespace {
+
+// x' = (x[axis + 1], x[axis + 2]) of the projection plane, lifted to the
+// sphere with x[axis] = up.
+dvec3 lift(const dvec2& p, int axis, double up) {
+  double x[3];
+  x[(axis + 1) % 3] = p.x;
+  x[(axis + 2) % 3] = p.y;
+  x[axis] = up;
+  return dvec3(x[0], x[1], x[2]);
+}
+
+// projected_region when the pushed triangle Q reaches past the unit circle:
+// the accepted directions are the lifts of Q n D (D the closed unit disc),
+// some of them on the hemisphere's rim. Over Q n D, x' -> c.L(x') is
+// concave for a centre c on the triangle's side (as below), so its minimum
+// is at an extreme point of Q n D: a vertex of Q inside D, a point where an
+// edge of Q crosses the circle, or a point of an arc of the circle inside Q.
+// The cap through the lifts of the first two kinds (the crossings lift to
+// the rim) holds the third kind too when the rim point b = -c'/|c'|
+// farthest from c lies outside Q: the cap meets the rim in one arc C (its
+// radius is below pi/2), every arc of the circle inside Q has its two
+// crossings in C, and one that left C would hold all the rest of the
+// circle, b with it. docs/index.md §2, "The rim".
+std::optional<Cap> rim_region(const dvec2 g[3], const double c[3], const double g_length[3], const dvec2 q[3],
+                              int axis, double side) {
+  dvec3 points[9];
+  int n = 0;
+  for (int l = 0; l < 3; ++l) {
+    const double q2 = glm::dot(q[l], q[l]);
+    if (q2 <= 1) points[n++] = lift(q[l], axis, side * std::sqrt(1 - q2));
+  }
+  // Edge l joins the vertices on line l, q[l + 1] and q[l + 2]: a + t d, t
+  // in [0, 1], meets the circle where t^2 |d|^2 + 2 t a.d + |a|^2 - 1 = 0.
+  // A root within 1e-9 outside [0, 1] is kept (a vertex on the circle), and
+  // so are both roots of a line that rounding leaves a hair short of
+  // touching it: points near the region only widen the cap.
+  for (int l = 0; l < 3; ++l) {
+    const dvec2 a = q[(l + 1) % 3], d = q[(l + 2) % 3] - a;
+    const double dd = glm::dot(d, d), ad = glm::dot(a, d), aa = glm::dot(a, a);
+    if (!(dd > 0)) return std::nullopt;
+    const double disc = ad * ad - dd * (aa - 1);
+    if (disc < -1e-12 * dd * (aa + 1)) continue;  // the line misses the circle
+    const double root = std::sqrt(std::max(disc, 0.0));
+    for (const double t : {(-ad - root) / dd, (-ad + root) / dd}) {
+      if (!(t >= -1e-9 && t <= 1 + 1e-9)) continue;
+      const dvec2 p = a + t * d;
+      const double length = glm::length(p);
+      if (!(length > 0.5)) return std::nullopt;
+      points[n++] = lift(p / length, axis, 0.0);
+    }
+  }
+  if (n == 0) return std::nullopt;  // Q n D empty, or all of D: no use either way
+  const std::optional<Cap> cap = cap_through(points, n);
+  if (!cap) return std::nullopt;
+  // b = -c'/|c'|, and a line that keeps it out of Q with room for the
+  // rounding of b and of the lines' values (~1e-16).
+  const dvec3 centre(cap->centre[0], cap->centre[1], cap->centre[2]);
+  const dvec2 across(centre[(axis + 1) % 3], centre[(axis + 2) % 3]);
+  const double across_length = glm::length(across);
+  if (!(across_length > 1e-6)) return std::nullopt;
+  const dvec2 farthest = -across / across_length;
+  for (int l = 0; l < 3; ++l)
+    if (glm::dot(g[l], farthest) - c[l] < -1e-12 * (g_length[l] + std::fabs(c[l]))) return cap;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Cap> projected_region(const float k[3], const float b[3], std::uint16_t flags, bool* past_rim_out) {
+  if (past_rim_out) *past_rim_out = false;
   if (flags & prepared::accept_all) return std::nullopt;
   const int axis = prepared::axis_of(flags);
   if (axis > 2) return std::nullopt;
@@ -208,6 +279,7 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
   }
   dvec2 q[3];
   const double g_length[3] = {glm::length(g[0]), glm::length(g[1]), glm::length(g[2])};
+  bool past_rim = false;
   for (int l = 0; l < 3; ++l) {
     const int i = (l + 1) % 3, j = (l + 2) % 3;  // q[l]: where lines i and j meet
     const double det = g[i].x * g[j].y - g[i].y * g[j].x;
@@ -217,16 +289,14 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
     const double q2 = glm::dot(q[l], q[l]);
     const double inside = glm::dot(g[l], q[l]) - c[l];
     if (!(inside > 1e-12 * (g_length[l] * std::sqrt(q2) + std::fabs(c[l])))) return std::nullopt;
-    if (!(q2 <= (1 - 1e-6) * (1 - 1e-6))) return std::nullopt;
+    past_rim = past_rim || !(q2 <= (1 - 1e-6) * (1 - 1e-6));
+  }
+  if (past_rim) {
+    if (past_rim_out) *past_rim_out = true;
+    return rim_region(g, c, g_length, q, axis, side);
   }
   dvec3 lifted[3];
-  for (int l = 0; l < 3; ++l) {
-    double x[3];
-    x[(axis + 1) % 3] = q[l].x;
-    x[(axis + 2) % 3] = q[l].y;
-    x[axis] = side * std::sqrt(1 - glm::dot(q[l], q[l]));
-    lifted[l] = dvec3(x[0], x[1], x[2]);
-  }
+  for (int l = 0; l < 3; ++l) lifted[l] = lift(q[l], axis, side * std::sqrt(1 - glm::dot(q[l], q[l])));
   return cap_through(lifted, 3);
 }
 

@@ -106,6 +106,7 @@ bool same_cap(const glint::detail::Cap& want, double cx, double cy, double cz, d
 struct LaneVerdicts {
   std::size_t has_cap = 0, no_cap = 0, scalar = 0;
   std::size_t beyond_series = 0;  // left to the scalar code for enclosing()'s asin alone
+  std::size_t past_rim = 0;        // left to the scalar code's rim_region
 };
 
 // file_caps of the ISA under test called directly, chunk by chunk, on the
@@ -172,7 +173,12 @@ LaneVerdicts require_same_lane_caps(const glint::test::Soa& s, Method m, const s
       if (!scalar && use_exact) want = exact;
       if (!scalar && !use_exact) {
         const float kl[3] = {lines[0][i], lines[1][i], lines[2][i]}, bl[3] = {lines[3][i], lines[4][i], lines[5][i]};
-        if (const auto projected = glint::detail::projected_region(kl, bl, flags[i])) {
+        bool past_rim = false;
+        const auto projected = glint::detail::projected_region(kl, bl, flags[i], &past_rim);
+        if (past_rim) {  // rim_region: the scalar code's
+          scalar = true;
+          ++count.past_rim;
+        } else if (projected) {
           const glm::dvec3 a(projected->centre[0], projected->centre[1], projected->centre[2]);
           const glm::dvec3 b(exact->centre[0], exact->centre[1], exact->centre[2]);
           scalar = !(glm::length(a - b) / 2 <= 0.75);  // arc_bound's asin branch
@@ -241,8 +247,10 @@ TEST_CASE("index filing caps: every SIMD lane's double cap is src/region_caps.cp
       const LaneVerdicts v = require_same_lane_caps(*corpus, m, name);
       CAPTURE(name);
       CAPTURE(glint::to_string(m));
-      INFO(name, " ", glint::to_string(m), ": has_cap ", v.has_cap, " no_cap ", v.no_cap, " scalar ", v.scalar);
+      INFO(name, " ", glint::to_string(m), ": has_cap ", v.has_cap, " no_cap ", v.no_cap, " scalar ", v.scalar,
+           " (past the rim ", v.past_rim, ")");
       CHECK(v.has_cap > 0);  // the comparison reaches decided lanes
+      if (m == Method::safe && name == "random") CHECK(v.past_rim > 0);  // and lanes the rim leaves to scalar
     }
   }
   // Lines and planes of different triangles: far-apart caps, enclosing arcs

@@ -13,7 +13,8 @@
 // that wait on each other; here each chain runs for 2 to 8 triangles at once.
 // What the scalar code does only for rare triangles (the cone route, exact's
 // region in two pieces near the antipode, an enclosing cap whose arc needs
-// asin) a lane leaves to it (Verdict::scalar).
+// asin, a `safe` region that reaches the hemisphere's rim) a lane leaves to
+// it (Verdict::scalar).
 #pragma once
 
 #include <cmath>
@@ -136,9 +137,11 @@ struct FilingKernel {
   // projected_region (src/region_caps.cpp), the code's bits already split
   // into lanes: steep[l] and the one-hot axis as masks, sigma[l] and side as
   // +-1, usable false for accept_all or an axis code of 3.
+  // Lanes whose pushed triangle reaches past the unit circle (all else
+  // usable) are `past_rim`: the scalar code bounds them (rim_region).
   static CapLanes projected_region(const D k[3], const D b[3], const M steep[3], const D sigma[3],
-                                   const D& side, const M axis[3], const M& usable) {
-    M ok = usable;
+                                   const D& side, const M axis[3], const M& usable, M& past_rim) {
+    M ok = usable, inside_rim = M(true);
     D gx[3], gy[3], c[3], g_length[3];
     for (int l = 0; l < 3; ++l) {
       ok = ok & finite(k[l]) & finite(b[l]);
@@ -158,15 +161,16 @@ struct FilingKernel {
       const D q2 = qx * qx + qy * qy;
       const D inside = (gx[l] * qx + gy[l] * qy) - c[l];
       ok = ok & (inside > D(1e-12) * (g_length[l] * xsimd::sqrt(q2) + xsimd::abs(c[l])));
-      ok = ok & (q2 <= D((1 - 1e-6) * (1 - 1e-6)));
+      inside_rim = inside_rim & (q2 <= D((1 - 1e-6) * (1 - 1e-6)));
       // x[axis] = side sqrt(1 - |q|^2), x[axis + 1] = qx, x[axis + 2] = qy.
       const D up = side * xsimd::sqrt(D(1.0) - q2);
       lifted[l] = {xsimd::select(axis[0], up, xsimd::select(axis[1], qy, qx)),
                    xsimd::select(axis[0], qx, xsimd::select(axis[1], up, qy)),
                    xsimd::select(axis[0], qy, xsimd::select(axis[1], qx, up))};
     }
+    past_rim = ok & !inside_rim;
     CapLanes cap = cap_through(lifted);
-    cap.ok = cap.ok & ok;
+    cap.ok = cap.ok & ok & inside_rim;
     return cap;
   }
 
@@ -232,8 +236,9 @@ struct FilingKernel {
           steep[l] = lanes_where(steep_of[l]);
           axis[l] = lanes_where(axis_of[l]);
         }
+        M past_rim;
         const CapLanes lines =
-            projected_region(k, b, steep, sigma, D::load_unaligned(side_of), axis, lanes_where(usable));
+            projected_region(k, b, steep, sigma, D::load_unaligned(side_of), axis, lanes_where(usable), past_rim);
         // enclosing(lines, exact): centred on the lines' cap, wide enough for
         // exact's too (src/region_caps.cpp).
         M series;
@@ -245,7 +250,7 @@ struct FilingKernel {
                       xsimd::select(enclose, lines.centre.z, exact.centre.z)};
         cap.radius = xsimd::select(enclose, radius, exact.radius);
         has = use_exact | lines.ok;
-        scalar_lane = scalar_lane | (enclose & lines.ok & !series);
+        scalar_lane = scalar_lane | (enclose & lines.ok & !series) | (enclose & past_rim);
       }
       const D verdict = xsimd::select(scalar_lane, D(double(Verdict::scalar)),
                                       xsimd::select(has, D(double(Verdict::has_cap)), D(double(Verdict::no_cap))));

@@ -1,0 +1,207 @@
+// The filing cap of a `safe` region that reaches the rim of its projection's
+// hemisphere (src/region_caps.cpp, rim_region; docs/index.md §2, "The rim").
+//
+// 1. The geometry, against an independent sampling in double: lines made
+//    directly (random slopes, intercepts, kept sides and steepness), and
+//    for each pushed triangle Q past the unit circle that gets a cap, every
+//    sampled point of Q n D lifted to the hemisphere (the rim densely, the
+//    edges, the vertices, random points) must lie in the cap, and the
+//    farthest sample must reach nearly its radius (a cap cut to 0.98 of
+//    itself fails). Dropping the crossing points from the cap, or the test
+//    that keeps the rim point opposite the centre out of Q, fails this case.
+// 2. End to end: wide `safe` triangles whose regions reach the rim, indexed
+//    with cells and the culled scan, queried at h on and near the rim and at
+//    random: the answers must be the scan's.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "glint/glint.hpp"
+#include "glint/index.hpp"
+#include "kernels/filing_layout.hpp"
+#include "kernels/prepared_layout.hpp"
+#include "src/region_caps.hpp"
+#include "support/soa.hpp"
+
+namespace {
+
+namespace prepared = glint::prepared;
+using glm::dvec2;
+using glm::dvec3;
+
+// Line l of the code as projected_region reads it: g.x' >= c in the plane
+// (x, y) = (dir[axis + 1], dir[axis + 2]), pushed by its rounding
+// allowance (docs/index.md §2, "safe lines").
+struct Lines {
+  dvec2 g[3];
+  double c[3];
+  bool holds(const dvec2& p) const {
+    for (int l = 0; l < 3; ++l)
+      if (glm::dot(g[l], p) < c[l]) return false;
+    return true;
+  }
+};
+
+Lines lines_of(const float k[3], const float b[3], std::uint16_t code) {
+  Lines out;
+  for (int l = 0; l < 3; ++l) {
+    const double sigma = (code & prepared::line_negative(l)) ? -1.0 : 1.0;
+    const bool steep = !(code & prepared::line_not_steep(l));
+    out.g[l] = steep ? dvec2(sigma, -double(k[l])) : dvec2(-double(k[l]), sigma);
+    out.c[l] = double(b[l]) - glint::detail::filing::line_rounding * (std::fabs(k[l]) + 4 * std::fabs(b[l]));
+  }
+  return out;
+}
+
+dvec3 lift(const dvec2& p, int axis, double side) {
+  double x[3];
+  x[(axis + 1) % 3] = p.x;
+  x[(axis + 2) % 3] = p.y;
+  x[axis] = side * std::sqrt(std::max(0.0, 1 - glm::dot(p, p)));
+  return glm::normalize(dvec3(x[0], x[1], x[2]));
+}
+
+double angle(const dvec3& a, const dvec3& b) { return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)); }
+
+}  // namespace
+
+TEST_CASE("rim_region: every lifted point of the pushed triangle inside the disc lies in the cap, and the farthest reaches it") {
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::size_t capped = 0, refused = 0, tried = 0;
+  double loosest = 0;  // the largest (radius - farthest sample) / radius
+  for (int t = 0; t < 60000 && capped < 400; ++t) {
+    const int axis = int(rng() % 3);
+    const bool positive = rng() % 2;
+    bool steep[3], keep[3];
+    float k[3], b[3];
+    // Three lines around a random point near the rim, their normals spread
+    // around the circle so that they bound a triangle.
+    const double base = 3.14159265358979 * unit(rng);
+    // Every other triangle large, up to covering most of the disc with one
+    // edge cutting off a small piece of it: its region is then nearly the
+    // hemisphere, but the cap through its crossings alone would be small.
+    const bool large = t % 2;
+    const dvec2 around = (large ? 0.3 : 0.7) * dvec2(std::cos(base), std::sin(base)) + 0.25 * dvec2(unit(rng), unit(rng));
+    for (int l = 0; l < 3; ++l) {
+      const double phi = base + 2.0943951023931957 * l + 0.5 * unit(rng);  // inward normal's angle
+      const dvec2 n(std::cos(phi), std::sin(phi));
+      const double u = (unit(rng) + 1) / 2;
+      const double reach = large ? 0.5 + 2.5 * u : 0.05 + 0.6 * u;  // the line's distance behind `around`
+      // n.x' >= n.around - reach as sigma * primary - k * secondary >= b
+      // (the stored, folded k and b), primary = x for a steep line.
+      steep[l] = std::fabs(n.x) >= std::fabs(n.y);
+      const double primary = steep[l] ? n.x : n.y, secondary = steep[l] ? n.y : n.x;
+      keep[l] = primary > 0;
+      k[l] = float(-secondary / std::fabs(primary));
+      b[l] = float((glm::dot(n, around) - reach) / std::fabs(primary));
+    }
+    const std::uint16_t code = prepared::code_of(axis, positive, steep, keep);
+    bool past_rim = false;
+    const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &past_rim);
+    if (!past_rim) continue;
+    ++tried;
+    const Lines lines = lines_of(k, b, code);
+    const double side = positive ? 1.0 : -1.0;
+    // Samples of Q n D: the rim, the edges (each line's points of Q n D), the
+    // vertices, random points.
+    std::vector<dvec2> samples;
+    for (int i = 0; i < 8192; ++i) {
+      const double a = 2 * 3.14159265358979 * i / 8192;
+      samples.push_back({std::cos(a), std::sin(a)});
+    }
+    for (int l = 0; l < 3; ++l) {
+      const dvec2 n = lines.g[l] / glm::length(lines.g[l]), along(-n.y, n.x);
+      const dvec2 foot = n * (lines.c[l] / glm::length(lines.g[l]));
+      for (int i = -4096; i <= 4096; ++i) samples.push_back(foot + along * (i / 2048.0) + n * 1e-12);
+      const int i = (l + 1) % 3, j = (l + 2) % 3;
+      const double det = lines.g[i].x * lines.g[j].y - lines.g[i].y * lines.g[j].x;
+      if (det != 0)
+        samples.push_back({(lines.c[i] * lines.g[j].y - lines.c[j] * lines.g[i].y) / det,
+                           (lines.g[i].x * lines.c[j] - lines.g[j].x * lines.c[i]) / det});
+    }
+    for (int i = 0; i < 4096; ++i) samples.push_back({unit(rng), unit(rng)});
+    std::vector<dvec3> region;
+    for (const dvec2& p : samples)
+      if (glm::dot(p, p) <= 1 && lines.holds(p)) region.push_back(lift(p, axis, side));
+    if (!cap) {
+      refused += !region.empty();
+      continue;
+    }
+    REQUIRE(!region.empty());
+    ++capped;
+    const dvec3 centre(cap->centre[0], cap->centre[1], cap->centre[2]);
+    double farthest = 0;
+    for (const dvec3& x : region) farthest = std::max(farthest, angle(x, centre));
+    CAPTURE(t);
+    CAPTURE(cap->radius);
+    REQUIRE(farthest <= cap->radius);
+    loosest = std::max(loosest, (cap->radius - farthest) / cap->radius);
+  }
+  INFO("past the rim ", tried, ", capped ", capped, ", refused with a region ", refused, ", loosest ", loosest);
+  CHECK(capped >= 100);
+  CHECK(refused > 0);      // some regions hold the rim point opposite their cap's centre
+  CHECK(loosest < 0.02);   // every cap is reached within 2% of its radius
+}
+
+TEST_CASE("rim_region: the index of wide safe triangles is the scan, h on the rim and at random") {
+  std::mt19937_64 rng(71);
+  std::normal_distribution<float> g;
+  glint::test::Soa tris;
+  // Corners 20-50 degrees apart around a centre 40-60 degrees from an axis:
+  // safe's straight triangles reach past the projection's unit circle.
+  std::vector<glm::vec3> hs;
+  for (int t = 0; t < 3000; ++t) {
+    const int axis = int(rng() % 3);
+    const double tilt = (40 + 20 * double(rng() % 1000) / 1000) * 3.14159265358979 / 180;
+    const double turn = 2 * 3.14159265358979 * double(rng() % 1000) / 1000;
+    glm::vec3 centre(0);
+    centre[axis] = float(std::cos(tilt) * (rng() % 2 ? 1 : -1));
+    centre[(axis + 1) % 3] = float(std::sin(tilt) * std::cos(turn));
+    centre[(axis + 2) % 3] = float(std::sin(tilt) * std::sin(turn));
+    const float spread = float((20 + 30 * double(rng() % 1000) / 1000) * 3.14159265358979 / 180);
+    glm::vec3 corner[3];
+    for (auto& c : corner) c = glm::normalize(centre + spread * glm::normalize(glm::vec3(g(rng), g(rng), g(rng))));
+    tris.push(corner[0], corner[1], corner[2], centre);
+    // h on the rim of the centre's axis (h[axis] = 0 and a hair either side)
+    // and near the corners.
+    glm::vec3 rim = centre;
+    rim[axis] = 0;
+    rim = glm::normalize(rim);
+    hs.push_back(rim);
+    glm::vec3 above = rim;
+    above[axis] = 1e-7f;
+    hs.push_back(above);
+    hs.push_back(corner[t % 3]);
+  }
+  for (int i = 0; i < 1500; ++i) hs.push_back(glm::normalize(glm::vec3(g(rng), g(rng), g(rng))));
+  for (const glint::IndexPlan plan : {glint::IndexPlan::cells, glint::IndexPlan::culled_scan}) {
+    glint::IndexOptions options;
+    options.plan = plan;
+    const glint::NormalIndex index = glint::NormalIndex::build(glint::Method::safe, tris.view(), options);
+    // Most of these triangles reach the rim; without rim_region they would
+    // all overflow (the cells) or be the tail (the culled scan).
+    CAPTURE(index.overflow_count());
+    CHECK(index.overflow_count() < tris.size() / 4);
+    std::vector<std::uint8_t> scan(tris.size());
+    std::vector<std::uint32_t> hits, want;
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+      glint::detect(glint::Method::safe, tris.view(), hs[i], scan);
+      want.clear();
+      for (std::size_t j = 0; j < scan.size(); ++j)
+        if (scan[j]) want.push_back(std::uint32_t(j));
+      index.query(hs[i], hits);
+      CAPTURE(int(plan));
+      CAPTURE(i);
+      REQUIRE(hits == want);
+    }
+  }
+}
