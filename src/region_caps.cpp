@@ -219,21 +219,25 @@ std::optional<Cap> rim_region(const dvec2 g[3], const double c[3], const double 
     const double q2 = glm::dot(q[l], q[l]);
     if (q2 <= 1) points[n++] = lift(q[l], axis, side * std::sqrt(1 - q2));
   }
-  // Edge l joins the vertices on line l, q[l + 1] and q[l + 2]: a + t d, t
-  // in [0, 1], meets the circle where t^2 |d|^2 + 2 t a.d + |a|^2 - 1 = 0.
-  // A root within 1e-9 outside [0, 1] is kept (a vertex on the circle), and
-  // so are both roots of a line that rounding leaves a hair short of
-  // touching it: points near the region only widen the cap.
+  // Edge l lies on line l, g.x' = c, between the vertices q[l + 1] and q[l
+  // + 2]. With n its unit normal and r = c / |g| its distance from the
+  // origin, it meets the circle at r n +- sqrt((1 - r)(1 + r)) n_perp: taken
+  // from the line itself, the crossings err by about sqrt(eps) ~ 1.5e-8 at
+  // tangency, however far away the vertices are (a quadratic in the edge's
+  // parameter, from a vertex at 1e5, erred by sqrt(eps) |vertex|). A
+  // crossing is kept when its place along the line is within 1e-9 of the
+  // edge's, and a line that rounding leaves a hair short of the circle gives
+  // its tangent point: points near the region only widen the cap.
   for (int l = 0; l < 3; ++l) {
-    const dvec2 a = q[(l + 1) % 3], d = q[(l + 2) % 3] - a;
-    const double dd = glm::dot(d, d), ad = glm::dot(a, d), aa = glm::dot(a, a);
-    if (!(dd > 0)) return std::nullopt;
-    const double disc = ad * ad - dd * (aa - 1);
-    if (disc < -1e-12 * dd * (aa + 1)) continue;  // the line misses the circle
-    const double root = std::sqrt(std::max(disc, 0.0));
-    for (const double t : {(-ad - root) / dd, (-ad + root) / dd}) {
-      if (!(t >= -1e-9 && t <= 1 + 1e-9)) continue;
-      const dvec2 p = a + t * d;
+    const dvec2 normal = g[l] / g_length[l], along(-normal.y, normal.x);
+    const double r = c[l] / g_length[l], squared = (1 - r) * (1 + r);
+    if (!(squared >= -1e-12)) continue;  // the line misses the circle (or NaN)
+    const double half = std::sqrt(std::max(squared, 0.0));
+    const double sa = glm::dot(q[(l + 1) % 3], along), sb = glm::dot(q[(l + 2) % 3], along);
+    const double lo = std::min(sa, sb) - 1e-9, hi = std::max(sa, sb) + 1e-9;
+    for (const double s : {-half, half}) {
+      if (!(s >= lo && s <= hi)) continue;
+      const dvec2 p = r * normal + s * along;
       const double length = glm::length(p);
       if (!(length > 0.5)) return std::nullopt;
       points[n++] = lift(p / length, axis, 0.0);

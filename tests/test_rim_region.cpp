@@ -205,3 +205,35 @@ TEST_CASE("rim_region: the index of wide safe triangles is the scan, h on the ri
     }
   }
 }
+
+// Two nearly parallel lines meet far away (vertices at 1e4-3e6) and a third
+// cuts a thin lens off the top of the disc, nearly tangent to the circle: the
+// crossings must come from the line itself (a quadratic along the edge from
+// its far vertex erred by sqrt(eps) times that vertex's distance, and the
+// cap of radius 1e-6 it gave missed rim points 3.5e-4 rad away).
+TEST_CASE("rim_region: an edge from a far vertex nearly tangent to the circle") {
+  const bool steep[3] = {false, false, false}, keep[3] = {false, false, true};
+  const std::uint16_t code = prepared::code_of(0, true, steep, keep);
+  int capped = 0;
+  for (const double far : {1e4, 1e5, 1e6, 3e6})
+    for (const float top : {1 - 0x1p-24f, 1 - 1e-6f, 1 - 1e-4f, 0.999f, 0.99f}) {
+      const float k[3] = {float(1 / far), float(-1 / far), 0}, b[3] = {-2, -2, top};
+      const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code);
+      if (!cap) continue;
+      ++capped;
+      const Lines lines = lines_of(k, b, code);
+      const dvec3 centre(cap->centre[0], cap->centre[1], cap->centre[2]);
+      for (int i = -100000; i <= 100000; ++i) {
+        const double a = 0.2 * i / 100000;
+        for (const double height : {0.0, 1e-9, 1e-6}) {  // on the rim and just above it
+          const dvec2 p = std::sqrt(1 - height * height) * dvec2(std::sin(a), std::cos(a));
+          if (!lines.holds(p)) continue;
+          CAPTURE(far);
+          CAPTURE(top);
+          CAPTURE(a);
+          REQUIRE(angle(lift(p, 0, 1.0), centre) <= cap->radius);
+        }
+      }
+    }
+  CHECK(capped > 0);
+}
