@@ -8,7 +8,8 @@
 // cap_through and enclosing lane by lane, operation by operation: a change
 // here must be made there too (tests/conformance_filing.cpp compares the two
 // bit for bit on every ISA). projected_region's rim_region it leaves to this
-// code (the lanes it marks past_rim).
+// code, and the lift checks of nearly parallel lines (the lanes it marks
+// scalar_only).
 #include "region_caps.hpp"
 
 #include <algorithm>
@@ -199,6 +200,35 @@ dvec3 lift(const dvec2& p, int axis, double up) {
   return dvec3(x[0], x[1], x[2]);
 }
 
+// How far the computed vertex q[l] (where lines l + 1 and l + 2 meet) may
+// lie from the true one: the rounding of its two numerators and of the
+// determinant, over the determinant, and of the division, four times over
+// (the lines' c carry a rounding of their own). docs/index.md §2, "The
+// lifts".
+double vertex_error(const dvec2 g[3], const double c[3], const double g_length[3], const dvec2 q[3], int l) {
+  constexpr double eps = 0x1p-53;
+  const int i = (l + 1) % 3, j = (l + 2) % 3;
+  const double det = std::fabs(g[i].x * g[j].y - g[i].y * g[j].x);
+  const double q_length = glm::length(q[l]);
+  return 4 * (2 * eps * (std::fabs(c[i]) * g_length[j] + std::fabs(c[j]) * g_length[i] + q_length * g_length[i] * g_length[j]) *
+                  std::sqrt(2.0) / det +
+              eps * q_length);
+}
+
+// A vertex inside the disc (|q|^2 = q2 <= 1) computed within `error`: its
+// lift moves by the error across and along the axis by |sqrt(w*) - sqrt(w)|
+// <= min(sqrt(t), t / sqrt(w)), w = 1 - |q|^2, t = 2 |q| e + e^2 >= |w* -
+// w| (the rounding of w adds a few eps). Together they must stay within a
+// half of the caps' 1e-6 slack. A well-conditioned vertex is far inside
+// that (e ~ 1e-15); at the rim it needs e below ~8e-14, which two nearly
+// parallel lines may not give: no cap then.
+bool lift_holds(double q2, double error) {
+  constexpr double eps = 0x1p-53;
+  const double w = 1 - q2, t = 2 * std::sqrt(q2) * error + error * error + 4 * eps;
+  const double along_axis = w > 0 ? std::min(std::sqrt(t), t / std::sqrt(w)) : std::sqrt(t);
+  return error + along_axis <= 5e-7;
+}
+
 // projected_region when the pushed triangle Q reaches past the unit circle:
 // the accepted directions are the lifts of Q n D (D the closed unit disc),
 // some of them on the hemisphere's rim. Over Q n D, x' -> c.L(x') is
@@ -213,11 +243,18 @@ dvec3 lift(const dvec2& p, int axis, double up) {
 // circle, b with it. docs/index.md §2, "The rim".
 std::optional<Cap> rim_region(const dvec2 g[3], const double c[3], const double g_length[3], const dvec2 q[3],
                               int axis, double side) {
+  double error[3];
+  for (int l = 0; l < 3; ++l) {
+    error[l] = vertex_error(g, c, g_length, q, l);
+    if (!std::isfinite(error[l])) return std::nullopt;
+  }
   dvec3 points[9];
   int n = 0;
   for (int l = 0; l < 3; ++l) {
     const double q2 = glm::dot(q[l], q[l]);
-    if (q2 <= 1) points[n++] = lift(q[l], axis, side * std::sqrt(1 - q2));
+    if (q2 > 1) continue;
+    if (!lift_holds(q2, error[l])) return std::nullopt;
+    points[n++] = lift(q[l], axis, side * std::sqrt(1 - q2));
   }
   // Edge l lies on line l, g.x' = c, between the vertices q[l + 1] and q[l
   // + 2]. With n its unit normal and r = c / |g| its distance from the
@@ -233,8 +270,10 @@ std::optional<Cap> rim_region(const dvec2 g[3], const double c[3], const double 
     const double r = c[l] / g_length[l], squared = (1 - r) * (1 + r);
     if (!(squared >= -1e-12)) continue;  // the line misses the circle (or NaN)
     const double half = std::sqrt(std::max(squared, 0.0));
-    const double sa = glm::dot(q[(l + 1) % 3], along), sb = glm::dot(q[(l + 2) % 3], along);
-    const double lo = std::min(sa, sb) - 1e-9, hi = std::max(sa, sb) + 1e-9;
+    // (The edge's ends as far as their vertices' errors reach.)
+    const int a = (l + 1) % 3, b = (l + 2) % 3;
+    const double sa = glm::dot(q[a], along), sb = glm::dot(q[b], along);
+    const double lo = std::min(sa - error[a], sb - error[b]) - 1e-9, hi = std::max(sa + error[a], sb + error[b]) + 1e-9;
     for (const double s : {-half, half}) {
       if (!(s >= lo && s <= hi)) continue;
       const dvec2 p = r * normal + s * along;
@@ -260,8 +299,8 @@ std::optional<Cap> rim_region(const dvec2 g[3], const double c[3], const double 
 
 }  // namespace
 
-std::optional<Cap> projected_region(const float k[3], const float b[3], std::uint16_t flags, bool* past_rim_out) {
-  if (past_rim_out) *past_rim_out = false;
+std::optional<Cap> projected_region(const float k[3], const float b[3], std::uint16_t flags, bool* scalar_only) {
+  if (scalar_only) *scalar_only = false;
   if (flags & prepared::accept_all) return std::nullopt;
   const int axis = prepared::axis_of(flags);
   if (axis > 2) return std::nullopt;
@@ -283,11 +322,12 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
   }
   dvec2 q[3];
   const double g_length[3] = {glm::length(g[0]), glm::length(g[1]), glm::length(g[2])};
-  bool past_rim = false;
+  bool past_rim = false, conditioned = true;
   for (int l = 0; l < 3; ++l) {
     const int i = (l + 1) % 3, j = (l + 2) % 3;  // q[l]: where lines i and j meet
     const double det = g[i].x * g[j].y - g[i].y * g[j].x;
     if (!(std::fabs(det) >= 1e-9 * g_length[i] * g_length[j])) return std::nullopt;
+    conditioned = conditioned && std::fabs(det) >= 1e-4 * g_length[i] * g_length[j];
     const double inverse = 1 / det;
     q[l] = dvec2((c[i] * g[j].y - c[j] * g[i].y) * inverse, (g[i].x * c[j] - g[j].x * c[i]) * inverse);
     const double q2 = glm::dot(q[l], q[l]);
@@ -295,12 +335,18 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
     if (!(inside > 1e-12 * (g_length[l] * std::sqrt(q2) + std::fabs(c[l])))) return std::nullopt;
     past_rim = past_rim || !(q2 <= (1 - 1e-6) * (1 - 1e-6));
   }
-  if (past_rim) {
-    if (past_rim_out) *past_rim_out = true;
-    return rim_region(g, c, g_length, q, axis, side);
-  }
+  if (scalar_only) *scalar_only = past_rim || !conditioned;
+  if (past_rim) return rim_region(g, c, g_length, q, axis, side);
+  // (The SIMD filing leaves a lane to this code when two of its lines are
+  // nearly parallel, relative determinant below 1e-4: above it, a vertex
+  // inside the circle has |c| <= |g| |q| on both its lines, so its error is
+  // below 8e-11 and lift_holds() holds, 1.1e-7 <= 5e-7.)
   dvec3 lifted[3];
-  for (int l = 0; l < 3; ++l) lifted[l] = lift(q[l], axis, side * std::sqrt(1 - glm::dot(q[l], q[l])));
+  for (int l = 0; l < 3; ++l) {
+    const double q2 = glm::dot(q[l], q[l]);
+    if (!lift_holds(q2, vertex_error(g, c, g_length, q, l))) return std::nullopt;
+    lifted[l] = lift(q[l], axis, side * std::sqrt(1 - q2));
+  }
   return cap_through(lifted, 3);
 }
 

@@ -32,11 +32,12 @@ struct CapPair {
 std::optional<CapPair> exact_region_pieces(const float normal[9], const float tolerance[3]);
 // paper, paper_xoy, safe: the hemisphere test and three half-planes
 // (primary - k*secondary) - b >= 0 (or <= 0) in the projection plane.
-// When the pushed triangle reaches past the unit circle, the region is
-// bounded by rim_region (docs/index.md §2, "The rim"), which the SIMD filing
-// leaves to this code: *past_rim says so.
+// *scalar_only says when the SIMD filing leaves the triangle to this code:
+// its pushed triangle reaches past the unit circle (rim_region bounds it:
+// docs/index.md §2, "The rim"), or two of its lines are nearly parallel
+// (relative determinant below 1e-4; lift_holds checks its vertices).
 std::optional<Cap> projected_region(const float k[3], const float b[3], std::uint16_t flags,
-                                    bool* past_rim = nullptr);
+                                    bool* scalar_only = nullptr);
 // cone: |h - axis|^2 <= limit2.
 std::optional<Cap> cone_region(const float axis[3], float limit2);
 

@@ -106,7 +106,7 @@ bool same_cap(const glint::detail::Cap& want, double cx, double cy, double cz, d
 struct LaneVerdicts {
   std::size_t has_cap = 0, no_cap = 0, scalar = 0;
   std::size_t beyond_series = 0;  // left to the scalar code for enclosing()'s asin alone
-  std::size_t past_rim = 0;        // left to the scalar code's rim_region
+  std::size_t scalar_only = 0;     // left to the scalar code's rim_region or lift_holds
 };
 
 // file_caps of the ISA under test called directly, chunk by chunk, on the
@@ -173,11 +173,11 @@ LaneVerdicts require_same_lane_caps(const glint::test::Soa& s, Method m, const s
       if (!scalar && use_exact) want = exact;
       if (!scalar && !use_exact) {
         const float kl[3] = {lines[0][i], lines[1][i], lines[2][i]}, bl[3] = {lines[3][i], lines[4][i], lines[5][i]};
-        bool past_rim = false;
-        const auto projected = glint::detail::projected_region(kl, bl, flags[i], &past_rim);
-        if (past_rim) {  // rim_region: the scalar code's
+        bool scalar_only = false;
+        const auto projected = glint::detail::projected_region(kl, bl, flags[i], &scalar_only);
+        if (scalar_only) {  // rim_region, or nearly parallel lines: the scalar code's
           scalar = true;
-          ++count.past_rim;
+          ++count.scalar_only;
         } else if (projected) {
           const glm::dvec3 a(projected->centre[0], projected->centre[1], projected->centre[2]);
           const glm::dvec3 b(exact->centre[0], exact->centre[1], exact->centre[2]);
@@ -248,9 +248,9 @@ TEST_CASE("index filing caps: every SIMD lane's double cap is src/region_caps.cp
       CAPTURE(name);
       CAPTURE(glint::to_string(m));
       INFO(name, " ", glint::to_string(m), ": has_cap ", v.has_cap, " no_cap ", v.no_cap, " scalar ", v.scalar,
-           " (past the rim ", v.past_rim, ")");
+           " (scalar only ", v.scalar_only, ")");
       CHECK(v.has_cap > 0);  // the comparison reaches decided lanes
-      if (m == Method::safe && name == "random") CHECK(v.past_rim > 0);  // and lanes the rim leaves to scalar
+      if (m == Method::safe && name == "random") CHECK(v.scalar_only > 0);  // and lanes the lines leave to scalar
     }
   }
   // Lines and planes of different triangles: far-apart caps, enclosing arcs

@@ -105,9 +105,9 @@ TEST_CASE("rim_region: every lifted point of the pushed triangle inside the disc
       b[l] = float((glm::dot(n, around) - reach) / std::fabs(primary));
     }
     const std::uint16_t code = prepared::code_of(axis, positive, steep, keep);
-    bool past_rim = false;
-    const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &past_rim);
-    if (!past_rim) continue;
+    bool scalar_only = false;
+    const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &scalar_only);
+    if (!scalar_only) continue;
     ++tried;
     const Lines lines = lines_of(k, b, code);
     const double side = positive ? 1.0 : -1.0;
@@ -146,7 +146,7 @@ TEST_CASE("rim_region: every lifted point of the pushed triangle inside the disc
     REQUIRE(farthest <= cap->radius);
     loosest = std::max(loosest, (cap->radius - farthest) / cap->radius);
   }
-  INFO("past the rim ", tried, ", capped ", capped, ", refused with a region ", refused, ", loosest ", loosest);
+  INFO("left to the scalar code ", tried, ", capped ", capped, ", refused with a region ", refused, ", loosest ", loosest);
   CHECK(capped >= 100);
   CHECK(refused > 0);      // some regions hold the rim point opposite their cap's centre
   CHECK(loosest < 0.02);   // every cap is reached within 2% of its radius
@@ -236,4 +236,47 @@ TEST_CASE("rim_region: an edge from a far vertex nearly tangent to the circle") 
       }
     }
   CHECK(capped > 0);
+}
+
+// Two nearly parallel lines (relative determinant ~1e-5) meeting just inside
+// the circle (1 - |q|^2 below 1e-6, the rim_region case): their vertex is
+// good to ~4e-10 only, and its lift there magnifies that past the caps'
+// slack, so projected_region must give no cap (lift_holds), where the SIMD
+// filing leaves it to the scalar code.
+TEST_CASE("rim_region: an ill-conditioned vertex near the circle gets no cap") {
+  const bool steep[3] = {false, false, true}, keep[3] = {true, false, false};
+  const std::uint16_t code = prepared::code_of(0, true, steep, keep);
+  // Y >= k0 X + b0 and Y <= k1 X + b1, opening to +X; X <= a little right
+  // of their vertex. b1 puts the vertex near X = -0.5, then both intercepts
+  // move together (the vertex up or down) until it is just inside the circle.
+  const float k0 = 0.01f, k1 = 0.01001f;
+  const auto vertex = [&](float b0, float b1) {
+    const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, 0};
+    const Lines two = lines_of(k, b, code);
+    const double det = two.g[0].x * two.g[1].y - two.g[0].y * two.g[1].x;
+    return dvec2((two.c[0] * two.g[1].y - two.c[1] * two.g[0].y) / det,
+                 (two.g[0].x * two.c[1] - two.g[1].x * two.c[0]) / det);
+  };
+  float b0 = 0.86f, b1 = b0;
+  while (vertex(b0, b1).x > -0.5) b1 = std::nextafter(b1, 1.0f);
+  int found = 0;
+  for (int step = 0; step < 400000 && found < 10; ++step) {
+    const dvec2 v = vertex(b0, b1);
+    const double w = 1 - glm::dot(v, v);
+    if (w < 0) break;
+    if (w < 1e-6) {
+      const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, -float(v.x + 0.3)};  // -X >= b': X <= v.x + 0.3
+      bool scalar_only = false;
+      const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &scalar_only);
+      CAPTURE(b0);
+      CAPTURE(b1);
+      CAPTURE(w);
+      CHECK(scalar_only);
+      CHECK(!cap);
+      ++found;
+    }
+    b0 = std::nextafter(b0, 1.0f);
+    b1 = std::nextafter(b1, 1.0f);
+  }
+  CHECK(found > 0);
 }

@@ -13,8 +13,8 @@
 // that wait on each other; here each chain runs for 2 to 8 triangles at once.
 // What the scalar code does only for rare triangles (the cone route, exact's
 // region in two pieces near the antipode, an enclosing cap whose arc needs
-// asin, a `safe` region that reaches the hemisphere's rim) a lane leaves to
-// it (Verdict::scalar).
+// asin, a `safe` region that reaches the hemisphere's rim or has two nearly
+// parallel lines) a lane leaves to it (Verdict::scalar).
 #pragma once
 
 #include <cmath>
@@ -138,10 +138,12 @@ struct FilingKernel {
   // into lanes: steep[l] and the one-hot axis as masks, sigma[l] and side as
   // +-1, usable false for accept_all or an axis code of 3.
   // Lanes whose pushed triangle reaches past the unit circle (all else
-  // usable) are `past_rim`: the scalar code bounds them (rim_region).
+  // usable) are `scalar_only`: the scalar code bounds them (rim_region). So
+  // are lanes with two nearly parallel lines (relative determinant below
+  // 1e-4), whose vertices' lifts the scalar code checks (lift_holds).
   static CapLanes projected_region(const D k[3], const D b[3], const M steep[3], const D sigma[3],
-                                   const D& side, const M axis[3], const M& usable, M& past_rim) {
-    M ok = usable, inside_rim = M(true);
+                                   const D& side, const M axis[3], const M& usable, M& scalar_only) {
+    M ok = usable, inside_rim = M(true), conditioned = M(true);
     D gx[3], gy[3], c[3], g_length[3];
     for (int l = 0; l < 3; ++l) {
       ok = ok & finite(k[l]) & finite(b[l]);
@@ -156,6 +158,7 @@ struct FilingKernel {
       const int i = (l + 1) % 3, j = (l + 2) % 3;  // where lines i and j meet
       const D det = gx[i] * gy[j] - gy[i] * gx[j];
       ok = ok & (xsimd::abs(det) >= D(1e-9) * g_length[i] * g_length[j]);
+      conditioned = conditioned & (xsimd::abs(det) >= D(1e-4) * g_length[i] * g_length[j]);
       const D inverse = D(1.0) / det;
       const D qx = (c[i] * gy[j] - c[j] * gy[i]) * inverse, qy = (gx[i] * c[j] - gx[j] * c[i]) * inverse;
       const D q2 = qx * qx + qy * qy;
@@ -168,9 +171,9 @@ struct FilingKernel {
                    xsimd::select(axis[0], qx, xsimd::select(axis[1], up, qy)),
                    xsimd::select(axis[0], qy, xsimd::select(axis[1], qx, up))};
     }
-    past_rim = ok & !inside_rim;
+    scalar_only = ok & !(inside_rim & conditioned);
     CapLanes cap = cap_through(lifted);
-    cap.ok = cap.ok & ok & inside_rim;
+    cap.ok = cap.ok & ok & inside_rim & conditioned;
     return cap;
   }
 
@@ -236,9 +239,9 @@ struct FilingKernel {
           steep[l] = lanes_where(steep_of[l]);
           axis[l] = lanes_where(axis_of[l]);
         }
-        M past_rim;
+        M scalar_only;
         const CapLanes lines =
-            projected_region(k, b, steep, sigma, D::load_unaligned(side_of), axis, lanes_where(usable), past_rim);
+            projected_region(k, b, steep, sigma, D::load_unaligned(side_of), axis, lanes_where(usable), scalar_only);
         // enclosing(lines, exact): centred on the lines' cap, wide enough for
         // exact's too (src/region_caps.cpp).
         M series;
@@ -250,7 +253,7 @@ struct FilingKernel {
                       xsimd::select(enclose, lines.centre.z, exact.centre.z)};
         cap.radius = xsimd::select(enclose, radius, exact.radius);
         has = use_exact | lines.ok;
-        scalar_lane = scalar_lane | (enclose & lines.ok & !series) | (enclose & past_rim);
+        scalar_lane = scalar_lane | (enclose & lines.ok & !series) | (enclose & scalar_only);
       }
       const D verdict = xsimd::select(scalar_lane, D(double(Verdict::scalar)),
                                       xsimd::select(has, D(double(Verdict::has_cap)), D(double(Verdict::no_cap))));
