@@ -2,6 +2,7 @@
 #include "ranked_ids.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cstring>
 #include <stdexcept>
 
@@ -51,6 +52,7 @@ void RankedIds::merge_into(std::vector<std::uint32_t>& hits) const {
   for (std::size_t j = 0; j < h; ++j) {
     const std::uint32_t t = hits[j];
     const std::size_t r = rank(t);
+    assert(r >= taken && (j == 0 || hits[j - 1] < t));  // ascending hits (else r - taken wraps)
     std::memcpy(out + taken + j, more + taken, kCopy * sizeof(std::uint32_t));
     if (r - taken > kCopy)
       std::memcpy(out + taken + j + kCopy, more + taken + kCopy, (r - taken - kCopy) * sizeof(std::uint32_t));

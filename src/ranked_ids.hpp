@@ -31,7 +31,9 @@ class RankedIds {
   }
 
   // hits = hits and the ids, ascending; hits must be ascending, below n, and
-  // share no index with the ids.
+  // share no index with the ids. Through a per-thread buffer as large as the
+  // largest answer merged on that thread (kept, like the sort's bitmap, and
+  // not counted in NormalIndex::memory_bytes()).
   void merge_into(std::vector<std::uint32_t>& hits) const;
 
   // Entries every copy of merge_into moves, whether or not they are there.
