@@ -220,7 +220,7 @@ double vertex_error(const dvec2 g[3], const double c[3], const double g_length[3
 // <= min(sqrt(t), t / sqrt(w)), w = 1 - |q|^2, t = 2 |q| e + e^2 >= |w* -
 // w| (the rounding of w adds a few eps). Together they must stay within a
 // half of the caps' 1e-6 slack. A well-conditioned vertex is far inside
-// that (e ~ 1e-15); at the rim it needs e below ~8e-14, which two nearly
+// that (e ~ 1e-15); at the rim it needs e below ~1.2e-13, which two nearly
 // parallel lines may not give: no cap then.
 bool lift_holds(double q2, double error) {
   constexpr double eps = 0x1p-53;
@@ -252,7 +252,17 @@ std::optional<Cap> rim_region(const dvec2 g[3], const double c[3], const double 
   int n = 0;
   for (int l = 0; l < 3; ++l) {
     const double q2 = glm::dot(q[l], q[l]);
-    if (q2 > 1) continue;
+    if (q2 > 1) {
+      // Computed outside, but the true vertex may be inside by its error
+      // (two lines nearly tangent there, so their crossings may not stand in
+      // for it): the rim point q/|q| is within e' = e + |q| - 1 of it, and
+      // its lift within e' across and sqrt(2 e') along the axis.
+      const double length = std::sqrt(q2);
+      if (length - error[l] > 1) continue;
+      if (!lift_holds(1.0, error[l] + (length - 1))) return std::nullopt;
+      points[n++] = lift(q[l] / length, axis, 0.0);
+      continue;
+    }
     if (!lift_holds(q2, error[l])) return std::nullopt;
     points[n++] = lift(q[l], axis, side * std::sqrt(1 - q2));
   }
@@ -339,8 +349,9 @@ std::optional<Cap> projected_region(const float k[3], const float b[3], std::uin
   if (past_rim) return rim_region(g, c, g_length, q, axis, side);
   // (The SIMD filing leaves a lane to this code when two of its lines are
   // nearly parallel, relative determinant below 1e-4: above it, a vertex
-  // inside the circle has |c| <= |g| |q| on both its lines, so its error is
-  // below 8e-11 and lift_holds() holds, 1.1e-7 <= 5e-7.)
+  // inside the circle has |c| <= |g| (|q| + e) on both its lines (exactly,
+  // for the exact vertex), so its error is below 4e-11 and lift_holds()
+  // holds, 5.3e-8 <= 5e-7.)
   dvec3 lifted[3];
   for (int l = 0; l < 3; ++l) {
     const double q2 = glm::dot(q[l], q[l]);

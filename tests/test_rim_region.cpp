@@ -56,7 +56,7 @@ Lines lines_of(const float k[3], const float b[3], std::uint16_t code) {
     const double sigma = (code & prepared::line_negative(l)) ? -1.0 : 1.0;
     const bool steep = !(code & prepared::line_not_steep(l));
     out.g[l] = steep ? dvec2(sigma, -double(k[l])) : dvec2(-double(k[l]), sigma);
-    out.c[l] = double(b[l]) - glint::detail::filing::line_rounding * (std::fabs(k[l]) + 4 * std::fabs(b[l]));
+    out.c[l] = double(b[l]) - glint::detail::filing::line_rounding * (std::fabs(double(k[l])) + 4 * std::fabs(double(b[l])));
   }
   return out;
 }
@@ -266,6 +266,52 @@ TEST_CASE("rim_region: an ill-conditioned vertex near the circle gets no cap") {
     if (w < 0) break;
     if (w < 1e-6) {
       const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, -float(v.x + 0.3)};  // -X >= b': X <= v.x + 0.3
+      bool scalar_only = false;
+      const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &scalar_only);
+      CAPTURE(b0);
+      CAPTURE(b1);
+      CAPTURE(w);
+      CHECK(scalar_only);
+      CHECK(!cap);
+      ++found;
+    }
+    b0 = std::nextafter(b0, 1.0f);
+    b1 = std::nextafter(b1, 1.0f);
+  }
+  CHECK(found > 0);
+}
+
+// The plain path's lift check: two lines 128 float ulps apart in slope
+// (relative determinant ~1.2e-7) meeting 3e-6 to 0.01 inside the circle,
+// where their vertex, good to ~1e-8, lifts with an error past the slack. No
+// cap; the SIMD filing leaves such a lane to the scalar code.
+TEST_CASE("rim_region: an ill-conditioned vertex inside the circle gets no cap either (the plain path)") {
+  const bool steep[3] = {false, false, true}, keep[3] = {true, false, false};
+  const std::uint16_t code = prepared::code_of(0, true, steep, keep);
+  const float k0 = 0.01f;
+  float k1 = k0;
+  for (int i = 0; i < 128; ++i) k1 = std::nextafter(k1, 1.0f);
+  const auto vertex = [&](float b0, float b1) {
+    const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, 0};
+    const Lines two = lines_of(k, b, code);
+    const double det = two.g[0].x * two.g[1].y - two.g[0].y * two.g[1].x;
+    return dvec2((two.c[0] * two.g[1].y - two.c[1] * two.g[0].y) / det,
+                 (two.g[0].x * two.c[1] - two.g[1].x * two.c[0]) / det);
+  };
+  // b1 puts the vertex near the Y axis (the pushes alone move it 4 units
+  // away: the lines are 1.2e-7 apart in slope), then both intercepts move up
+  // together, 1.1e-7 of w a step, until the vertex is 0.01 to 3e-6 inside
+  // (its lift error bound, ~3e-8 / sqrt(w), passes the check above ~0.017).
+  float b0 = 0.95f, b1 = b0;
+  while (vertex(b0, b1).x < -0.3) b1 = std::nextafter(b1, 0.0f);
+  while (vertex(b0, b1).x > 0.3) b1 = std::nextafter(b1, 1.0f);
+  int found = 0;
+  for (int step = 0; step < 1000000 && found < 20; ++step) {
+    const dvec2 v = vertex(b0, b1);
+    const double w = 1 - glm::dot(v, v);
+    if (w < 3e-6) break;
+    if (w < 0.01 && step % 97 == 0) {
+      const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, -float(v.x + 0.3)};
       bool scalar_only = false;
       const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &scalar_only);
       CAPTURE(b0);
