@@ -71,6 +71,34 @@ dvec3 lift(const dvec2& p, int axis, double side) {
 
 double angle(const dvec3& a, const dvec3& b) { return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)); }
 
+// Two nearly parallel non-steep lines, Y >= k0 X + b0 and Y <= k1 X + b1
+// (axis 0, positive side), opening to +X, and a steep third X <= vertex.x +
+// 0.3 closing them: the ill-conditioned vertex cases below.
+struct Wedge {
+  static constexpr bool steep[3] = {false, false, true}, keep[3] = {true, false, false};
+  std::uint16_t code = prepared::code_of(0, true, steep, keep);
+  float k0, k1;
+  // Where the two pushed lines meet, in double as projected_region finds it.
+  dvec2 vertex(float b0, float b1) const {
+    const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, 0};
+    const Lines two = lines_of(k, b, code);
+    const double det = two.g[0].x * two.g[1].y - two.g[0].y * two.g[1].x;
+    return dvec2((two.c[0] * two.g[1].y - two.c[1] * two.g[0].y) / det,
+                 (two.g[0].x * two.c[1] - two.g[1].x * two.c[0]) / det);
+  }
+  // The triangle closed at v.x + 0.3 is left to the scalar code and gets no cap.
+  void require_refused(float b0, float b1, const dvec2& v, double w) const {
+    const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, -float(v.x + 0.3)};  // -X >= b': X <= v.x + 0.3
+    bool scalar_only = false;
+    const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &scalar_only);
+    CAPTURE(b0);
+    CAPTURE(b1);
+    CAPTURE(w);
+    CHECK(scalar_only);
+    CHECK(!cap);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("rim_region: every lifted point of the pushed triangle inside the disc lies in the cap, and the farthest reaches it") {
@@ -244,35 +272,18 @@ TEST_CASE("rim_region: an edge from a far vertex nearly tangent to the circle") 
 // slack, so projected_region must give no cap (lift_holds), where the SIMD
 // filing leaves it to the scalar code.
 TEST_CASE("rim_region: an ill-conditioned vertex near the circle gets no cap") {
-  const bool steep[3] = {false, false, true}, keep[3] = {true, false, false};
-  const std::uint16_t code = prepared::code_of(0, true, steep, keep);
-  // Y >= k0 X + b0 and Y <= k1 X + b1, opening to +X; X <= a little right
-  // of their vertex. b1 puts the vertex near X = -0.5, then both intercepts
-  // move together (the vertex up or down) until it is just inside the circle.
-  const float k0 = 0.01f, k1 = 0.01001f;
-  const auto vertex = [&](float b0, float b1) {
-    const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, 0};
-    const Lines two = lines_of(k, b, code);
-    const double det = two.g[0].x * two.g[1].y - two.g[0].y * two.g[1].x;
-    return dvec2((two.c[0] * two.g[1].y - two.c[1] * two.g[0].y) / det,
-                 (two.g[0].x * two.c[1] - two.g[1].x * two.c[0]) / det);
-  };
+  // b1 puts the vertex near X = -0.5, then both intercepts move together
+  // (the vertex up or down) until it is just inside the circle.
+  const Wedge wedge{.k0 = 0.01f, .k1 = 0.01001f};
   float b0 = 0.86f, b1 = b0;
-  while (vertex(b0, b1).x > -0.5) b1 = std::nextafter(b1, 1.0f);
+  while (wedge.vertex(b0, b1).x > -0.5) b1 = std::nextafter(b1, 1.0f);
   int found = 0;
   for (int step = 0; step < 400000 && found < 10; ++step) {
-    const dvec2 v = vertex(b0, b1);
+    const dvec2 v = wedge.vertex(b0, b1);
     const double w = 1 - glm::dot(v, v);
     if (w < 0) break;
     if (w < 1e-6) {
-      const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, -float(v.x + 0.3)};  // -X >= b': X <= v.x + 0.3
-      bool scalar_only = false;
-      const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &scalar_only);
-      CAPTURE(b0);
-      CAPTURE(b1);
-      CAPTURE(w);
-      CHECK(scalar_only);
-      CHECK(!cap);
+      wedge.require_refused(b0, b1, v, w);
       ++found;
     }
     b0 = std::nextafter(b0, 1.0f);
@@ -286,39 +297,23 @@ TEST_CASE("rim_region: an ill-conditioned vertex near the circle gets no cap") {
 // where their vertex, good to ~1e-8, lifts with an error past the slack. No
 // cap; the SIMD filing leaves such a lane to the scalar code.
 TEST_CASE("rim_region: an ill-conditioned vertex inside the circle gets no cap either (the plain path)") {
-  const bool steep[3] = {false, false, true}, keep[3] = {true, false, false};
-  const std::uint16_t code = prepared::code_of(0, true, steep, keep);
-  const float k0 = 0.01f;
-  float k1 = k0;
+  float k1 = 0.01f;
   for (int i = 0; i < 128; ++i) k1 = std::nextafter(k1, 1.0f);
-  const auto vertex = [&](float b0, float b1) {
-    const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, 0};
-    const Lines two = lines_of(k, b, code);
-    const double det = two.g[0].x * two.g[1].y - two.g[0].y * two.g[1].x;
-    return dvec2((two.c[0] * two.g[1].y - two.c[1] * two.g[0].y) / det,
-                 (two.g[0].x * two.c[1] - two.g[1].x * two.c[0]) / det);
-  };
+  const Wedge wedge{.k0 = 0.01f, .k1 = k1};
   // b1 puts the vertex near the Y axis (the pushes alone move it 4 units
   // away: the lines are 1.2e-7 apart in slope), then both intercepts move up
   // together, 1.1e-7 of w a step, until the vertex is 0.01 to 3e-6 inside
   // (its lift error bound, ~3e-8 / sqrt(w), passes the check above ~0.017).
   float b0 = 0.95f, b1 = b0;
-  while (vertex(b0, b1).x < -0.3) b1 = std::nextafter(b1, 0.0f);
-  while (vertex(b0, b1).x > 0.3) b1 = std::nextafter(b1, 1.0f);
+  while (wedge.vertex(b0, b1).x < -0.3) b1 = std::nextafter(b1, 0.0f);
+  while (wedge.vertex(b0, b1).x > 0.3) b1 = std::nextafter(b1, 1.0f);
   int found = 0;
   for (int step = 0; step < 1000000 && found < 20; ++step) {
-    const dvec2 v = vertex(b0, b1);
+    const dvec2 v = wedge.vertex(b0, b1);
     const double w = 1 - glm::dot(v, v);
     if (w < 3e-6) break;
     if (w < 0.01 && step % 97 == 0) {
-      const float k[3] = {k0, -k1, 0}, b[3] = {b0, -b1, -float(v.x + 0.3)};
-      bool scalar_only = false;
-      const std::optional<glint::detail::Cap> cap = glint::detail::projected_region(k, b, code, &scalar_only);
-      CAPTURE(b0);
-      CAPTURE(b1);
-      CAPTURE(w);
-      CHECK(scalar_only);
-      CHECK(!cap);
+      wedge.require_refused(b0, b1, v, w);
       ++found;
     }
     b0 = std::nextafter(b0, 1.0f);
