@@ -6,11 +6,10 @@
 #include <optional>
 
 #include <glm/geometric.hpp>
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
 
 #include "aligned_floats.hpp"
 #include "dispatch/kernels.hpp"
+#include "parallel_ranges.hpp"
 #include "region_caps.hpp"
 
 namespace glint::detail {
@@ -153,8 +152,7 @@ Filings file_triangles(Method method, const TriangleNormalsView& tris, Threads t
   if (threads == Threads::calling || chunks < 2) {
     file_chunks(0, chunks);
   } else {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 4),
-                      [&](const tbb::blocked_range<std::size_t>& r) { file_chunks(r.begin(), r.end()); });
+    parallel_ranges(chunks, 4, file_chunks);
   }
   for (auto& s : seconds) out.second.insert(out.second.end(), s.begin(), s.end());
   for (const std::uint32_t c : scalar_filed) out.scalar_filed += c;

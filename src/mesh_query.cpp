@@ -2,8 +2,6 @@
 // eye and spots into one mesh::Frame, then per block of clusters decides
 // every (cluster, light) pair from the cones and runs the triangle kernel on
 // the clusters that survive, for the lights that survive (docs/mesh.md §6).
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cstring>
@@ -12,6 +10,7 @@
 
 #include "dispatch/kernels.hpp"
 #include "mesh_data.hpp"
+#include "parallel_ranges.hpp"
 
 namespace glint {
 namespace {
@@ -63,8 +62,8 @@ void for_each_block(std::size_t padded_clusters, Threads threads, Job&& job) {
     for (std::size_t b = 0; b < blocks; ++b) job(b * mesh::block);
     return;
   }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t b = r.begin(); b != r.end(); ++b) job(b * mesh::block);
+  detail::parallel_ranges(blocks, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t b = begin; b != end; ++b) job(b * mesh::block);
   });
 }
 
@@ -75,11 +74,9 @@ void fill_zero(T* out, std::size_t n, Threads threads) {
     std::memset(out, 0, n * sizeof(T));
     return;
   }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (n + chunk - 1) / chunk),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t c = r.begin(); c != r.end(); ++c)
-                        std::memset(out + c * chunk, 0, std::min(chunk, n - c * chunk) * sizeof(T));
-                    });
+  detail::parallel_ranges((n + chunk - 1) / chunk, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c != end; ++c) std::memset(out + c * chunk, 0, std::min(chunk, n - c * chunk) * sizeof(T));
+  });
 }
 
 // Per surviving cluster of each block: triangles(cluster, its light bits).

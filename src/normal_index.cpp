@@ -15,8 +15,6 @@
 #include <string>
 
 #include <glm/geometric.hpp>
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
 
 #include "aligned_floats.hpp"
 #include "checks.hpp"
@@ -27,6 +25,7 @@
 #include "index_filing.hpp"
 #include "kernels/margins.hpp"
 #include "kernels/reference/geometry.hpp"
+#include "parallel_ranges.hpp"
 #include "prepared_frames.hpp"
 #include "scan_blocks.hpp"
 #include "spot_limits.hpp"
@@ -186,8 +185,7 @@ template <class F>
 void for_ranges(std::size_t n, Threads threads, F&& f) {
   constexpr std::size_t grain = 16384;
   if (threads == Threads::calling || n < 2 * grain) return f(std::size_t{0}, n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
-                    [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+  detail::parallel_ranges(n, grain, f);
 }
 
 // The finest level whose caps may be this wide, or -1 (overflow).

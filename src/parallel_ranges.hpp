@@ -1,0 +1,43 @@
+// parallel_ranges: oneTBB's parallel_for over [0, n), with the ordering it
+// guarantees spelled out in atomics that ThreadSanitizer can see.
+//
+// oneTBB orders the caller's writes before every range's body, and every
+// body before parallel_for returns. That ordering lives in libtbb's task
+// scheduler, and Debian's libtbb is not built with -fsanitize=thread, so TSan
+// does not see it: a worker fills its part of an output, the caller reads it
+// after the join, and TSan reports a race. tests/tsan.supp hides reports
+// whose stacks pass through libtbb, but the worker's stack is an old one by
+// the time the caller reads, and when TSan's history has lost it the report
+// has no libtbb frame to match (CI failed on exactly this, in the index's
+// threaded build). So every parallel loop of the library goes through here:
+// the caller's release store before the loop is acquired by each range, each
+// range's release increment is acquired by the caller after it. An atomic
+// read-modify-write continues the release sequence, so one counter carries
+// every range's writes. The cost is two atomic operations per range, and
+// ranges here are thousands of triangles.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+
+namespace glint::detail {
+
+// f(begin, end) over pieces of [0, n) of at least `grain`, on oneTBB's
+// workers and the calling thread. Returns after every piece has run; their
+// writes are visible to the caller (as they are by oneTBB, and now to TSan).
+template <class F>
+void parallel_ranges(std::size_t n, std::size_t grain, F&& f) {
+  std::atomic<std::size_t> ranges_done{0};
+  ranges_done.store(0, std::memory_order_release);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+    (void)ranges_done.load(std::memory_order_acquire);
+    f(r.begin(), r.end());
+    ranges_done.fetch_add(1, std::memory_order_release);
+  });
+  (void)ranges_done.load(std::memory_order_acquire);
+}
+
+}  // namespace glint::detail
