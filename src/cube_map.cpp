@@ -57,24 +57,36 @@ Range face_range(double cs, double cw, double radius) {
 
 }  // namespace
 
-CubeMap::CubeMap(std::uint32_t resolution) : r_(resolution), border_tangent_(std::size_t(resolution) + 1) {
+CubeMap::CubeMap(std::uint32_t resolution)
+    : r_(resolution), border_tangent_(std::size_t(resolution) + 1), first_step_(2 * std::size_t(resolution)) {
   for (std::uint32_t i = 0; i <= r_; ++i) border_tangent_[i] = std::tan(-kQuarter + double(i) * (kPi / 2) / double(r_));
   border_tangent_[0] = -1.0;
   border_tangent_[r_] = 1.0;
+  for (std::uint32_t b = 0, i = 0; b < 2 * r_; ++b) {
+    const double t = -1.0 + double(b) / double(r_);
+    while (i + 1 < r_ && t >= border_tangent_[i + 1]) ++i;
+    first_step_[b] = i;
+  }
 }
 
-// step_of(atan(t), R) for t in [-1, 1]: the last border at or below t. A
-// guess from an atan polynomial (Abramowitz & Stegun 4.4.47, within 1.2e-5
-// rad: the right cell but within that of a border, ~5% of guesses at R =
-// 4096), then the border tangents decide. tan is increasing on
-// [-pi/4, pi/4], so t >= tan(border) is angle >= border; both sides carry
-// ~1e-16 of rounding, within boxes()' 1e-9 pad.
+// step_of(atan(t), R) for t in [-1, 1]: the last border at or below t. tan
+// is increasing on [-pi/4, pi/4], so t >= tan(border) is angle >= border;
+// both sides carry ~1e-16 of rounding, within boxes()' 1e-9 pad. The guess
+// is the step at the start of t's bucket, which is t's step or the one below
+// (a bucket holds at most one border); the border tangents then decide, so
+// the answer is the last border at or below t whatever the guess (the
+// bucket's own rounding at its ends included). This replaced an atan
+// polynomial guess whose dependent chain of ten operations was 14% of an
+// index build.
 std::uint32_t CubeMap::step_of_tangent(double t) const {
-  const double t2 = t * t;
-  const double approx = t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
-  std::uint32_t i = step_of(approx, r_);
+  const double bucket = (t + 1.0) * double(r_);  // >= 0 for t >= -1, where truncation is floor
+  std::uint32_t i = first_step_[!(bucket > 0.0) ? 0 : std::min(std::size_t(bucket), first_step_.size() - 1)];
+  // The one border the bucket may hold, without a branch (it is passed about
+  // as often as not, so a branch would mispredict); border_tangent_[R] = 1
+  // exists, and is not a border to step past.
+  i += std::uint32_t(t >= border_tangent_[i + 1]) & std::uint32_t(i + 1 < r_);
+  while (i + 1 < r_ && t >= border_tangent_[i + 1]) ++i;  // rounding at the bucket's ends only
   while (i > 0 && t < border_tangent_[i]) --i;
-  while (i + 1 < r_ && t >= border_tangent_[i + 1]) ++i;
   return i;
 }
 

@@ -42,7 +42,9 @@ class CubeMap {
   std::uint32_t resolution() const { return r_; }
   std::uint32_t cell_count() const { return 6 * r_ * r_; }
   std::uint32_t cell(std::uint32_t face, std::uint32_t i, std::uint32_t j) const { return (face * r_ + j) * r_ + i; }
-  std::size_t table_bytes() const { return border_tangent_.size() * sizeof(double); }  // cell_of's table
+  std::size_t table_bytes() const {  // cell_of's tables
+    return border_tangent_.size() * sizeof(double) + first_step_.size() * sizeof(std::uint32_t);
+  }
 
   // The cell holding direction x (finite, not zero; any length). Found by
   // comparing the tangents x[u] / |x[axis]| with the cell borders' (no
@@ -67,6 +69,10 @@ class CubeMap {
 
   std::uint32_t r_;
   std::vector<double> border_tangent_;  // tan(-pi/4 + i (pi/2) / R), i = 0..R
+  // The step of each tangent -1 + b / R, b = 0..2R-1: a bucket of width 1/R
+  // in tangent, narrower than every step ((pi/2) / R or more, tan' >= 1), so
+  // at most one border falls inside it.
+  std::vector<std::uint32_t> first_step_;
 };
 
 }  // namespace glint::detail
