@@ -12,6 +12,12 @@
 // 2. End to end: wide `safe` triangles whose regions reach the rim, indexed
 //    with cells and the culled scan, queried at h on and near the rim and at
 //    random: the answers must be the scan's.
+// 3. The edge cases the reviews found: an edge from a far vertex nearly
+//    tangent to the circle (crossings from the line itself), and nearly
+//    parallel lines whose vertex lies near the circle, inside it or computed
+//    just outside it, where the vertex's error must refuse the cap (without
+//    the lift checks, or treating the just-outside vertex as outside, the
+//    cases fail).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -320,4 +326,41 @@ TEST_CASE("rim_region: an ill-conditioned vertex inside the circle gets no cap e
     b1 = std::nextafter(b1, 1.0f);
   }
   CHECK(found > 0);
+}
+
+// The plain path's wedge (two lines 128 float ulps apart in slope, their
+// vertex good to ~1e-8), its vertex now computed just outside the circle
+// (|q| - 1 below 5e-9): the true vertex may be inside, where its lift is a
+// point of the region that neither the rim crossings nor the other vertices
+// stand in for, so the vertex must be bounded as the rim point q/|q| (within
+// e + |q| - 1 of it) and, with that error, gets no cap. Skipping it as
+// outside the circle gave a cap.
+TEST_CASE("rim_region: an ill-conditioned vertex computed just outside the circle gets no cap") {
+  int found = 0;
+  // Many slopes (each its own lattice of vertices), each wedge walked up
+  // from inside the circle (both intercepts together, ~7e-8 of |q| a step)
+  // until the vertex leaves the window: a crossing lands in it about one
+  // time in fourteen.
+  for (int slope = 0; slope < 400; ++slope) {
+    float k1 = 0.01f + 1e-5f * float(slope);
+    const float k0 = k1;
+    for (int i = 0; i < 128; ++i) k1 = std::nextafter(k1, 1.0f);
+    const Wedge wedge{.k0 = k0, .k1 = k1};
+    float b0 = 0.9975f, b1 = b0;
+    while (wedge.vertex(b0, b1).x < -0.3) b1 = std::nextafter(b1, 0.0f);
+    while (wedge.vertex(b0, b1).x > 0.3) b1 = std::nextafter(b1, 1.0f);
+    for (int step = 0; step < 100000; ++step) {
+      const dvec2 v = wedge.vertex(b0, b1);
+      const double outside = glm::length(v) - 1;
+      if (outside > 5e-9) break;
+      if (outside > 0) {
+        wedge.require_refused(b0, b1, v, -outside);
+        ++found;
+      }
+      b0 = std::nextafter(b0, 1.0f);
+      b1 = std::nextafter(b1, 1.0f);
+    }
+  }
+  MESSAGE("found ", found);
+  CHECK(found >= 5);
 }
