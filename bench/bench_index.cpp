@@ -137,6 +137,21 @@ void build(benchmark::State& state, Method m, int level) {
   if (level < 0) state.counters["median_spread_degrees"] = median_spread_degrees(s.tris);
 }
 
+// The build on one ISA (the "and say what it is on AVX2"): the
+// filing caps, the prepare kernels and the scan blocks all run that ISA's
+// kernels. Only the time; build above reports the index's shape.
+void build_on(benchmark::State& state, Method m, Isa isa, int level) {
+  const auto& s = scene(level);
+  (void)prepared_of(m, level);  // cached before timing, on the default ISA
+  force_isa(isa);
+  for (auto _ : state) {
+    NormalIndex index = NormalIndex::build(m, s.tris.view());
+    benchmark::DoNotOptimize(index);
+  }
+  reset_isa();
+  state.counters["triangles"] = double(s.tris.size());
+}
+
 // The same build with IndexOptions::threads = Threads::all on at most
 // `threads` oneTBB threads (the calling one included), against build above.
 void build_threaded(benchmark::State& state, Method m, int level, int threads) {
@@ -194,6 +209,11 @@ void register_index() {
       benchmark::RegisterBenchmark(("index/" + method + "/build_threads:2/" + n).c_str(), build_threaded, m, level, 2)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
+      // The build on AVX2 too, where the widest ISA is another (AVX-512).
+      const auto isas = supported_isas();
+      if (level >= 7 && isas.front() != Isa::avx2 && std::find(isas.begin(), isas.end(), Isa::avx2) != isas.end())
+        benchmark::RegisterBenchmark(("index/" + method + "/avx2/build/" + n).c_str(), build_on, m, Isa::avx2, level)
+            ->Unit(benchmark::kMillisecond);
       for (Isa isa : supported_isas()) {
         const std::string prefix = "index/" + method + "/" + std::string(to_string(isa)) + "/";
         benchmark::RegisterBenchmark((prefix + "query/" + n).c_str(), query, m, isa, level)

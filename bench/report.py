@@ -154,8 +154,9 @@ def index_targets(md, rows, isas, best):
     md.append("|---|---|---|")
     for m in ("safe", "exact"):
         for n in (983040, 7864320):
-            b = rows.get(f"index/{m}/build/{n}")
             for isa in [i for i in ("avx512", "avx2") if i in isas]:
+                # The build on that ISA: build/ runs the widest, avx2/build/ AVX2 where it is not.
+                b = rows.get(f"index/{m}/{isa}/build/{n}") or (rows.get(f"index/{m}/build/{n}") if isa == best else None)
                 sc = rows.get(f"index/{m}/{isa}/scan/{n}")
                 if b and sc:
                     ratio = real_us(b) / real_us(sc)
