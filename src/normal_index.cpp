@@ -180,7 +180,7 @@ std::uint32_t default_finest(const AlignedArray<detail::StoredCap>& caps) {
 }
 
 // f(begin, end) over [0, n) in pieces: on the calling thread, or on
-// oneTBB's workers (pieces of at least 16384).
+// oneTBB's workers (pieces of 8192 or more: ranges over 16384 are halved).
 template <class F>
 void for_ranges(std::size_t n, Threads threads, F&& f) {
   constexpr std::size_t grain = 16384;

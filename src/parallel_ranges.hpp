@@ -10,11 +10,15 @@
 // the time the caller reads, and when TSan's history has lost it the report
 // has no libtbb frame to match (CI failed on exactly this, in the index's
 // threaded build). So every parallel loop of the library goes through here:
-// the caller's release store before the loop is acquired by each range, each
-// range's release increment is acquired by the caller after it. An atomic
-// read-modify-write continues the release sequence, so one counter carries
-// every range's writes. The cost is two atomic operations per range, and
-// ranges here are thousands of triangles.
+// the caller's release store of `started` is acquired by each range, and each
+// range's release increment of `done` is acquired by the caller after the
+// loop (a read-modify-write continues the release sequence, so one counter
+// carries every range's writes). Two atomics, not one: a range acquires only
+// what the caller released, never another range's increment, so TSan still
+// sees two ranges that touch the same memory as unordered, as they are. The
+// increment runs even when f throws (the caller then unwinds through what
+// the ranges wrote). The cost is two atomic operations per range, and a range
+// here is hundreds to thousands of triangles.
 #pragma once
 
 #include <atomic>
@@ -25,19 +29,27 @@
 
 namespace glint::detail {
 
-// f(begin, end) over pieces of [0, n) of at least `grain`, on oneTBB's
-// workers and the calling thread. Returns after every piece has run; their
-// writes are visible to the caller (as they are by oneTBB, and now to TSan).
+// f(begin, end) over pieces of [0, n), on oneTBB's workers and the calling
+// thread; a piece is split only while it is longer than `grain` (oneTBB
+// halves it, so pieces of a longer [0, n) are grain / 2 or more). Returns
+// after every piece has run; their writes are visible to the caller (as
+// they are by oneTBB, and now to TSan).
 template <class F>
 void parallel_ranges(std::size_t n, std::size_t grain, F&& f) {
-  std::atomic<std::size_t> ranges_done{0};
-  ranges_done.store(0, std::memory_order_release);
+  std::atomic<bool> started{false};
+  std::atomic<std::size_t> done{0};
+  started.store(true, std::memory_order_release);
+  done.store(0, std::memory_order_release);  // (TSan: no clock left at this stack address by an earlier call)
+  struct Finished {
+    std::atomic<std::size_t>& done;
+    ~Finished() { done.fetch_add(1, std::memory_order_release); }
+  };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
-    (void)ranges_done.load(std::memory_order_acquire);
+    (void)started.load(std::memory_order_acquire);
+    const Finished finished{done};
     f(r.begin(), r.end());
-    ranges_done.fetch_add(1, std::memory_order_release);
   });
-  (void)ranges_done.load(std::memory_order_acquire);
+  (void)done.load(std::memory_order_acquire);
 }
 
 }  // namespace glint::detail

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "src/cube_map.hpp"
 
@@ -110,5 +111,45 @@ TEST_CASE("cube map: cell_of is the cell of the direction's face angles") {
     CHECK(wrong == 0);
     CHECK(checked > 200000);
     MESSAGE("r = ", r, ": ", checked, " checked, ", near_border, " within 1e-13 rad of a border");
+  }
+}
+
+// The step itself, exactly: on face +x a direction (1, t, 0) has tangent t
+// with no rounding, and its step must be the number of the borders
+// tan(-pi/4 + i (pi/2) / R), i = 1..R-1, at or below t, computed here as the
+// map computes them (the same expression, so the same doubles). No
+// exclusion: t on a border, one ulp either side, on the ends of the lookup
+// table's buckets (-1 + b / R) and one ulp either side, and at -1, -0, +0,
+// +-1e-20 and 1 (where t + 1 rounds to a bucket end that is a border: only
+// the search's correcting loop gets those right).
+TEST_CASE("cube map: the step along a face is the count of borders at or below the tangent, exactly") {
+  constexpr double kQuarter = 3.14159265358979323846 / 4;
+  for (std::uint32_t r : {1u, 2u, 3u, 4u, 7u, 64u, 175u, 1000u, 4096u}) {
+    CAPTURE(r);
+    const CubeMap map(r);
+    std::vector<double> border(r + 1);
+    for (std::uint32_t i = 0; i <= r; ++i) border[i] = std::tan(-kQuarter + double(i) * (3.14159265358979323846 / 2) / double(r));
+    border[0] = -1.0;
+    border[r] = 1.0;
+    std::vector<double> ts = {-1.0, -0.0, 0.0, 1e-20, -1e-20, 1.0, -1e-300, 1e-300};
+    const auto around = [&](double t) {
+      for (double x : {std::nextafter(t, -2.0), t, std::nextafter(t, 2.0)})
+        if (x >= -1.0 && x <= 1.0) ts.push_back(x);
+    };
+    for (std::uint32_t i = 0; i <= r; ++i) around(border[i]);
+    for (std::uint32_t b = 0; b <= 2 * r; ++b) around(-1.0 + double(b) / double(r));
+    std::size_t wrong = 0;
+    for (const double t : ts) {
+      // The last i in [0, R-1] with border[i] <= t: count the borders 1..R-1 at or below t.
+      std::uint32_t expected = 0;
+      for (std::uint32_t i = 1; i < r; ++i) expected += border[i] <= t;
+      const std::uint32_t got = map.cell_of(1.0, t, 0.0);
+      const std::uint32_t want = map.cell(0, expected, map.cell_of(1.0, 0.0, 0.0) / r % r);
+      if (got != want && ++wrong <= 5) {
+        CAPTURE(t);
+        CHECK(got == want);
+      }
+    }
+    CHECK(wrong == 0);
   }
 }
