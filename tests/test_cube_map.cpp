@@ -1,11 +1,14 @@
-// The cube map's cell lookup (src/cube_map.hpp): cell_of must be the cell of
-// the direction's two face angles, found from the border tangents, for every
-// resolution the index uses. Checked against an independent lookup in long
-// double (atan2 of the direction, binary search of the borders' angles),
-// over random directions and directions placed on cell borders and a few
-// ulps either side of them, where a wrong guess from the bucket table would
-// show. Within ~1e-15 rad of a border the two may differ by rounding (boxes()
-// pads by 1e-9); those directions are told apart and only counted.
+// The cube map's cell lookup (src/cube_map.hpp).
+// 1. cell_of must be the cell of the direction's two face angles, for every
+//    resolution the index uses: checked against an independent lookup in
+//    long double (atan2 of the direction, the borders' angles), over random
+//    directions and directions 1e-12 and 1e-9 (in tangent) either side of
+//    every border. Within 1e-13 rad of a border or a face seam the two may
+//    differ by rounding (boxes() pads by 1e-9): those directions are only
+//    counted.
+// 2. The step along a face exactly, against the same computed border
+//    tangents, with no exclusion: on borders, on the bucket table's ends and
+//    one ulp either side, where only the search's correcting loop is right.
 #include <doctest/doctest.h>
 
 #include <algorithm>
