@@ -4,6 +4,8 @@
 #include "scan_blocks.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bitset>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -86,6 +88,59 @@ std::uint64_t curve_key(const double c[3]) {
   return face << 20 | key;
 }
 
+// Radius classes. Sorting by radius first keeps a block's members alike in
+// width, but an octave with few members spreads its blocks over the sphere:
+// the 202K dragon's 64 narrowest caps (under 0.12 degrees) made one block of
+// radius 2.5 rad, scanned by most h. Neighbouring octaves are merged
+// into one class where that narrows the blocks more than it widens their
+// members, by the estimate below: a block of a class of `count` members,
+// whose centres occupy `cells` of the 96 coarse cells (cube face and a 4 x 4
+// Hilbert cell), covers about 64 / count of that area, so its centres lie
+// within the cap of that area, and its radius is that cap's plus the widest
+// member's; a uniform h scans it with the chance (1 - cos R) / 2. The
+// classes minimize the sum of count times that chance (a partition of the
+// octaves into runs, by dynamic programming). The spread counts twice:
+// Hilbert blocks are not discs. On the 202K dragon a random h scanned 8.2K
+// triangles of blocks before, 7.6K after; on 2CylinderEngine 4.6K, 3.3K
+// (docs/index.md §1, "The scan's blocks").
+constexpr std::size_t kOctaves = 32, kCoarseCells = 96;
+struct OctaveStats {
+  std::size_t count = 0;
+  double widest = 0;  // the largest widened radius
+  std::bitset<kCoarseCells> cells;
+};
+std::size_t coarse_cell(std::uint64_t curve) {  // curve_key's face and top four bits
+  return std::size_t(curve >> 20) * 16 + std::size_t(curve >> 16 & 15);
+}
+double class_cost(std::size_t count, double widest, std::size_t cells) {
+  const double share = std::min(1.0, double(kScanBlockSize) * double(cells) / (double(count) * kCoarseCells));
+  const double radius = std::min(kPi, 2 * std::acos(1 - 2 * share) + widest);
+  return double(count) * (1 - std::cos(radius)) / 2;
+}
+// class_of[o]: the class of octave o (its lowest octave), for the octaves in use.
+std::array<std::uint8_t, kOctaves> radius_classes(const std::array<OctaveStats, kOctaves>& octaves) {
+  std::vector<std::size_t> used;
+  for (std::size_t o = 0; o < kOctaves; ++o)
+    if (octaves[o].count > 0) used.push_back(o);
+  const std::size_t m = used.size();
+  std::vector<double> best(m + 1, 0);
+  std::vector<std::size_t> start(m + 1, 0);  // the best partition of used[0, j) ends with used[start[j], j)
+  for (std::size_t j = 1; j <= m; ++j) {
+    best[j] = INFINITY;
+    std::bitset<kCoarseCells> cells;
+    std::size_t count = 0;
+    for (std::size_t i = j; i-- > 0;) {
+      cells |= octaves[used[i]].cells, count += octaves[used[i]].count;
+      const double cost = best[i] + class_cost(count, octaves[used[j - 1]].widest, cells.count());
+      if (cost < best[j]) best[j] = cost, start[j] = i;
+    }
+  }
+  std::array<std::uint8_t, kOctaves> class_of{};
+  for (std::size_t j = m; j > 0; j = start[j])
+    for (std::size_t k = start[j]; k < j; ++k) class_of[used[k]] = std::uint8_t(used[start[j]]);
+  return class_of;
+}
+
 glm::dvec3 centre_of(const Cap& c) { return {c.centre[0], c.centre[1], c.centre[2]}; }
 
 // A unit centre for a block's cap that makes its radius max angle(C, c_i) +
@@ -163,6 +218,9 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;  // (key, triangle)
   std::vector<std::uint32_t> tail, always;
   keyed.reserve(n);
+  constexpr std::size_t kRoutes = 3;  // prepared::Route: main_pass, to_cone, to_exact
+  static_assert(prepared::to_exact + 1 == kRoutes);
+  std::array<std::array<OctaveStats, kOctaves>, kRoutes> stats{};
   for (std::size_t t = 0; t < n; ++t) {
     if (always_hit(tris, t)) {
       always.push_back(std::uint32_t(t));
@@ -176,12 +234,22 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
     const Cap c = cap.widened();
     // Octaves of the radius, 2^-20 rad and below in the first.
     const std::uint64_t octave = std::uint64_t(std::clamp(std::ilogb(c.radius) + 21, 0, 31));
-    keyed.emplace_back(std::uint64_t(filings.route[t]) << 40 | octave << 32 | curve_key(c.centre), std::uint32_t(t));
+    const std::uint64_t curve = curve_key(c.centre);
+    OctaveStats& o = stats[filings.route[t]][octave];
+    ++o.count, o.widest = std::max(o.widest, c.radius), o.cells.set(coarse_cell(curve));
+    keyed.emplace_back(std::uint64_t(filings.route[t]) << 40 | octave << 32 | curve, std::uint32_t(t));
   }
   // No block to make (every triangle without one cap, or always hit): the
   // plain scan, whose positions are the triangles (scan_blocks() == 0 says
   // so; the always-hit ones are scanned with the rest).
   if (keyed.empty()) return plain(n);
+  // Each octave's key becomes its radius class's (above).
+  std::array<std::array<std::uint8_t, kOctaves>, kRoutes> class_of;
+  for (std::size_t r = 0; r < kRoutes; ++r) class_of[r] = radius_classes(stats[r]);
+  for (auto& [key, t] : keyed) {
+    const std::uint64_t route = key >> 40, octave = key >> 32 & 255;
+    key = route << 40 | std::uint64_t(class_of[route][octave]) << 32 | (key & 0xffffffff);
+  }
   std::sort(keyed.begin(), keyed.end());
 
   ScanBlocks s;

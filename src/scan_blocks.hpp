@@ -55,7 +55,8 @@ struct ScanBlocks {
   std::size_t bytes() const;
 
   // The scan order and blocks for the triangles of `filings` (filed for
-  // `method`): those with one cap grouped by route, sorted by the cap's radius (octaves), then by where
+  // `method`): those with one cap grouped by route, sorted by the cap's radius class (octaves,
+  // merged by an estimate of the blocks' spread: scan_blocks.cpp), then by where
   // its centre lies (cube face, Hilbert order on a 1024 x 1024 grid), cut into
   // blocks within each route, each with a cap measured from a centre that
   // makes it narrow (the members' minimax); the rest (no cap, or two pieces

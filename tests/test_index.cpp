@@ -47,8 +47,8 @@ Soup from_mesh(const std::vector<glm::vec3>& normals, const std::vector<std::uin
   return s;
 }
 
-Soup tiled_sphere() {
-  const auto m = glint::tools::bumpy_sphere(5);  // 20,480 triangles
+Soup tiled_sphere(int level = 5) {  // 20 * 4^level triangles: 20,480
+  const auto m = glint::tools::bumpy_sphere(level);
   return from_mesh(m.normals, m.indices);
 }
 
@@ -248,8 +248,12 @@ void check_spots(const Soup& soup, Method method, int random_count, int rescan, 
 }  // namespace
 
 TEST_CASE("index: query equals the detect scan on the tiled sphere, every ISA") {
+  // The automatic plan (at 20K triangles the culled scan) and the cells at
+  // their default resolution.
   const Soup s = tiled_sphere();
-  for (Method m : {Method::safe, Method::exact}) check_queries(s, m, {}, 1200, 16);
+  for (Method m : {Method::safe, Method::exact})
+    for (const glint::IndexPlan plan : {glint::IndexPlan::automatic, glint::IndexPlan::cells})
+      check_queries(s, m, {0, plan}, 1200, 16);
 }
 
 TEST_CASE("index: query equals the detect scan on the bunny, every ISA") {
@@ -377,7 +381,7 @@ TEST_CASE("index: query_spot equals the place scan for shininess 8, 64 and 512, 
 TEST_CASE("index: a query touches a small part of the mesh, within twice the prepared memory") {
   const Soup s = tiled_sphere();
   for (Method m : {Method::safe, Method::exact}) {
-    const NormalIndex index = NormalIndex::build(m, s.view());
+    const NormalIndex index = NormalIndex::build(m, s.view(), {0, glint::IndexPlan::cells});
     const glint::Prepared prepared = glint::prepare(m, s.view());
     CAPTURE(glint::to_string(m));
     CHECK(index.overflow_count() * 200 < s.size());
@@ -516,10 +520,6 @@ TEST_CASE("index: the scan strategy answers as the scans and says so") {
       }
     }
   }
-  // The default scene's smooth spheres keep cells.
-  const Soup sphere = tiled_sphere();
-  CHECK(NormalIndex::build(Method::safe, sphere.view()).strategy() == glint::IndexStrategy::cells);
-  CHECK(NormalIndex::build(Method::exact, sphere.view()).strategy() == glint::IndexStrategy::cells);
 }
 
 // The culled scan (IndexPlan::culled_scan, src/scan_blocks.cpp): a block is
@@ -646,7 +646,10 @@ TEST_CASE("index: query_spot with the culled scan equals the place scan") {
 }
 
 TEST_CASE("index: plans and the automatic rule") {
-  const Soup noisy = noisy_sphere(5, 0.3, 3), sphere = tiled_sphere();
+  // The default scene's sphere (327K triangles; the emulated run skips it).
+  // At 20K-82K triangles the culled scan is chosen, and measured 1.6-2.9x
+  // faster than the cells (docs/index.md §1, "The scan's blocks").
+  const Soup noisy = noisy_sphere(5, 0.3, 3), sphere = small() ? Soup{} : tiled_sphere(7);
   for (Method m : {Method::safe, Method::exact}) {
     CAPTURE(glint::to_string(m));
     // The noisy sphere (normals turned up to 17 degrees): cells cannot pay
@@ -655,10 +658,12 @@ TEST_CASE("index: plans and the automatic rule") {
     CHECK(automatic.strategy() == glint::IndexStrategy::scan);
     CHECK(automatic.scan_blocks() > 0);
     CHECK(automatic.resolution() == 0);
-    // The smooth tiled sphere keeps cells, and no blocks.
-    const NormalIndex cells = NormalIndex::build(m, sphere.view());
-    CHECK(cells.strategy() == glint::IndexStrategy::cells);
-    CHECK(cells.scan_blocks() == 0);
+    // The smooth sphere keeps cells, and no blocks.
+    if (!small()) {
+      const NormalIndex cells = NormalIndex::build(m, sphere.view());
+      CHECK(cells.strategy() == glint::IndexStrategy::cells);
+      CHECK(cells.scan_blocks() == 0);
+    }
     // Forced plans.
     const NormalIndex plain = NormalIndex::build(m, noisy.view(), {0, glint::IndexPlan::plain_scan});
     CHECK(plain.strategy() == glint::IndexStrategy::scan);

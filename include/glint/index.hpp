@@ -37,7 +37,8 @@ namespace glint {
 // wide smooth facets, small meshes: a tail of wide caps forces the cells
 // coarse), the index keeps every other triangle prepared in an order where
 // neighbours have similar caps (grouped by prepared route, then by cap
-// radius in octaves, then by the cap centre's cube face and Hilbert index),
+// radius class: octaves, merged where their blocks would spread too wide;
+// then by the cap centre's cube face and Hilbert index),
 // cut into blocks of 64 with one bounding cap each; a query tests the
 // blocks' caps against h (a float squared chord each), scans only the
 // blocks whose cap holds h, plus a tail of the triangles with no single cap,
