@@ -70,7 +70,9 @@ constexpr double kScanMargin = 4.0;
 // triangles (AVX-512, docs/index.md §1) safe's culled scan promised 0.34 of
 // the cells' estimate and measured 0.37-0.48 of their time; exact's promised
 // 0.38 and measured the same time as the cells (the cells' estimate is ~5x
-// high for exact on smooth meshes).
+// high for exact on smooth meshes). Both before the radius classes of
+// src/scan_blocks.cpp; since, the culled scan is chosen and faster for both
+// methods at 61K, and kept for safe at 245K (docs/index.md §1).
 constexpr double kBlocksMargin[2] = {0.5, 0.25};  // safe, exact
 // What that estimate leaves out: the culled scan's hits come in scan order
 // and are sorted (sort_by_bitmap, about 4 ns a hit), which the plain scan's

@@ -41,17 +41,20 @@ std::size_t RankedIds::bytes() const {
 // each comparison (about 2 ns an entry on the 202K dragon, 924 always-hit
 // triangles and ~190 others a query), and a search for each hit's place
 // mispredicted its loop exits.
-void RankedIds::merge_into(std::vector<std::uint32_t>& hits) const {
-  if (size_ == 0) return;
-  const std::size_t h = hits.size(), total = h + size_;
+namespace {
+
+// The merge itself, inlined into each of the two entry points below.
+[[gnu::always_inline]] inline void merge(const RankedIds& ids, const std::uint32_t* more, std::size_t size,
+                                         std::vector<std::uint32_t>& hits) {
+  constexpr std::size_t kCopy = RankedIds::kCopy;
+  const std::size_t h = hits.size(), total = h + size;
   thread_local std::vector<std::uint32_t> merged;
   if (merged.size() < total + kCopy) merged.resize(total + kCopy);
   std::uint32_t* const out = merged.data();
-  const std::uint32_t* const more = ids_.data();
   std::size_t taken = 0;  // ids placed so far
   for (std::size_t j = 0; j < h; ++j) {
     const std::uint32_t t = hits[j];
-    const std::size_t r = rank(t);
+    const std::size_t r = ids.rank(t);
     assert(r >= taken && (j == 0 || hits[j - 1] < t));  // ascending hits (else r - taken wraps)
     std::memcpy(out + taken + j, more + taken, kCopy * sizeof(std::uint32_t));
     if (r - taken > kCopy)
@@ -59,9 +62,36 @@ void RankedIds::merge_into(std::vector<std::uint32_t>& hits) const {
     out[j + r] = t;
     taken = r;
   }
-  std::memcpy(out + taken + h, more + taken, (size_ - taken) * sizeof(std::uint32_t));
+  std::memcpy(out + taken + h, more + taken, (size - taken) * sizeof(std::uint32_t));
   hits.resize(total);
   std::memcpy(hits.data(), out, total * sizeof(std::uint32_t));
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+// The library is built for any x86-64, where __builtin_popcountll is a
+// call into libgcc (2.7% of a safe query on the 202K dragon, perf): the
+// same merge with the popcnt instruction, where the CPU has it.
+[[gnu::target("popcnt")]] void merge_popcnt(const RankedIds& ids, const std::uint32_t* more, std::size_t size,
+                                             std::vector<std::uint32_t>& hits) {
+  merge(ids, more, size, hits);
+}
+bool has_popcnt() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("popcnt") != 0;
+  }();
+  return has;
+}
+#endif
+
+}  // namespace
+
+void RankedIds::merge_into(std::vector<std::uint32_t>& hits) const {
+  if (size_ == 0) return;
+#if defined(__x86_64__) || defined(__i386__)
+  if (has_popcnt()) return merge_popcnt(*this, ids_.data(), size_, hits);
+#endif
+  merge(*this, ids_.data(), size_, hits);
 }
 
 }  // namespace glint::detail

@@ -23,7 +23,7 @@ class RankedIds {
   std::size_t bytes() const;
 
   // How many of the ids are below t (t < n).
-  std::size_t rank(std::uint32_t t) const {
+  [[gnu::always_inline]] std::size_t rank(std::uint32_t t) const {
     if (size_ == 0) return 0;  // (no table)
     const std::size_t w = t >> 6;
     const std::uint64_t below = (std::uint64_t{1} << (t & 63)) - 1;

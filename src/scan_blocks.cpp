@@ -63,7 +63,8 @@ constexpr int kCostDirections = 128;
 // across the face at its power-of-two borders, and the 64 positions of a
 // block straddled those jumps: on the 202K-triangle dragon a random h
 // scanned 10.7K triangles of its blocks, against 7.1K in Hilbert order (and
-// 6.3K with block_centre's steps; docs/index.md §1).
+// 6.3K with block_centre's steps, all before the radius classes below;
+// docs/index.md §1).
 std::uint64_t curve_key(const double c[3]) {
   const double m[3] = {std::fabs(c[0]), std::fabs(c[1]), std::fabs(c[2])};
   int axis = 0;
@@ -113,7 +114,8 @@ std::size_t coarse_cell(std::uint64_t curve) {  // curve_key's face and top four
   return std::size_t(curve >> 20) * 16 + std::size_t(curve >> 16 & 15);
 }
 double class_cost(std::size_t count, double widest, std::size_t cells) {
-  const double share = std::min(1.0, double(kScanBlockSize) * double(cells) / (double(count) * kCoarseCells));
+  // (A class of fewer than 64 is one block, over all its cells.)
+  const double share = double(cells) / kCoarseCells * std::min(1.0, double(kScanBlockSize) / double(count));
   const double radius = std::min(kPi, 2 * std::acos(1 - 2 * share) + widest);
   return double(count) * (1 - std::cos(radius)) / 2;
 }
@@ -233,7 +235,8 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
     }
     const Cap c = cap.widened();
     // Octaves of the radius, 2^-20 rad and below in the first.
-    const std::uint64_t octave = std::uint64_t(std::clamp(std::ilogb(c.radius) + 21, 0, 31));
+    // (A stored cap's radius is finite and at least the widening's 5e-7.)
+    const std::uint64_t octave = std::uint64_t(std::clamp(c.radius > 0 ? std::ilogb(c.radius) + 21 : 0, 0, 31));
     const std::uint64_t curve = curve_key(c.centre);
     OctaveStats& o = stats[filings.route[t]][octave];
     ++o.count, o.widest = std::max(o.widest, c.radius), o.cells.set(coarse_cell(curve));
@@ -258,13 +261,17 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
   s.always = RankedIds(always, n);
   for (std::size_t k = 0; k < keyed.size(); ++k) s.order[k] = keyed[k].second;
   std::copy(tail.begin(), tail.end(), s.order.begin() + std::ptrdiff_t(s.blocked));
-  // Blocks of kScanBlockSize positions, in groups of one route.
+  // Blocks of up to kScanBlockSize positions of one radius class, in groups
+  // of one route.
   for (std::size_t k = 0; k < s.blocked;) {
     const std::uint8_t route = filings.route[s.order[k]];
     if (s.groups.empty() || s.groups.back().route != route)
       s.groups.push_back({route, std::uint32_t(s.first.size()), std::uint32_t(s.first.size()), 0});
     std::size_t end = k + 1;
-    while (end < s.blocked && end - k < kScanBlockSize && filings.route[s.order[end]] == route) ++end;
+    // (Cut at a class's end too: its last Hilbert cells and the next
+    // class's first lie on opposite cube faces.)
+    const std::uint64_t kind = keyed[k].first >> 32;  // route and radius class
+    while (end < s.blocked && end - k < kScanBlockSize && keyed[end].first >> 32 == kind) ++end;
     s.first.push_back(std::uint32_t(k));
     s.groups.back().end_block = std::uint32_t(s.first.size());
     k = end;

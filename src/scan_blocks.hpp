@@ -71,7 +71,7 @@ struct ScanBlocks {
   // same floats the same way; the query relies on it).
   void bind(const Prepared& prepared);
   // A query's estimated cost in prepared-scan triangles of `method`, over a
-  // fixed set of 256 directions spread evenly on the sphere.
+  // fixed set of 128 directions spread evenly on the sphere.
   double estimated_cost(Method method) const;
 };
 

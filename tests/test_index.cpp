@@ -145,6 +145,8 @@ std::vector<glm::vec3> probe_directions(const Soup& s, std::uint32_t resolution,
     p[3 - a - b] = float(glint::test::uniform(rng, -1, 1));
     h.push_back(p * float(glint::test::log_uniform(rng, 1e-3, 1e3)));
   }
+  // (The scans have no cells: the corners and edges of R = 16's then.)
+  if (resolution == 0) resolution = 16;
   const double step = (kPi / 2) / resolution;
   for (int i = 0; i < random_count / 4; ++i) {  // cell corners and cell edges
     const int face = glint::test::uniform_int(rng, 6);
@@ -373,7 +375,8 @@ TEST_CASE("index: exact at explicit resolutions, the coarsest and finer than the
 }
 
 TEST_CASE("index: query_spot equals the place scan for shininess 8, 64 and 512, every ISA") {
-  check_spots(tiled_sphere(), Method::safe, 150, 16);
+  for (const glint::IndexPlan plan : {glint::IndexPlan::automatic, glint::IndexPlan::cells})
+    check_spots(tiled_sphere(), Method::safe, 150, 16, {0, plan});
   check_spots(bunny(), Method::exact, 150, 16);
   check_spots(random_soup(4), Method::safe, 150, 16);
 }
@@ -646,10 +649,12 @@ TEST_CASE("index: query_spot with the culled scan equals the place scan") {
 }
 
 TEST_CASE("index: plans and the automatic rule") {
-  // The default scene's sphere (327K triangles; the emulated run skips it).
-  // At 20K-82K triangles the culled scan is chosen, and measured 1.6-2.9x
-  // faster than the cells (docs/index.md §1, "The scan's blocks").
-  const Soup noisy = noisy_sphere(5, 0.3, 3), sphere = small() ? Soup{} : tiled_sphere(7);
+  // The level-7 sphere (327K triangles, the demo's; the emulated run skips
+  // it) keeps cells; at 20K-82K triangles the culled scan is chosen, and
+  // measured 1.6-2.9x faster than the cells (docs/index.md §1, "The scan's
+  // blocks").
+  const Soup noisy = noisy_sphere(5, 0.3, 3), small_sphere = tiled_sphere(),
+             sphere = small() ? Soup{} : tiled_sphere(7);
   for (Method m : {Method::safe, Method::exact}) {
     CAPTURE(glint::to_string(m));
     // The noisy sphere (normals turned up to 17 degrees): cells cannot pay
@@ -658,7 +663,10 @@ TEST_CASE("index: plans and the automatic rule") {
     CHECK(automatic.strategy() == glint::IndexStrategy::scan);
     CHECK(automatic.scan_blocks() > 0);
     CHECK(automatic.resolution() == 0);
-    // The smooth sphere keeps cells, and no blocks.
+    const NormalIndex culled = NormalIndex::build(m, small_sphere.view());
+    CHECK(culled.strategy() == glint::IndexStrategy::scan);
+    CHECK(culled.scan_blocks() > 0);
+    // The large smooth sphere keeps cells, and no blocks.
     if (!small()) {
       const NormalIndex cells = NormalIndex::build(m, sphere.view());
       CHECK(cells.strategy() == glint::IndexStrategy::cells);

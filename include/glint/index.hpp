@@ -35,7 +35,8 @@ namespace glint {
 //
 // The culled scan. Where cells cannot pay off (noisy scans, CAD parts with
 // wide smooth facets, small meshes: a tail of wide caps forces the cells
-// coarse), the index keeps every other triangle prepared in an order where
+// coarse), or the culled scan is simply faster (smooth meshes up to about
+// 250K triangles: a cell visit costs more than a few blocks), the index keeps every other triangle prepared in an order where
 // neighbours have similar caps (grouped by prepared route, then by cap
 // radius class: octaves, merged where their blocks would spread too wide;
 // then by the cap centre's cube face and Hilbert index),
