@@ -193,7 +193,7 @@ def index_targets(md, rows, isas, best):
               "upper bound of asin, cells from border tangents: docs/index.md §2), and the records are written once "
               "to uninitialised memory, but the build still runs the three prepare kernels (about 34 scans at their "
               "in-cache rates), proves the caps in double precision (now 8 triangles at a time on AVX-512, 4 on "
-              "AVX2: `kernels/simd/filing.hpp`; about a third of the time), finds each cap's cell (a sixth), and "
+              "AVX2: `kernels/simd/filing.hpp`; about a third of the time), finds each cap's cell (about a seventh by perf), and "
               "first-touches 40 fresh bytes per triangle while scattering them into cells (tens of scans on this "
               "VM). Ten scans (4 ns a triangle at 1M) is less than writing the index's 41 bytes per triangle "
               "to fresh memory costs here; threads (`IndexOptions::threads`; the `index/<method>/build_threads:2` "
@@ -212,7 +212,10 @@ def index_targets(md, rows, isas, best):
               "merging in the triangles every h hits (a corner normal zero or not finite, about 1 ns each: 924 of "
               "the 202K dragon's 1,115 hits a query, 432 of the 48K dragon's 550; they are never scanned). The "
               "culled scan keeps the prepared data and a copy of the normals: about 2.5× the prepared data for "
-              "`safe`, 1.9× for `exact`.")
+              "`safe`, 1.9× for `exact`. Most of what the blocks scan on the 202K dragon is the caps themselves: "
+              "a random h lies in 2,583 `safe` caps of blocked triangles and only 159 of them accept it "
+              "(their regions are long and thin, 1/10 to 1/200 of their cap's area); cutting the regions into "
+              "pieces was measured and dropped (docs/index.md §1, \"The scan's blocks\").")
     md.append("- **≥ 0.9× with the plain scan, small meshes.** The query runs the same prepared frames as "
               "the scan, with the verdicts written as bits instead of bytes, and turns the set bits into "
               "ascending indices (docs/index.md §1, \"The scan's hits\"). What it pays over the `scan` "
