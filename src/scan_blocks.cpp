@@ -102,8 +102,9 @@ std::uint64_t curve_key(const double c[3]) {
 // classes minimize the sum of count times that chance (a partition of the
 // octaves into runs, by dynamic programming). The spread counts twice:
 // Hilbert blocks are not discs. On the 202K dragon a random h scanned 8.2K
-// triangles of blocks before, 7.6K after; on 2CylinderEngine 4.6K, 3.3K
-// (docs/index.md §1, "The scan's blocks").
+// triangles of blocks before, 7.6K after, 7.1K with blocks also cut at each
+// face's end (plan); on 2CylinderEngine 4.6K, 3.3K, 2.9K (docs/index.md §1,
+// "The scan's blocks").
 constexpr std::size_t kOctaves = 32, kCoarseCells = 96;
 struct OctaveStats {
   std::size_t count = 0;
@@ -261,17 +262,19 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
   s.always = RankedIds(always, n);
   for (std::size_t k = 0; k < keyed.size(); ++k) s.order[k] = keyed[k].second;
   std::copy(tail.begin(), tail.end(), s.order.begin() + std::ptrdiff_t(s.blocked));
-  // Blocks of up to kScanBlockSize positions of one radius class, in groups
-  // of one route.
+  // Blocks of up to kScanBlockSize positions of one radius class and cube
+  // face, in groups of one route.
   for (std::size_t k = 0; k < s.blocked;) {
     const std::uint8_t route = filings.route[s.order[k]];
     if (s.groups.empty() || s.groups.back().route != route)
       s.groups.push_back({route, std::uint32_t(s.first.size()), std::uint32_t(s.first.size()), 0});
     std::size_t end = k + 1;
-    // (Cut at a class's end too: its last Hilbert cells and the next
-    // class's first lie on opposite cube faces.)
-    const std::uint64_t kind = keyed[k].first >> 32;  // route and radius class
-    while (end < s.blocked && end - k < kScanBlockSize && keyed[end].first >> 32 == kind) ++end;
+    // (Cut where the class or the cube face changes too: the curve jumps
+    // there, from the end of one face's walk to the start of the next,
+    // which for +x to -x is the far side of the sphere; a block across the
+    // jump had a radius over a radian.)
+    const std::uint64_t kind = keyed[k].first >> 20;  // route, radius class, face
+    while (end < s.blocked && end - k < kScanBlockSize && keyed[end].first >> 20 == kind) ++end;
     s.first.push_back(std::uint32_t(k));
     s.groups.back().end_block = std::uint32_t(s.first.size());
     k = end;
