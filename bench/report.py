@@ -204,7 +204,7 @@ def index_targets(md, rows, isas, best):
               "1.54× before the cell offsets. No guest entries remain.")
     md.append("- **Real meshes.** Where cells cannot pay off (scans: many thin or noisy triangles with wide caps "
               "force the cells coarse; CAD parts: a few wide smooth facets), `build` keeps the culled scan "
-              "(docs/index.md §1, \"The scan's blocks\"): 64-triangle blocks of similar caps, skipped when their "
+              "(docs/index.md §1, \"The scan's blocks\"): blocks of up to 64 triangles of similar caps, skipped when their "
               "cap misses h. What a query still pays there: the tail of triangles without one cap (scanned whole; "
               "on the 202K dragon 669 `safe` triangles, since regions that reach the rim of the projection's "
               "hemisphere have caps: docs/index.md §2, \"The rim\"), about 1.5× a streaming scan per triangle in the blocks it scans "

@@ -115,7 +115,9 @@ std::size_t coarse_cell(std::uint64_t curve) {  // curve_key's face and top four
   return std::size_t(curve >> 20) * 16 + std::size_t(curve >> 16 & 15);
 }
 double class_cost(std::size_t count, double widest, std::size_t cells) {
-  // (A class of fewer than 64 is one block, over all its cells.)
+  // (A class of fewer than 64 is one block over all its cells, or since
+  // blocks are cut at cube faces one per face: an overestimate of its
+  // spread, which only leans the choice towards merging it.)
   const double share = double(cells) / kCoarseCells * std::min(1.0, double(kScanBlockSize) / double(count));
   const double radius = std::min(kPi, 2 * std::acos(1 - 2 * share) + widest);
   return double(count) * (1 - std::cos(radius)) / 2;

@@ -58,7 +58,7 @@ struct ScanBlocks {
   // `method`): those with one cap grouped by route, sorted by the cap's radius class (octaves,
   // merged by an estimate of the blocks' spread: scan_blocks.cpp), then by where
   // its centre lies (cube face, Hilbert order on a 1024 x 1024 grid), cut into
-  // blocks within each route, each with a cap measured from a centre that
+  // blocks of up to 64 within each route, class and face, each with a cap measured from a centre that
   // makes it narrow (the members' minimax); the rest (no cap, or two pieces
   // of the region its kernel tests) is the tail, but for `always` (read
   // from `tris`, the triangles filed).

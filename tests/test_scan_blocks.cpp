@@ -4,15 +4,17 @@
 //    query's exactness rests on: docs/index.md §1, "The scan's blocks"), and
 //    the positions are every triangle once;
 // 2. radius classes: a sparse octave joins its dense neighbour's class (left
-//    on its own, its 64 caps spread over the sphere make one block as wide
-//    as a hemisphere: the plan before the classes failed this), and two dense
+//    on its own, its 64 caps spread over the sphere made one block of radius
+//    2.5 rad: the plan before the classes failed this), and two dense
 //    octaves far apart in radius stay apart, never sharing a block (a plan
 //    that merged every octave, or cut blocks across a class's end, fails it);
-// 3. no block spans two cube faces: the Hilbert order jumps between faces
+// 3. no block spans two cube faces (each block's members' centres share the
+//    face curve_key files them on): the Hilbert order jumps between faces
 //    (+x to -x is across the sphere), and blocks across the jumps measured
-//    1.1-1.3 rad here before the plan cut them (the first case fails then).
+//    1.1-1.3 rad here before the plan cut them.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -45,7 +47,7 @@ struct HandFiled {
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> g;
     for (std::size_t t = 0; t < n; ++t) {
-      const glm::dvec3 c = glm::normalize(glm::dvec3(g(rng), g(rng), g(rng)));
+      const glm::dvec3 c = glm::normalize(glm::dvec3{g(rng), g(rng), g(rng)});  // (braces: in order)
       filings.caps[t] = StoredCap{{float(c.x), float(c.y), float(c.z)}, radii[t], true};
       filings.route[t] = glint::prepared::main_pass;
       tris.push_back(glm::vec3(0, 0, 1), glm::vec3(0, 1, 0), glm::vec3(1, 0, 0));
@@ -53,12 +55,22 @@ struct HandFiled {
   }
 };
 
+// The cube face a cap's centre lies on, as the scan order files it: the
+// axis of its largest component, and that component's sign.
+int face_of(const StoredCap& cap) {
+  const glint::detail::Cap c = cap.widened();
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::fabs(c.centre[a]) > std::fabs(c.centre[axis])) axis = a;
+  return 2 * axis + (c.centre[axis] < 0 ? 1 : 0);
+}
+
 double block_radius(const ScanBlocks& s, std::size_t b) {  // the angle of its chord limit
   const double chord = std::sqrt(double(s.limit2[b]));
   return chord >= 2 ? 3.14159265358979323846 : 2 * std::asin(chord / 2);
 }
 
-// Check 1, and the largest block radius.
+// Checks 1 and 3, and the largest block radius.
 double check_blocks(const ScanBlocks& s, const HandFiled& h) {
   const std::size_t n = h.tris.size();
   REQUIRE(s.blocked == n);
@@ -71,6 +83,11 @@ double check_blocks(const ScanBlocks& s, const HandFiled& h) {
     const glm::dvec3 centre(s.x[b], s.y[b], s.z[b]);
     const double radius = block_radius(s, b);
     widest = std::max(widest, radius);
+    REQUIRE(s.first[b + 1] > s.first[b]);
+    REQUIRE(s.first[b + 1] - s.first[b] <= glint::detail::kScanBlockSize);
+    const int face = face_of(h.filings.caps[s.order[s.first[b]]]);
+    for (std::uint32_t k = s.first[b]; k < s.first[b + 1]; ++k) REQUIRE(face_of(h.filings.caps[s.order[k]]) == face);
+    if (std::isinf(s.limit2[b])) continue;  // (passes every h)
     for (std::uint32_t k = s.first[b]; k < s.first[b + 1]; ++k) {
       const glint::detail::Cap c = h.filings.caps[s.order[k]].widened();
       const glm::dvec3 member(c.centre[0], c.centre[1], c.centre[2]);
@@ -92,8 +109,17 @@ TEST_CASE("scan blocks: a sparse octave joins its neighbour's class, its blocks 
   const double widest = check_blocks(s, h);
   CAPTURE(widest);
   // Blocks of 64 of 20K uniform centres span about 0.2 rad; the 64 narrow
-  // caps on their own would make a block of about 2.5 rad or more.
+  // caps on their own made one block of 2.5 rad, and six of 0.7-0.95 rad
+  // with blocks cut at faces.
   CHECK(widest < 0.6);
+  // They share blocks with the wide caps: one class.
+  std::size_t mixed = 0;
+  for (std::size_t b = 0; b < s.blocks(); ++b) {
+    bool sparse = false, dense = false;
+    for (std::uint32_t k = s.first[b]; k < s.first[b + 1]; ++k) (s.order[k] >= 20000 ? sparse : dense) = true;
+    mixed += sparse && dense;
+  }
+  CHECK(mixed > 0);
 }
 
 TEST_CASE("scan blocks: two dense octaves far apart in radius never share a block") {
@@ -104,17 +130,19 @@ TEST_CASE("scan blocks: two dense octaves far apart in radius never share a bloc
   const ScanBlocks s = ScanBlocks::plan(glint::Method::safe, h.filings, h.tris.view());
   check_blocks(s, h);
   std::size_t narrow_blocks = 0;
+  double widest_narrow = 0;
   for (std::size_t b = 0; b < s.blocks(); ++b) {
     const bool narrow = s.order[s.first[b]] < 10000;
     for (std::uint32_t k = s.first[b]; k < s.first[b + 1]; ++k) REQUIRE((s.order[k] < 10000) == narrow);
-    if (narrow) {
-      ++narrow_blocks;
-      // A narrow block is as narrow as 64 of 10K uniform centres allow,
-      // not widened by the wide caps.
-      CHECK(block_radius(s, b) < 0.4);
-    }
+    if (narrow) ++narrow_blocks, widest_narrow = std::max(widest_narrow, block_radius(s, b));
   }
-  // Blocks are cut short at the class's end and at each cube face's.
-  CHECK(narrow_blocks >= 10000 / 64 + 1);
-  CHECK(narrow_blocks <= 10000 / 64 + 6);
+  CAPTURE(widest_narrow);
+  CHECK(widest_narrow < 0.6);  // 64 of 10K uniform centres, on one face
+  // The narrow class's blocks: full ones along each face's walk, each
+  // face's last one cut short.
+  std::size_t on_face[6] = {};
+  for (std::uint32_t t = 0; t < 10000; ++t) ++on_face[face_of(h.filings.caps[t])];
+  std::size_t expected = 0;
+  for (const std::size_t count : on_face) expected += (count + 63) / 64;
+  CHECK(narrow_blocks == expected);
 }

@@ -35,13 +35,13 @@ namespace glint {
 //
 // The culled scan. Where cells cannot pay off (noisy scans, CAD parts with
 // wide smooth facets, small meshes: a tail of wide caps forces the cells
-// coarse), or where it is simply faster (smooth meshes of about 20K to 250K
-// triangles, measured: docs/index.md §1), the index keeps every other
-// triangle prepared in an order where neighbours have similar caps
-// (grouped by prepared route, then by cap radius class: octaves, merged
-// where their blocks would spread too wide; then by the cap centre's cube
-// face and Hilbert index), cut into blocks of up to 64 within one class and
-// face, with one bounding cap each; a query tests the
+// coarse), or where it is simply faster (smooth meshes of about 20K to
+// 250K triangles for safe, to 82K for exact: docs/index.md §1), the index
+// keeps every other triangle prepared in an order where neighbours have
+// similar caps (grouped by prepared route, then by cap radius class:
+// octaves, merged where their blocks would spread too wide; then by the cap
+// centre's cube face and Hilbert index), cut into blocks of up to 64 within
+// one class and face, with one bounding cap each; a query tests the
 // blocks' caps against h (a float squared chord each), scans only the
 // blocks whose cap holds h, plus a tail of the triangles with no single cap,
 // sorts the hits, and merges in the triangles detect() accepts for every h,

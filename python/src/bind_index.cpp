@@ -64,8 +64,9 @@ void bind_index(py::module_& m) {
 
 NormalIndex.build(method, normals) files every triangle by a cap proven to
 hold its accepting region: in the cells of a multi-level cube map, or, where
-cells cannot pay off (noisy scans, CAD parts, small meshes), in blocks of 64
-triangles with similar caps that a query skips when their cap misses h (the
+cells cannot pay off (noisy scans, CAD parts, small meshes) or are slower
+(smooth meshes of 20K-250K triangles), in blocks of up to 64 triangles with
+similar caps that a query skips when their cap misses h (the
 culled scan), or not at all (the plain scan); `strategy` and `scan_blocks`
 say which. Every query answers exactly like the scans:
   index.query(h)                 == numpy.flatnonzero(glint.detect(method, normals, h))
