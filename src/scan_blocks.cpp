@@ -91,7 +91,7 @@ std::uint64_t curve_key(const double c[3]) {
 
 // Radius classes. Sorting by radius first keeps a block's members alike in
 // width, but an octave with few members spreads its blocks over the sphere:
-// the 202K dragon's 64 narrowest caps (under 0.12 degrees) made one block of
+// the 202K dragon's 64 narrowest caps (under 0.45 degrees) made one block of
 // radius 2.5 rad, scanned by most h. Neighbouring octaves are merged
 // into one class where that narrows the blocks more than it widens their
 // members, by the estimate below: a block of a class of `count` members,
