@@ -48,8 +48,13 @@ constexpr double kCapPerCell = 1.0;
 // The default finest level is as fine as the smallest quarter of the caps
 // need (default_finest).
 constexpr double kFinestCapQuantile = 0.25;
-// Resolution of a level over the next coarser one.
-constexpr double kLevelRatio = 2.0;
+// Resolution of a level over the next coarser one. A level holds caps of
+// radius (rho / kLevelRatio, rho] and a query visits the cells within rho of
+// h: with 2 most caps at a level were much narrower than what the query
+// reads for them. sqrt 2 visits 31% fewer records on the default scene at
+// 983K triangles (131 -> 90 a query) for half again the cells (12 R^2 in
+// all, not 8 R^2): 12-15% faster queries, +0.02x memory (docs/index.md §1).
+constexpr double kLevelRatio = 1.4142135623730951;
 // The strategy rule (include/glint/index.hpp): a query's cost in prepared
 // scan triangles. Reading a triangle from a cell (staging its normals and
 // the fused kernel) costs about 12 prepared safe triangles, 4 exact ones;
@@ -141,7 +146,8 @@ struct Level {
   std::size_t count = 0;    // records filed here
 };
 
-// Levels from the finest resolution down to 1, halving.
+// Levels from the finest resolution down to 1, each kLevelRatio coarser
+// (rounded down).
 std::vector<Level> levels_from(std::uint32_t finest) {
   std::vector<std::uint32_t> rs;
   for (std::uint32_t r = finest;; r = std::uint32_t(double(r) / kLevelRatio)) {
@@ -165,7 +171,8 @@ std::vector<Level> levels_from(std::uint32_t finest) {
 // The default finest resolution: fine enough for the smaller caps (a
 // quarter of the filed caps have radius at most rho_q: R = kCapPerCell *
 // (pi/2) / rho_q files them at the finest level), coarse enough that all
-// levels' cells (about 8 R^2) cost at most ~1 byte per triangle.
+// levels' cells (about 12 R^2: 6 R^2 / (1 - 1 / kLevelRatio^2)) cost at most
+// ~1.5 bytes per triangle.
 std::uint32_t default_finest(const AlignedArray<detail::StoredCap>& caps) {
   const std::size_t n = caps.size();
   const std::size_t stride = std::max<std::size_t>(1, n / 65536);
@@ -242,9 +249,11 @@ class Stager {
   ~Stager() { flush(); }
   // The cells' record ranges are read first (their offsets load in
   // parallel) and every cache line of their records prefetched (up to
-  // kPrefetchLines a cell), then staged: a query's cost is mostly the memory
-  // latency of its few dozen cells. Only a cell's first line, as before,
-  // left the others to miss one after another (~10% of a query at 1M).
+  // kPrefetchLines a cell), and of their ids, then staged: a query's cost is
+  // mostly the memory latency of its few dozen cells. Only a cell's first
+  // line, as before, left the others to miss one after another (~10% of a
+  // query at 1M); the ids, read only for the hits, missed after the kernel
+  // had run (prefetched: 3-5% faster at 983K).
   void add_cell(std::size_t cell) {
     if (cells_ == kCells) stage_cells();
     cell_[cells_++] = cell;
@@ -260,6 +269,9 @@ class Stager {
       const char* end_line = reinterpret_cast<const char*>(d_.records.data() + std::size_t(end[c]) * 9);
       end_line = std::min(end_line, line + 64 * kPrefetchLines);
       for (; line < end_line; line += 64) __builtin_prefetch(line);
+      const char* id = reinterpret_cast<const char*>(d_.ids.data() + begin[c]);
+      const char* end_id = std::min(reinterpret_cast<const char*>(d_.ids.data() + end[c]), id + 64 * kPrefetchLines);
+      for (; id < end_id; id += 64) __builtin_prefetch(id);
     }
     for (std::size_t c = 0; c < cells_; ++c)
       for (std::uint32_t r = begin[c]; r < end[c]; ++r) {

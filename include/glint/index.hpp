@@ -23,7 +23,8 @@ namespace glint {
 // The index files every triangle once, by a cap on the sphere of directions
 // proven to hold the region where detect() can answer 1 (docs/index.md):
 // at the level of a multi-level cube map (levels of 6 x R x R equal-angle
-// cells, R halving from the finest resolution down to 1) whose cells fit
+// cells, R shrinking by sqrt 2 a level from the finest resolution down to
+// 1) whose cells fit
 // the cap (radius at most one cell side), in the cell holding the cap's
 // centre. A query visits, at every level, the cells within that level's cap
 // radius of h (about 3 x 3 of them), and an overflow list scanned in
@@ -109,9 +110,9 @@ struct IndexOptions {
   // Cells per cube-face side of the finest level, R in [1, 4096]; coarser
   // levels halve it down to 1. 0: chosen from the triangles (fine enough
   // that a quarter of the caps fit the finest level, coarse enough that the
-  // cells' offsets cost about a byte per triangle), and the strategy too.
-  // Each of the ~8 R^2 cells of all levels costs 4 bytes (and the build 4
-  // more while it runs): R = 4096 is 537 MB. A nonzero resolution means
+  // cells' offsets cost about 1.5 bytes per triangle), and the strategy too.
+  // Each of the ~12 R^2 cells of all levels costs 4 bytes (and the build 4
+  // more while it runs): R = 4096 is 805 MB. A nonzero resolution means
   // IndexPlan::cells (another plan with it throws std::invalid_argument).
   std::uint32_t resolution = 0;
   IndexPlan plan = IndexPlan::automatic;
