@@ -2,7 +2,9 @@
 """Turns glint_bench's JSON into docs/performance.md and a plot.
 
 Every figure comes from the JSON of one run; nothing is typed in.
-Usage: report.py RESULTS_JSON OUT_MARKDOWN OUT_PNG
+Usage: report.py RESULTS_JSON OUT_MARKDOWN OUT_PNG [MESH_JSON]
+MESH_JSON: the real meshes' query and scan from a second pass of the same
+run (bench/report), whose medians replace the first pass's.
 """
 import json
 import re
@@ -22,6 +24,7 @@ LANES = {"scalar": 1, "sse4_1": 4, "avx2": 8, "avx512": 16}
 ENTRIES = ["fused_uniform", "fused_per_triangle", "prepare", "prepared_uniform", "prepared_per_triangle",
            "random_per_triangle"]
 ROOFLINE_BPT = [16, 26, 36, 48, 60]
+MESH_PASS = False  # main(): the real meshes' rows come from a second pass
 
 
 def load(path):
@@ -253,7 +256,9 @@ def mesh_section(md, rows, isas, out_png):
     md.append("The scanned bunny and the teapot of `tests/data`, and the meshes `bench/report` fetched for this run "
               f"(not committed: `GLINT_BENCH_MESHES`), {best}, random uniform h. Spread: the median over triangles of "
               "the largest angle between two corner normals. Strategy: what `build` chose (cells; the culled scan "
-              "and its blocks; the plain scan).\n")
+              "and its blocks; the plain scan)." + (" Query and scan times here and in the targets above are "
+              "the medians of a second pass over these rows alone, nine interleaved repetitions "
+              "(`bench/report`)." if MESH_PASS else "") + "\n")
     md.append("| method | mesh | triangles | spread | strategy | finest R | overflow | hits | query µs | scan µs | "
               "query ÷ scan | build ms | memory ÷ prepared |")
     md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -318,6 +323,10 @@ def frame_targets(md, rows, isas):
 def main():
     results, out_md, out_png = sys.argv[1:4]
     context, rows = load(results)
+    global MESH_PASS
+    MESH_PASS = len(sys.argv) > 4
+    if MESH_PASS:
+        rows.update(load(sys.argv[4])[1])
     sizes = sorted({int(m.group(1)) for n in rows if (m := re.match(r"detect/.*/(\d+)$", n))})
     isas = [i for i in ISAS if any(f"/{i}/" in n for n in rows)]
     try:
