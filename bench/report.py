@@ -198,7 +198,7 @@ def index_targets(md, rows, isas, best):
               "in-cache rates), proves the caps in double precision (now 8 triangles at a time on AVX-512, 4 on "
               "AVX2: `kernels/simd/filing.hpp`; about a third of the time), finds each cap's cell (about a seventh by perf), and "
               "first-touches 40 fresh bytes per triangle while scattering them into cells (tens of scans on this "
-              "VM). Ten scans (4 ns a triangle at 1M) is less than writing the index's 41 bytes per triangle "
+              "VM). Ten scans (4 ns a triangle at 1M) is less than writing the index's 41.5 bytes per triangle "
               "to fresh memory costs here; threads (`IndexOptions::threads`; the `index/<method>/build_threads:2` "
               "benchmarks, in the JSON) and a build from the caller's `Prepared` would narrow the gap, not close "
               "it.")

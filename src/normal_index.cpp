@@ -53,7 +53,9 @@ constexpr double kFinestCapQuantile = 0.25;
 // h: with 2 most caps at a level were much narrower than what the query
 // reads for them. sqrt 2 visits 31% fewer records on the default scene at
 // 983K triangles (131 -> 90 a query) for half again the cells (12 R^2 in
-// all, not 8 R^2): 12-15% faster queries, +0.02x memory (docs/index.md §1).
+// all, not 8 R^2): 13-17% less time a query, +0.02x memory
+// (docs/index.md §1). R is rounded down: the coarsest steps, 4 -> 2 -> 1,
+// are wider.
 constexpr double kLevelRatio = 1.4142135623730951;
 // The strategy rule (include/glint/index.hpp): a query's cost in prepared
 // scan triangles. Reading a triangle from a cell (staging its normals and
@@ -248,8 +250,8 @@ class Stager {
       : d_(d), run_(run), keep_(keep), hits_(hits) {}
   ~Stager() { flush(); }
   // The cells' record ranges are read first (their offsets load in
-  // parallel) and every cache line of their records prefetched (up to
-  // kPrefetchLines a cell), and of their ids, then staged: a query's cost is
+  // parallel) and every cache line of their records prefetched (of up to
+  // kPrefetchRecords a cell), and of their ids, then staged: a query's cost is
   // mostly the memory latency of its few dozen cells. Only a cell's first
   // line, as before, left the others to miss one after another (~10% of a
   // query at 1M); the ids, read only for the hits, missed after the kernel
@@ -265,13 +267,9 @@ class Stager {
       end[c] = d_.cell_begin[cell_[c] + 1];
     }
     for (std::size_t c = 0; c < cells_; ++c) {
-      const char* line = reinterpret_cast<const char*>(d_.records.data() + std::size_t(begin[c]) * 9);
-      const char* end_line = reinterpret_cast<const char*>(d_.records.data() + std::size_t(end[c]) * 9);
-      end_line = std::min(end_line, line + 64 * kPrefetchLines);
-      for (; line < end_line; line += 64) __builtin_prefetch(line);
-      const char* id = reinterpret_cast<const char*>(d_.ids.data() + begin[c]);
-      const char* end_id = std::min(reinterpret_cast<const char*>(d_.ids.data() + end[c]), id + 64 * kPrefetchLines);
-      for (; id < end_id; id += 64) __builtin_prefetch(id);
+      const std::size_t first = begin[c], last = std::min<std::size_t>(end[c], first + kPrefetchRecords);
+      prefetch_lines(d_.records.data(), first * 9 * sizeof(float), last * 9 * sizeof(float));
+      prefetch_lines(d_.ids.data(), first * sizeof(std::uint32_t), last * sizeof(std::uint32_t));
     }
     for (std::size_t c = 0; c < cells_; ++c)
       for (std::uint32_t r = begin[c]; r < end[c]; ++r) {
@@ -307,7 +305,13 @@ class Stager {
   std::uint8_t out_[kStage];
   std::size_t staged_ = 0;
   static constexpr std::size_t kCells = 64;
-  static constexpr std::ptrdiff_t kPrefetchLines = 32;  // 56 records
+  static constexpr std::size_t kPrefetchRecords = 56;  // 32 lines of records
+  // Every cache line of bytes [from, to) of a 64-byte aligned array (the
+  // first from its start: a record straddles lines); none when from == to.
+  static void prefetch_lines(const void* base, std::size_t from, std::size_t to) {
+    for (std::size_t at = from & ~std::size_t{63}; at < to; at += 64)
+      __builtin_prefetch(static_cast<const char*>(base) + at);
+  }
   std::size_t cell_[kCells];
   std::size_t cells_ = 0;
 };
@@ -488,8 +492,10 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const bool has_second = next < filings.second.size() && filings.second[next].first == t;
     std::uint32_t& s = slot[t];
     if (s != none && (folded[level_of_slot(s)] || (has_second && folded[level_of_slot(second_slot[next])]))) {
-      --count[s];
-      if (has_second) --count[second_slot[next]];
+      // Both pieces leave their cells and their levels' counts (a level left
+      // with none is not visited).
+      --count[s], --d.levels[level_of_slot(s)].count;
+      if (has_second) --count[second_slot[next]], --d.levels[level_of_slot(second_slot[next])].count;
       s = none;
     }
     if (s == none) {

@@ -473,6 +473,22 @@ TEST_CASE("index: cells on the bunny and random soups at explicit resolutions") 
   }
 }
 
+// The levels from the finest R down to 1, each sqrt 2 coarser rounded down
+// (src/normal_index.cpp, docs/index.md §1): 175 123 86 60 42 29 20 14 9 6 4
+// 2 1. A factor 2 (175 87 43 21 10 5 2 1) would read wider cells for the
+// narrow caps of each level.
+TEST_CASE("index: levels are sqrt 2 apart") {
+  const Soup b = bunny();
+  for (const auto& [r, levels] : std::initializer_list<std::pair<std::uint32_t, std::size_t>>{
+           {1, 1}, {2, 2}, {3, 3}, {4, 3}, {6, 4}, {175, 13}, {1000, 18}}) {
+    if (small() && r == 1000) continue;
+    CAPTURE(r);
+    const NormalIndex index = NormalIndex::build(Method::exact, b.view(), {r});
+    CHECK(index.resolution() == r);
+    CHECK(index.levels() == levels);
+  }
+}
+
 TEST_CASE("index: query_spot on cells at explicit resolutions") {
   IsaGuard guard;
   const Soup soup = random_soup(6);

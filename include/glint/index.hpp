@@ -56,8 +56,8 @@ namespace glint {
 //   9 / (6 R^2) of that level's triangles, each costing 12 for safe and 4
 //   for exact: the fused kernel on staged normals against a prepared
 //   triangle), plus 512 per level holding triangles, plus the overflow list,
-//   all times four (the sum runs up to ~3x low on scanned meshes), plus 5
-//   (safe) or 1 (exact) per always-hit triangle, merged into every answer;
+//   all times four (the sum runs up to ~3x low on scanned meshes), plus 3
+//   (safe) or 0.6 (exact) per always-hit triangle, merged into every answer;
 // - the culled scan: over 128 fixed directions, 1.5 per triangle in a
 //   scanned block, 200 (safe) or 100 (exact) per run of neighbouring
 //   scanned blocks, 0.2 or 0.1 per block test, 1 per tail triangle, the
@@ -107,8 +107,8 @@ enum class IndexPlan : std::uint8_t {
 enum class Threads : std::uint8_t;  // glint/mesh.hpp: calling, all
 
 struct IndexOptions {
-  // Cells per cube-face side of the finest level, R in [1, 4096]; coarser
-  // levels halve it down to 1. 0: chosen from the triangles (fine enough
+  // Cells per cube-face side of the finest level, R in [1, 4096]; each
+  // coarser level divides it by sqrt 2 (rounded down) down to 1. 0: chosen from the triangles (fine enough
   // that a quarter of the caps fit the finest level, coarse enough that the
   // cells' offsets cost about 1.5 bytes per triangle), and the strategy too.
   // Each of the ~12 R^2 cells of all levels costs 4 bytes (and the build 4
