@@ -306,10 +306,13 @@ class Stager {
   std::size_t staged_ = 0;
   static constexpr std::size_t kCells = 64;
   static constexpr std::size_t kPrefetchRecords = 56;  // 32 lines of records
-  // Every cache line of bytes [from, to) of a 64-byte aligned array (the
-  // first from its start: a record straddles lines); none when from == to.
+  // The lines of bytes [from, to) of an array, a line (64 bytes) apart from
+  // `from`; none when from == to. A range that straddles one line more than
+  // its length needs leaves its last line to the next cell's range, often
+  // the same row's next cell: rounding `from` down to its line to reach it,
+  // or prefetching `to - 1`, measured 3-7% slower at 983K and 7.9M (A/B).
   static void prefetch_lines(const void* base, std::size_t from, std::size_t to) {
-    for (std::size_t at = from & ~std::size_t{63}; at < to; at += 64)
+    for (std::size_t at = from; at < to; at += 64)
       __builtin_prefetch(static_cast<const char*>(base) + at);
   }
   std::size_t cell_[kCells];
