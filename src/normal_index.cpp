@@ -309,8 +309,8 @@ class Stager {
   // The lines of bytes [from, to) of an array, a line (64 bytes) apart from
   // `from`; none when from == to. A range that straddles one line more than
   // its length needs leaves its last line to the next cell's range, often
-  // the same row's next cell: rounding `from` down to its line to reach it,
-  // or prefetching `to - 1`, measured 3-7% slower at 983K and 7.9M (A/B).
+  // the same row's next cell: rounding `from` down to its line to reach it
+  // measured 3-7% slower at 983K and 7.9M (A/B).
   static void prefetch_lines(const void* base, std::size_t from, std::size_t to) {
     for (std::size_t at = from; at < to; at += 64)
       __builtin_prefetch(static_cast<const char*>(base) + at);
