@@ -11,6 +11,8 @@
 // sphere.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -74,5 +76,39 @@ class CubeMap {
   // at most one border falls inside it.
   std::vector<std::uint32_t> first_step_;
 };
+
+// step_of(atan(t), R) for t in [-1, 1]: the last border at or below t. tan
+// is increasing on [-pi/4, pi/4], so t >= tan(border) is angle >= border;
+// both sides carry ~1e-16 of rounding, within boxes()' 1e-9 pad. The guess
+// is the step at the start of t's bucket, which is t's step or the one below
+// (a bucket holds at most one border); the border tangents then decide, so
+// the answer is the last border at or below t whatever the guess (the
+// bucket's own rounding at its ends included). This replaced an atan
+// polynomial guess whose dependent chain of ten operations was 14% of an
+// index build.
+inline std::uint32_t CubeMap::step_of_tangent(double t) const {
+  const double bucket = (t + 1.0) * double(r_);  // >= 0 for t >= -1, where truncation is floor
+  std::uint32_t i = first_step_[!(bucket > 0.0) ? 0 : std::min(std::size_t(bucket), first_step_.size() - 1)];
+  // The one border the bucket may hold, without a branch (it is passed about
+  // as often as not, so a branch would mispredict); border_tangent_[R] = 1
+  // exists, and is not a border to step past.
+  i += std::uint32_t(t >= border_tangent_[i + 1]) & std::uint32_t(i + 1 < r_);
+  while (i + 1 < r_ && t >= border_tangent_[i + 1]) ++i;  // rounding at the bucket's ends only
+  while (i > 0 && t < border_tangent_[i]) --i;
+  return i;
+}
+
+inline std::uint32_t CubeMap::cell_of(double x, double y, double z) const {
+  const double c[3] = {x, y, z};
+  const double m[3] = {std::fabs(x), std::fabs(y), std::fabs(z)};
+  int axis = 0;  // ties go to the lower axis
+  if (m[1] > m[0]) axis = 1;
+  if (m[2] > m[axis]) axis = 2;
+  const std::uint32_t face = 2 * axis + (c[axis] < 0 ? 1 : 0);
+  const double w = m[axis];  // >= |c[u]|, |c[v]|: the tangents are in [-1, 1]
+  const std::uint32_t i = step_of_tangent(c[(axis + 1) % 3] / w);
+  const std::uint32_t j = step_of_tangent(c[(axis + 2) % 3] / w);
+  return cell(face, i, j);
+}
 
 }  // namespace glint::detail

@@ -106,11 +106,6 @@ TriangleNormalsView slice(const TriangleNormalsView& v, std::size_t first, std::
 
 }  // namespace
 
-Cap StoredCap::widened() const {
-  const glm::dvec3 c = glm::normalize(glm::dvec3(centre[0], centre[1], centre[2]));
-  return {{c.x, c.y, c.z}, double(radius) + 5e-7};
-}
-
 Filings file_triangles(Method method, const TriangleNormalsView& tris, Threads threads) {
   const dispatch::Kernels& k = dispatch::active_kernels();
   const std::size_t n = tris.count;

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "aligned_floats.hpp"
 #include "cube_map.hpp"
 #include "glint/glint.hpp"
@@ -20,7 +22,10 @@ struct StoredCap {
   float centre[3];
   float radius;       // angular radius in radians; < 0: no cap (the overflow list)
   bool holds_inside;  // the cap also holds place()'s "inside" region (else: query_spot's spot list)
-  Cap widened() const;
+  Cap widened() const {  // inline: the build widens a cap per triangle
+    const glm::dvec3 c = glm::normalize(glm::dvec3(centre[0], centre[1], centre[2]));
+    return {{c.x, c.y, c.z}, double(radius) + 5e-7};
+  }
 };
 
 struct Filings {
