@@ -21,18 +21,17 @@ namespace glint {
 // In the paper's setting (distant light, distant viewer) one h serves the
 // whole mesh, and only a handful of triangles can hold the highlight centre.
 // The index files every triangle once, by a cap on the sphere of directions
-// proven to hold the region where detect() can answer 1 (docs/index.md):
-// at the level of a multi-level cube map (levels of 6 x R x R equal-angle
-// cells, R shrinking by sqrt 2 a level from the finest resolution down to
-// 1) whose cells fit
-// the cap (radius at most one cell side), in the cell holding the cap's
-// centre. A query visits, at every level, the cells within that level's cap
-// radius of h (about 3 x 3 of them), and an overflow list scanned in
-// prepared form: triangles whose region cannot be bounded by a cap of at
-// most ~80 degrees (very wide or ill-conditioned triangles). Triangles with
-// a corner that is zero or not finite, which detect() accepts for every h
-// (place(): outside_crossing), are in no cell and not scanned: every
-// answer merges them in.
+// proven to hold the region where detect() can answer 1 (docs/index.md): at
+// the level of a multi-level cube map (levels of 6 x R x R equal-angle cells,
+// R shrinking by sqrt 2 a level from the finest resolution down to 1) whose
+// cells fit the cap (radius at most one cell side), in the cell holding the
+// cap's centre. A query visits, at every level, the cells within that level's
+// cap radius of h (about 3 x 3 of them), and an overflow list scanned in
+// prepared form: triangles whose region cannot be bounded by a cap of at most
+// ~80 degrees (very wide or ill-conditioned triangles). Triangles with a
+// corner that is zero or not finite, which detect() accepts for every h
+// (place(): outside_crossing), are in no cell and not scanned: every answer
+// merges them in.
 //
 // The culled scan. Where cells cannot pay off (noisy scans, CAD parts with
 // wide smooth facets, small meshes: a tail of wide caps forces the cells
@@ -108,9 +107,10 @@ enum class Threads : std::uint8_t;  // glint/mesh.hpp: calling, all
 
 struct IndexOptions {
   // Cells per cube-face side of the finest level, R in [1, 4096]; each
-  // coarser level divides it by sqrt 2 (rounded down) down to 1. 0: chosen from the triangles (fine enough
-  // that a quarter of the caps fit the finest level, coarse enough that the
-  // cells' offsets cost about 1.5 bytes per triangle), and the strategy too.
+  // coarser level divides it by sqrt 2 (rounded down) down to 1. 0: chosen
+  // from the triangles (fine enough that a quarter of the caps fit the
+  // finest level, coarse enough that the cells' offsets cost about 1.5 bytes
+  // per triangle), and the strategy too.
   // Each of the ~12 R^2 cells of all levels costs 4 bytes (and the build 4
   // more while it runs): R = 4096 is 805 MB. A nonzero resolution means
   // IndexPlan::cells (another plan with it throws std::invalid_argument).
