@@ -23,12 +23,14 @@ namespace glint::detail {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// A block's chord limit over its radius's chord 2 sin(R/2): the float test
-// sees h and the centre each within 5.2e-7 of their double directions and
-// rounds the squared chord by at most 6 units of 2^-24 (docs/index.md §2,
-// "Why skipping a block is exact"): 1e-6 absolute and 1e-5 relative cover
-// them twice over.
-constexpr double kChordPad = 1e-6, kChordScale = 1 + 1e-5;
+// A block's chord limit over its radius's chord k = 2 sin(R/2): the float
+// test sees h within 5.5 units of 2^-24 (3.3e-7) of dir(h) and the centre
+// within 6e-8 of its double one, and rounds the chord by a factor below
+// 1 + 1.8e-7, so it computes at most k + 3.9e-7 + 1.8e-7 k
+// (docs/index.md §2, "Why skipping a block is exact"). The limit is
+// k + 4.5e-7 + 2e-7 k. Adversarial h reach 1.8e-7 over k
+// (tests/test_index_scan.cpp), so a quarter of kChordPad drops blocks there.
+constexpr double kChordPad = 4.5e-7, kChordSlope = 2e-7;
 // Positions a kernel call covers (a stack buffer of bytes and indices).
 constexpr std::size_t kRun = 4096;
 // Positions of the tail (all of the plain scan) a frame call covers, its
@@ -304,16 +306,17 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
       }
     }
     s.x[b] = float(centre.x), s.y[b] = float(centre.y), s.z[b] = float(centre.z);
-    if (radius >= kPi - 1e-6) {
-      s.limit2[b] = INFINITY;
-    } else {
-      const double chord = 2 * std::sin(radius / 2) + kChordPad, limit2 = chord * chord * kChordScale;
-      float f = float(limit2);
-      if (double(f) < limit2) f = std::nextafter(f, INFINITY);
-      s.limit2[b] = f;
-    }
+    s.limit2[b] = block_limit2(radius);
   }
   return s;
+}
+
+float block_limit2(double radius) {
+  if (!(radius < kPi - 1e-6)) return INFINITY;
+  const double k = 2 * std::sin(radius / 2), chord = k + kChordPad + kChordSlope * k, limit2 = chord * chord;
+  float f = float(limit2);
+  if (double(f) < limit2) f = std::nextafter(f, INFINITY);
+  return f;
 }
 
 void ScanBlocks::bind(const Prepared& prepared) {

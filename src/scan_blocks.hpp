@@ -87,6 +87,13 @@ void scan_blocks(const ScanBlocks& blocks, const Prepared& prepared, const float
 // says 1 and place() outside_crossing for every h.
 bool always_hit(const TriangleNormalsView& tris, std::size_t t);
 
+// The limit2 of a block whose cap has radius `radius` around its unit
+// double centre (+inf from pi - 1e-6 on, and for NaN): every float unit h
+// that reference::normalize makes of a direction in that cap passes the
+// float chord test against the centre rounded to float (docs/index.md §2,
+// "Why skipping a block is exact").
+float block_limit2(double radius);
+
 // Sorts distinct indices below n (a two-level bitmap, per thread).
 void sort_by_bitmap(std::size_t n, std::vector<std::uint32_t>& hits);
 

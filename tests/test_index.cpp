@@ -565,8 +565,8 @@ TEST_CASE("index: the culled scan equals the detect scan, every ISA") {
 // huge corner (which normalizes: not always-hit), built on the calling
 // thread and on oneTBB's, query and query_spot; also a mesh of them alone,
 // and one of them but for one wide triangle last (no cap): a culled plan
-// that finds no block to make is the plain scan, its positions the
-// triangles.
+// that finds no block to make is the plain scan, which scans them with the
+// rest, as does the plain scan forced on the mixed mesh.
 TEST_CASE("index: the always-hit triangles come back without a scan, culled scan and cells, every ISA") {
   const float nan = NAN, inf = INFINITY;
   const glm::vec3 hostile[] = {glm::vec3(0.0f), glm::vec3(-0.0f, 0.0f, -0.0f), glm::vec3(nan, 0, 1),
@@ -608,6 +608,12 @@ TEST_CASE("index: the always-hit triangles come back without a scan, culled scan
       check_queries(mixed, m, cells, 300, 16);
       check_spots(mixed, m, 100, 16, cells);
     }
+    constexpr glint::IndexOptions plain{0, glint::IndexPlan::plain_scan};
+    const NormalIndex scanned = NormalIndex::build(m, mixed.view(), plain);
+    REQUIRE(scanned.strategy() == glint::IndexStrategy::scan);
+    REQUIRE(scanned.scan_blocks() == 0);
+    check_queries(mixed, m, plain, 600, 16);
+    check_spots(mixed, m, 100, 16, plain);
     for (const Soup* s : {&only, &one}) {
       const NormalIndex alone = NormalIndex::build(m, s->view(), kCulled);
       CHECK(alone.overflow_count() == s->size());

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <span>
 #include <vector>
@@ -18,6 +19,9 @@
 #include <glm/geometric.hpp>
 
 #include "glint/glint.hpp"
+#include "kernels/reference/geometry.hpp"
+#include "kernels/reference/reference.hpp"
+#include "src/scan_blocks.hpp"
 #include "support/generators.hpp"
 #include "support/index_soup.hpp"
 #include "support/obj_mesh.hpp"
@@ -218,4 +222,59 @@ TEST_CASE("index scan: the culled scan's blocks hold every member's corners, eve
       }
     }
   }
+}
+
+// The block test's pad (src/scan_blocks.cpp, block_limit2; docs/index.md §2,
+// "Why skipping a block is exact"), alone: the members' caps are widened
+// more than it, so a query cannot see it. Directions exactly on a block
+// cap's edge, R from its double centre C, given as the float vectors around
+// them (each component rounded either way, scaled by a random factor that
+// is not a power of two), normalized as query() does, must all pass the
+// float chord test against float(C); and the probes must spend over 0.3 of
+// the pad somewhere (as they reach 1.7e-7 of 4.5e-7 on caps up to 1e-3 rad),
+// so that a quarter of it fails this case.
+TEST_CASE("index scan: a block's chord test passes every direction on its cap's edge, and the pad is tight") {
+  std::mt19937_64 rng(2027);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const char* small = std::getenv("GLINT_TEST_SMALL");  // the emulated AArch64 run
+  const int samples = small && *small && *small != '0' ? 10000 : 100000;
+  double most_used = 0;  // the largest share of the pad a probe needed
+  std::size_t probes = 0;
+  for (const double R : {0.0, 1e-7, 5e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.5, 1.0, 2.0, 3.0, 3.14}) {
+    CAPTURE(R);
+    const float limit2 = glint::detail::block_limit2(R);
+    const double k = 2 * std::sin(R / 2), pad = std::sqrt(double(limit2)) - k;
+    REQUIRE(pad > 0);
+    for (int i = 0; i < samples; ++i) {
+      const glm::dvec3 C = glm::normalize(glm::dvec3(normal(rng), normal(rng), normal(rng)));
+      const glm::dvec3 q = glm::normalize(glm::cross(C, glm::dvec3(normal(rng), normal(rng), normal(rng))));
+      const glm::dvec3 d = std::cos(R) * C + std::sin(R) * q;
+      const double scale = std::ldexp(1.0 + unit(rng), int(rng() % 41) - 20);
+      const float centre[3] = {float(C.x), float(C.y), float(C.z)};
+      for (int way = 0; way < 8; ++way) {
+        float h[3];
+        for (int c = 0; c < 3; ++c) {
+          const double e = d[c] * scale;
+          h[c] = float(e);
+          if (way >> c & 1 && double(h[c]) != e) h[c] = std::nextafter(h[c], double(h[c]) < e ? INFINITY : -INFINITY);
+        }
+        const glint::reference::Unit u = glint::reference::normalize(glm::vec3(h[0], h[1], h[2]));
+        const float uh[3] = {u.n.x, u.n.y, u.n.z};
+        std::uint64_t bit = 0;
+        glint::reference::chord_tests(&centre[0], &centre[1], &centre[2], &limit2, 1, uh, &bit);
+        if (!u.ok || bit != 1) {  // (one REQUIRE per probe costs more than the probe)
+          CAPTURE(i);
+          CAPTURE(way);
+          REQUIRE(u.ok);
+          REQUIRE(bit == 1);
+        }
+        const float dx = centre[0] - uh[0], dy = centre[1] - uh[1], dz = centre[2] - uh[2];
+        most_used = std::max(most_used, (std::sqrt(double((dx * dx + dy * dy) + dz * dz)) - k) / pad);
+        ++probes;
+      }
+    }
+  }
+  MESSAGE("probes " << probes << ", the largest share of the pad used " << most_used);
+  CHECK(most_used > 0.3);
 }
