@@ -16,15 +16,23 @@
 
 namespace glint::detail {
 
+// What a stored cap's centre may have moved: each component of a unit double
+// centre rounded to float moves by at most 2^-24 of itself, so the vector by
+// at most 2^-24 of its length and the direction by at most 2^-24 (6e-8) rad,
+// which double normalization keeps to within 1e-15. 1.5e-7 is 2.5x that; a
+// quarter of it fails tests/test_index_scan.cpp ("a stored cap's widening").
+inline constexpr double kStoredCapWidening = 1.5e-7;
+
 // A cap kept as floats during the build: the centre rounded (moving it by at
-// most 1e-7 rad) and the radius widened by 5e-7 rad in widened() to cover that.
+// most 6e-8 rad) and the radius rounded up, then widened by
+// kStoredCapWidening in widened() to cover the centre's move.
 struct StoredCap {
   float centre[3];
   float radius;       // angular radius in radians; < 0: no cap (the overflow list)
   bool holds_inside;  // the cap also holds place()'s "inside" region (else: query_spot's spot list)
   Cap widened() const {  // inline: the build widens a cap per triangle
     const glm::dvec3 c = glm::normalize(glm::dvec3(centre[0], centre[1], centre[2]));
-    return {{c.x, c.y, c.z}, double(radius) + 5e-7};
+    return {{c.x, c.y, c.z}, double(radius) + kStoredCapWidening};
   }
 };
 

@@ -184,7 +184,7 @@ std::uint32_t default_finest(const AlignedArray<detail::StoredCap>& caps) {
   if (radii.empty()) return 1;
   const std::size_t q = std::size_t(double(radii.size() - 1) * kFinestCapQuantile);
   std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(q), radii.end());
-  const double rho = std::max(double(radii[q]) + 5e-7, 1e-6);
+  const double rho = std::max(double(radii[q]) + detail::kStoredCapWidening, 1e-6);
   const double by_caps = kCapPerCell * (kPi / 2) / rho;
   const double by_memory = std::sqrt(double(n) / 32.0);
   return std::uint32_t(std::clamp(std::floor(std::min(by_caps, by_memory)), 1.0, double(kMaxResolution)));

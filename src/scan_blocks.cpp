@@ -28,7 +28,7 @@ constexpr double kPi = 3.14159265358979323846;
 // within 6e-8 of its double one, and rounds the chord by a factor below
 // 1 + 1.8e-7, so it computes at most k + 3.9e-7 + 1.8e-7 k
 // (docs/index.md §2, "Why skipping a block is exact"). The limit is
-// k + 4.5e-7 + 2e-7 k. Adversarial h reach 1.8e-7 over k
+// k + 4.5e-7 + 2e-7 k. Adversarial h reach 1.4e-7 over k
 // (tests/test_index_scan.cpp), so a quarter of kChordPad drops blocks there.
 constexpr double kChordPad = 4.5e-7, kChordSlope = 2e-7;
 // Positions a kernel call covers (a stack buffer of bytes and indices).
@@ -240,7 +240,7 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
     }
     const Cap c = cap.widened();
     // Octaves of the radius, 2^-20 rad and below in the first.
-    // (A stored cap's radius is finite and at least the widening's 5e-7.)
+    // (A stored cap's radius is finite and at least the slack's 1e-6.)
     const std::uint64_t octave = std::uint64_t(std::clamp(c.radius > 0 ? std::ilogb(c.radius) + 21 : 0, 0, 31));
     const std::uint64_t curve = curve_key(c.centre);
     OctaveStats& o = stats[filings.route[t]][octave];

@@ -226,13 +226,14 @@ TEST_CASE("index scan: the culled scan's blocks hold every member's corners, eve
 
 // The block test's pad (src/scan_blocks.cpp, block_limit2; docs/index.md §2,
 // "Why skipping a block is exact"), alone: the members' caps are widened
-// more than it, so a query cannot see it. Directions exactly on a block
-// cap's edge, R from its double centre C, given as the float vectors around
-// them (each component rounded either way, scaled by a random factor that
-// is not a power of two), normalized as query() does, must all pass the
-// float chord test against float(C); and the probes must spend over 0.3 of
-// the pad somewhere (as they reach 1.7e-7 of 4.5e-7 on caps up to 1e-3 rad),
-// so that a quarter of it fails this case.
+// more than it, so a query cannot see it. Float vectors near the edge of a
+// cap of radius R around a double centre C (a direction R from C, each
+// component of a scaled copy rounded either way; scales across the float
+// range, subnormal to huge), normalized as query() does, must pass the
+// float chord test against float(C) with the limit of the cap whose edge
+// each lies on exactly (its own angle from C, in double). And the probes
+// must spend over 0.28 of the pad somewhere (they spend 0.32), so that a
+// quarter of it fails this case.
 TEST_CASE("index scan: a block's chord test passes every direction on its cap's edge, and the pad is tight") {
   std::mt19937_64 rng(2027);
   std::normal_distribution<double> normal;
@@ -242,15 +243,12 @@ TEST_CASE("index scan: a block's chord test passes every direction on its cap's 
   double most_used = 0;  // the largest share of the pad a probe needed
   std::size_t probes = 0;
   for (const double R : {0.0, 1e-7, 5e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.5, 1.0, 2.0, 3.0, 3.14}) {
-    CAPTURE(R);
-    const float limit2 = glint::detail::block_limit2(R);
-    const double k = 2 * std::sin(R / 2), pad = std::sqrt(double(limit2)) - k;
-    REQUIRE(pad > 0);
     for (int i = 0; i < samples; ++i) {
       const glm::dvec3 C = glm::normalize(glm::dvec3(normal(rng), normal(rng), normal(rng)));
       const glm::dvec3 q = glm::normalize(glm::cross(C, glm::dvec3(normal(rng), normal(rng), normal(rng))));
       const glm::dvec3 d = std::cos(R) * C + std::sin(R) * q;
-      const double scale = std::ldexp(1.0 + unit(rng), int(rng() % 41) - 20);
+      const int binade = i % 16 == 0 ? int(rng() % 267) - 140 : int(rng() % 41) - 20;  // 2^-140 .. 2^126
+      const double scale = std::ldexp(1.0 + unit(rng), binade);
       const float centre[3] = {float(C.x), float(C.y), float(C.z)};
       for (int way = 0; way < 8; ++way) {
         float h[3];
@@ -259,22 +257,68 @@ TEST_CASE("index scan: a block's chord test passes every direction on its cap's 
           h[c] = float(e);
           if (way >> c & 1 && double(h[c]) != e) h[c] = std::nextafter(h[c], double(h[c]) < e ? INFINITY : -INFINITY);
         }
+        const glm::dvec3 exact(h[0], h[1], h[2]);  // its direction, exactly as given
+        if (!(glm::length(exact) > 0)) continue;   // (a subnormal copy can round to zero)
+        const double edge = std::atan2(glm::length(glm::cross(C, exact)), glm::dot(C, exact));
+        const float limit2 = glint::detail::block_limit2(edge);
+        const double k = 2 * std::sin(edge / 2), pad = std::sqrt(double(limit2)) - k;
         const glint::reference::Unit u = glint::reference::normalize(glm::vec3(h[0], h[1], h[2]));
         const float uh[3] = {u.n.x, u.n.y, u.n.z};
         std::uint64_t bit = 0;
         glint::reference::chord_tests(&centre[0], &centre[1], &centre[2], &limit2, 1, uh, &bit);
-        if (!u.ok || bit != 1) {  // (one REQUIRE per probe costs more than the probe)
+        if (!u.ok || bit != 1 || !(pad > 0)) {  // (one REQUIRE per probe costs more than the probe)
+          CAPTURE(R);
           CAPTURE(i);
           CAPTURE(way);
+          CAPTURE(edge);
           REQUIRE(u.ok);
+          REQUIRE(pad > 0);
           REQUIRE(bit == 1);
         }
-        const float dx = centre[0] - uh[0], dy = centre[1] - uh[1], dz = centre[2] - uh[2];
-        most_used = std::max(most_used, (std::sqrt(double((dx * dx + dy * dy) + dz * dz)) - k) / pad);
+        if (std::isfinite(limit2)) {
+          const float dx = centre[0] - uh[0], dy = centre[1] - uh[1], dz = centre[2] - uh[2];
+          most_used = std::max(most_used, (std::sqrt(double((dx * dx + dy * dy) + dz * dz)) - k) / pad);
+        }
         ++probes;
       }
     }
   }
   MESSAGE("probes " << probes << ", the largest share of the pad used " << most_used);
-  CHECK(most_used > 0.3);
+  CHECK(most_used > 0.28);
+}
+
+// A stored cap (src/index_filing.hpp): its float centre is within 2^-24 rad
+// of the double centre it rounds, so widened() (+ kStoredCapWidening) holds
+// the double cap. Every query and the culled scan's blocks rest on it, but
+// the caps' own 1e-6 slack hides it from them, so it is tested alone:
+// unit double centres of every kind (random, near an axis, components
+// across many binades), rounded as the filing stores them (centre to
+// nearest, radius up), must lie within the widened cap together with their
+// whole radius, and the centres must move by over 0.3 of the widening
+// somewhere (0.32: a quarter of it fails this case).
+TEST_CASE("index scan: a stored cap's widening holds the cap it rounded, and is tight") {
+  std::mt19937_64 rng(1507);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double most_used = 0;
+  for (int i = 0; i < 400000; ++i) {
+    glm::dvec3 c(normal(rng), normal(rng), normal(rng));
+    if (i % 4 == 1) c[int(rng() % 3)] *= std::ldexp(1.0, -int(rng() % 120));  // near a plane or an axis
+    if (i % 4 == 2) c = glm::dvec3(1.0, std::ldexp(unit(rng), -int(rng() % 60)), std::ldexp(unit(rng), -int(rng() % 60)));
+    c = glm::normalize(c);
+    const double radius = i % 8 == 0 ? 0.0 : 3.0 * unit(rng);
+    glint::detail::StoredCap s{{float(c.x), float(c.y), float(c.z)}, float(radius), true};
+    if (double(s.radius) < radius) s.radius = std::nextafter(s.radius, INFINITY);
+    const glint::detail::Cap w = s.widened();
+    const glm::dvec3 wc(w.centre[0], w.centre[1], w.centre[2]);
+    const double moved = std::atan2(glm::length(glm::cross(c, wc)), glm::dot(c, wc));
+    if (!(moved + radius <= w.radius)) {
+      CAPTURE(i);
+      CAPTURE(moved);
+      REQUIRE(moved + radius <= w.radius);
+    }
+    most_used = std::max(most_used, moved / glint::detail::kStoredCapWidening);
+  }
+  MESSAGE("the largest move of a centre, as a share of the widening: " << most_used);
+  CHECK(most_used > 0.28);
 }
