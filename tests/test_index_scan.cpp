@@ -21,6 +21,7 @@
 #include "glint/glint.hpp"
 #include "kernels/reference/geometry.hpp"
 #include "kernels/reference/reference.hpp"
+#include "src/cube_map.hpp"
 #include "src/scan_blocks.hpp"
 #include "support/generators.hpp"
 #include "support/index_soup.hpp"
@@ -320,5 +321,94 @@ TEST_CASE("index scan: a stored cap's widening holds the cap it rounded, and is 
     most_used = std::max(most_used, moved / glint::detail::kStoredCapWidening);
   }
   MESSAGE("the largest move of a centre, as a share of the widening: " << most_used);
+  CHECK(most_used > 0.28);
+}
+
+// The cells' query pad (src/cube_map.hpp, kQueryTurn; docs/index.md §2, "Why
+// looking around suffices"), alone: a cap of radius rho that holds dir(h)
+// has its centre's cell in boxes_near() of the level's radius plus the pad
+// around the query's centre, the float unit h renormalized. The box is
+// tight where the cap is tangent to its edge, so caps are placed there:
+// a centre direction is turned about the face's v axis until its cap's
+// largest alpha lies within 4e-7 of a cell border (either side), then
+// given as every float rounding of a scaled copy; the test asks boxes_near
+// exactly as NormalIndex::query does and requires the cell of the cap's
+// extreme point (around the float h's exact direction) among the box's.
+// Caps up to 2e-3 rad, where the box's own over-cover (tan - asin, ~x^3/3)
+// stays below 3e-9. The probes must spend over 0.28 of the pad somewhere
+// (they spend 0.31), so that a quarter of it fails this case.
+TEST_CASE("index scan: the cells' query pad covers the float h's turn, at cell borders, and is tight") {
+  constexpr double kPi = 3.14159265358979323846, kQuarter = kPi / 4;
+  std::mt19937_64 rng(4096);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const char* small = std::getenv("GLINT_TEST_SMALL");
+  const int samples = small && *small && *small != '0' ? 10000 : 100000;
+  const double pad = glint::detail::kQueryTurn;
+  double most_used = 0;
+  std::size_t probes = 0;
+  for (const std::uint32_t R : {64u, 1000u, 4096u}) {
+    const glint::detail::CubeMap map(R);
+    const double step = (kPi / 2) / double(R);
+    for (int i = 0; i < samples; ++i) {
+      const int axis = i % 3, u_axis = (axis + 1) % 3, v_axis = (axis + 2) % 3;
+      const double rho = std::exp(std::log(1e-5) + (std::log(2e-3) - std::log(1e-5)) * unit(rng));
+      // The centre at angles (alpha, beta) on face +axis, its cap's largest
+      // alpha alpha + asin(sin rho / hypot(x_u, x_axis)); turning about v
+      // adds to alpha and keeps that hypot.
+      const double alpha = (2 * unit(rng) - 1) * (kQuarter - 0.05), beta = (2 * unit(rng) - 1) * (kQuarter - 0.05);
+      glm::dvec3 d(0.0);
+      d[axis] = 1, d[u_axis] = std::tan(alpha), d[v_axis] = std::tan(beta);
+      d = glm::normalize(d);
+      const double reach = std::hypot(d[u_axis], d[axis]);
+      const double top = alpha + std::asin(std::sin(rho) / reach);
+      const double border = -kQuarter + std::ceil((top + kQuarter) / step) * step;
+      const double turn = border - top + (2 * unit(rng) - 1) * 4e-7;
+      const double a = d[axis], b = d[u_axis];
+      d[axis] = a * std::cos(turn) - b * std::sin(turn), d[u_axis] = a * std::sin(turn) + b * std::cos(turn);
+      const double scale = std::ldexp(1.0 + unit(rng), int(rng() % 41) - 20);
+      for (int way = 0; way < 8; ++way) {
+        float h[3];
+        for (int c = 0; c < 3; ++c) {
+          const double e = d[c] * scale;
+          h[c] = float(e);
+          if (way >> c & 1 && double(h[c]) != e) h[c] = std::nextafter(h[c], double(h[c]) < e ? INFINITY : -INFINITY);
+        }
+        // The cap around the float h's exact direction, and its extreme point's column.
+        const glm::dvec3 e = glm::normalize(glm::dvec3(h[0], h[1], h[2]));
+        const double e_alpha = std::atan2(e[u_axis], e[axis]);
+        const double extreme = e_alpha + std::asin(std::sin(rho) / std::hypot(e[u_axis], e[axis]));
+        if (!(extreme < kQuarter)) continue;  // (the cap leaves the face: boxes() decides)
+        const std::uint32_t column = std::uint32_t(std::floor((extreme + kQuarter) / step));
+        // The query's box, as NormalIndex::query asks for it.
+        const glint::reference::Unit u = glint::reference::normalize(glm::vec3(h[0], h[1], h[2]));
+        const glm::dvec3 q = glm::normalize(glm::dvec3(u.n.x, u.n.y, u.n.z));
+        const double centre[3] = {q.x, q.y, q.z};
+        const glint::detail::FaceView view = glint::detail::CubeMap::view_of(centre);
+        const double radius = rho + pad;
+        glint::detail::CellBox box[6];
+        const int boxes = map.boxes_near(view, radius, std::sin(radius), box);
+        bool held = false;
+        for (int k = 0; k < boxes; ++k) held = held || (box[k].face == std::uint32_t(2 * axis) && box[k].i1 >= column);
+        // The padded cap around q reaches past the true cap's extreme (the
+        // box holds the padded cap: this is what it rests on, border or not).
+        const double q_extreme = view.alpha + std::asin(std::sin(rho) / view.reach_alpha);
+        const double padded = view.alpha + std::asin(std::sin(radius) / view.reach_alpha);
+        if (!held || !u.ok || !(extreme <= padded)) {
+          CAPTURE(R);
+          CAPTURE(i);
+          CAPTURE(way);
+          CAPTURE(rho);
+          REQUIRE(u.ok);
+          REQUIRE(extreme <= padded);
+          REQUIRE(held);
+        }
+        // The share of the pad the turn used: how far past the query's own
+        // extreme (rho around q) the true one lies, over what the pad adds.
+        most_used = std::max(most_used, (extreme - q_extreme) / (padded - q_extreme));
+        ++probes;
+      }
+    }
+  }
+  MESSAGE("probes " << probes << ", the largest share of the pad used " << most_used);
   CHECK(most_used > 0.28);
 }
