@@ -32,15 +32,6 @@ struct FaceView {
   double reach_alpha, reach_beta;  // hypot(x_u, x_axis), hypot(x_v, x_axis): its distance from the v and u axes
 };
 
-// What a query adds to a level's cap limit before it asks boxes_near() for
-// the cells around h: it centres them on the float unit h that
-// reference::normalize makes, renormalized in double, which is turned from
-// dir(h) by at most 2u + u^2 = 1.2e-7 rad (u = 2^-24; docs/margins.md §1),
-// and the double arithmetic after it errs by ~1e-15. 2e-7 is 1.7x that;
-// the turns tests/test_index_scan.cpp meets use 0.31 of it, so a quarter
-// of it fails that test.
-inline constexpr double kQueryTurn = 2e-7;
-
 // A rectangle of cells on one face: i in [i0, i1] along alpha, j in [j0, j1].
 struct CellBox {
   std::uint32_t face, i0, i1, j0, j1;

@@ -143,7 +143,7 @@ void for_each_cell(const CubeMap& map, const CellBox& box, F&& f) {
 struct Level {
   CubeMap map{1};
   double cap_limit = 0;    // caps filed here have radius <= this
-  double query_radius = 0, query_sine = 0;  // a query's cap around h: cap_limit + kQueryTurn
+  double query_radius = 0, query_sine = 0;  // a query's cap around dir(h): cap_limit
   std::uint32_t first = 0;  // its cells' offsets start at cell_begin[first]
   std::size_t count = 0;    // records filed here
 };
@@ -162,7 +162,10 @@ std::vector<Level> levels_from(std::uint32_t finest) {
     const std::uint32_t r = rs[rs.size() - 1 - l];
     levels[l].map = CubeMap(r);
     levels[l].cap_limit = cap_limit(r);
-    levels[l].query_radius = levels[l].cap_limit + detail::kQueryTurn;
+    // The query centres its cells on dir(h) of the kernels' own float unit
+    // h, which the caps hold (docs/index.md §2, "Why looking around
+    // suffices"): no pad beyond the boxes' own 1e-9.
+    levels[l].query_radius = levels[l].cap_limit;
     levels[l].query_sine = std::sin(std::min(levels[l].query_radius, kPi / 2));
     levels[l].first = first;
     first += levels[l].map.cell_count();

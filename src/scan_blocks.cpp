@@ -24,7 +24,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // A block's chord limit over its radius's chord k = 2 sin(R/2): the float
-// test sees h within 5.5 units of 2^-24 (3.3e-7) of dir(h) and the centre
+// test sees h within 3.5 units of 2^-24 of dir(h) (its length), counted as
+// 5.5 (3.3e-7), and the centre
 // within 6e-8 of its double one, and rounds the chord by a factor below
 // 1 + 1.8e-7, so it computes at most k + 3.9e-7 + 1.8e-7 k
 // (docs/index.md §2, "Why skipping a block is exact"). The limit is

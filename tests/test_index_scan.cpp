@@ -258,13 +258,15 @@ TEST_CASE("index scan: a block's chord test passes every direction on its cap's 
           h[c] = float(e);
           if (way >> c & 1 && double(h[c]) != e) h[c] = std::nextafter(h[c], double(h[c]) < e ? INFINITY : -INFINITY);
         }
-        const glm::dvec3 exact(h[0], h[1], h[2]);  // its direction, exactly as given
-        if (!(glm::length(exact) > 0)) continue;   // (a subnormal copy can round to zero)
+        const glint::reference::Unit u = glint::reference::normalize(glm::vec3(h[0], h[1], h[2]));
+        const float uh[3] = {u.n.x, u.n.y, u.n.z};
+        // dir(h) of the float unit h the kernels and the test see (the caps
+        // hold it: docs/index.md §2, notation), in double.
+        const glm::dvec3 exact(uh[0], uh[1], uh[2]);
+        if (!(glm::length(exact) > 0)) continue;  // (a subnormal copy can round to zero)
         const double edge = std::atan2(glm::length(glm::cross(C, exact)), glm::dot(C, exact));
         const float limit2 = glint::detail::block_limit2(edge);
         const double k = 2 * std::sin(edge / 2), pad = std::sqrt(double(limit2)) - k;
-        const glint::reference::Unit u = glint::reference::normalize(glm::vec3(h[0], h[1], h[2]));
-        const float uh[3] = {u.n.x, u.n.y, u.n.z};
         std::uint64_t bit = 0;
         glint::reference::chord_tests(&centre[0], &centre[1], &centre[2], &limit2, 1, uh, &bit);
         if (!u.ok || bit != 1 || !(pad > 0)) {  // (one REQUIRE per probe costs more than the probe)
@@ -324,28 +326,23 @@ TEST_CASE("index scan: a stored cap's widening holds the cap it rounded, and is 
   CHECK(most_used > 0.28);
 }
 
-// The cells' query pad (src/cube_map.hpp, kQueryTurn; docs/index.md §2, "Why
-// looking around suffices"), alone: a cap of radius rho that holds dir(h)
-// has its centre's cell in boxes_near() of the level's radius plus the pad
-// around the query's centre, the float unit h renormalized. The box is
-// tight where the cap is tangent to its edge, so caps are placed there:
-// a centre direction is turned about the face's v axis until its cap's
-// largest alpha lies within 4e-7 of a cell border (either side), then
-// given as every float rounding of a scaled copy; the test asks boxes_near
-// exactly as NormalIndex::query does and requires the cell of the cap's
-// extreme point (around the float h's exact direction) among the box's.
-// Caps up to 2e-3 rad, where the box's own over-cover (tan - asin, ~x^3/3)
-// stays below 3e-9. The probes must spend over 0.28 of the pad somewhere
-// (they spend 0.31), so that a quarter of it fails this case.
-TEST_CASE("index scan: the cells' query pad covers the float h's turn, at cell borders, and is tight") {
+// The cells a query reads (CubeMap::boxes_near, as NormalIndex::query asks
+// for them: docs/index.md §2, "Why looking around suffices" and "Cells of
+// a small cap without trigonometry"): the box for a cap of radius rho
+// around the query's centre must hold the cell of every direction in that
+// cap. It is tight where the cap is tangent to the box's edge, so caps are
+// placed there: a centre is turned about its face's v axis until its cap's
+// largest alpha lies within 4e-7, 1e-12 or 1e-15 of a cell border, either
+// side; the extreme's column must be in the box. Caps from 1e-5 to 2e-3 rad
+// at R = 64, 1000 and 4096. (The centre is a double: query() renormalizes
+// the kernels' float unit h in double, and the caps hold its direction.)
+TEST_CASE("index scan: the cells a query reads hold its cap's extreme at cell borders") {
   constexpr double kPi = 3.14159265358979323846, kQuarter = kPi / 4;
   std::mt19937_64 rng(4096);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const char* small = std::getenv("GLINT_TEST_SMALL");
   const int samples = small && *small && *small != '0' ? 10000 : 100000;
-  const double pad = glint::detail::kQueryTurn;
-  double most_used = 0;
-  std::size_t probes = 0;
+  std::size_t probes = 0, near_border = 0;
   for (const std::uint32_t R : {64u, 1000u, 4096u}) {
     const glint::detail::CubeMap map(R);
     const double step = (kPi / 2) / double(R);
@@ -362,53 +359,35 @@ TEST_CASE("index scan: the cells' query pad covers the float h's turn, at cell b
       const double reach = std::hypot(d[u_axis], d[axis]);
       const double top = alpha + std::asin(std::sin(rho) / reach);
       const double border = -kQuarter + std::ceil((top + kQuarter) / step) * step;
-      const double turn = border - top + (2 * unit(rng) - 1) * 4e-7;
+      const double turn = border - top + (2 * unit(rng) - 1) * (i / 3 % 3 == 0 ? 4e-7 : i / 3 % 3 == 1 ? 1e-12 : 1e-15);
       const double a = d[axis], b = d[u_axis];
       d[axis] = a * std::cos(turn) - b * std::sin(turn), d[u_axis] = a * std::sin(turn) + b * std::cos(turn);
-      const double scale = std::ldexp(1.0 + unit(rng), int(rng() % 41) - 20);
-      for (int way = 0; way < 8; ++way) {
-        float h[3];
-        for (int c = 0; c < 3; ++c) {
-          const double e = d[c] * scale;
-          h[c] = float(e);
-          if (way >> c & 1 && double(h[c]) != e) h[c] = std::nextafter(h[c], double(h[c]) < e ? INFINITY : -INFINITY);
-        }
-        // The cap around the float h's exact direction, and its extreme point's column.
-        const glm::dvec3 e = glm::normalize(glm::dvec3(h[0], h[1], h[2]));
-        const double e_alpha = std::atan2(e[u_axis], e[axis]);
-        const double extreme = e_alpha + std::asin(std::sin(rho) / std::hypot(e[u_axis], e[axis]));
-        if (!(extreme < kQuarter)) continue;  // (the cap leaves the face: boxes() decides)
-        const std::uint32_t column = std::uint32_t(std::floor((extreme + kQuarter) / step));
-        // The query's box, as NormalIndex::query asks for it.
-        const glint::reference::Unit u = glint::reference::normalize(glm::vec3(h[0], h[1], h[2]));
-        const glm::dvec3 q = glm::normalize(glm::dvec3(u.n.x, u.n.y, u.n.z));
+      {
+        // The query's centre (NormalIndex::query: dir(h) in double), and
+        // the column of its cap's extreme.
+        const glm::dvec3 q = glm::normalize(d);
         const double centre[3] = {q.x, q.y, q.z};
         const glint::detail::FaceView view = glint::detail::CubeMap::view_of(centre);
-        const double radius = rho + pad;
+        const double extreme = view.alpha + std::asin(std::sin(rho) / view.reach_alpha);
+        if (!(extreme < kQuarter)) continue;  // (the cap leaves the face: boxes() decides)
+        const double cells = (extreme + kQuarter) / step;
+        const std::uint32_t column = std::uint32_t(std::floor(cells));
+        near_border += std::fabs(cells - std::round(cells)) * step < 1e-9;
         glint::detail::CellBox box[6];
-        const int boxes = map.boxes_near(view, radius, std::sin(radius), box);
+        const int boxes = map.boxes_near(view, rho, std::sin(rho), box);
         bool held = false;
         for (int k = 0; k < boxes; ++k) held = held || (box[k].face == std::uint32_t(2 * axis) && box[k].i1 >= column);
-        // The padded cap around q reaches past the true cap's extreme (the
-        // box holds the padded cap: this is what it rests on, border or not).
-        const double q_extreme = view.alpha + std::asin(std::sin(rho) / view.reach_alpha);
-        const double padded = view.alpha + std::asin(std::sin(radius) / view.reach_alpha);
-        if (!held || !u.ok || !(extreme <= padded)) {
+        if (!held) {
           CAPTURE(R);
           CAPTURE(i);
-          CAPTURE(way);
           CAPTURE(rho);
-          REQUIRE(u.ok);
-          REQUIRE(extreme <= padded);
           REQUIRE(held);
         }
-        // The share of the pad the turn used: how far past the query's own
-        // extreme (rho around q) the true one lies, over what the pad adds.
-        most_used = std::max(most_used, (extreme - q_extreme) / (padded - q_extreme));
         ++probes;
       }
     }
   }
-  MESSAGE("probes " << probes << ", the largest share of the pad used " << most_used);
-  CHECK(most_used > 0.28);
+  MESSAGE("probes " << probes << ", within 1e-9 of a border " << near_border);
+  CHECK(near_border > probes / 4);
 }
+
