@@ -24,13 +24,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // A block's chord limit over its radius's chord k = 2 sin(R/2): the float
-// test sees h within 3.5 units of 2^-24 of dir(h) (its length), counted as
-// 5.5 (3.3e-7), and the centre
-// within 6e-8 of its double one, and rounds the chord by a factor below
-// 1 + 1.8e-7, so it computes at most k + 3.9e-7 + 1.8e-7 k
-// (docs/index.md §2, "Why skipping a block is exact"). The limit is
-// k + 4.5e-7 + 2e-7 k. Adversarial h reach 1.4e-7 over k
-// (tests/test_index_scan.cpp), so a quarter of kChordPad drops blocks there.
+// test sees the kernels' unit h within 3.5 units of 2^-24 of dir(h) (its
+// length; counted as 5.5, 3.3e-7) and the centre within 6e-8 of its double
+// one, and rounds the chord by a factor below 1 + 1.8e-7, so it computes at
+// most k + 3.9e-7 + 1.8e-7 k (docs/index.md §2, "Why skipping a block is
+// exact"). The limit is k + 4.5e-7 + 2e-7 k. Adversarial h reach 1.4e-7
+// over k (tests/test_index_scan.cpp): a quarter of kChordPad fails there.
 constexpr double kChordPad = 4.5e-7, kChordSlope = 2e-7;
 // Positions a kernel call covers (a stack buffer of bytes and indices).
 constexpr std::size_t kRun = 4096;

@@ -89,9 +89,9 @@ bool always_hit(const TriangleNormalsView& tris, std::size_t t);
 
 // The limit2 of a block whose cap has radius `radius` around its unit
 // double centre (+inf from pi - 1e-6 on, and for NaN): every float unit h
-// that reference::normalize makes of a direction in that cap passes the
-// float chord test against the centre rounded to float (docs/index.md §2,
-// "Why skipping a block is exact").
+// (as reference::normalize makes them) whose direction lies in that cap
+// passes the float chord test against the centre rounded to float
+// (docs/index.md §2, "Why skipping a block is exact").
 float block_limit2(double radius);
 
 // Sorts distinct indices below n (a two-level bitmap, per thread).
