@@ -297,8 +297,8 @@ TEST_CASE("index scan: a block's chord test passes every direction on its cap's 
 // unit double centres of every kind (random, near an axis, components
 // across many binades), rounded as the filing stores them (centre to
 // nearest, radius up), must lie within the widened cap together with their
-// whole radius, and the centres must move by over 0.3 of the widening
-// somewhere (0.32: a quarter of it fails this case).
+// whole radius, and the centres must move by over 0.28 of the widening
+// somewhere (they move by 0.32 of it: a quarter of it fails this case).
 TEST_CASE("index scan: a stored cap's widening holds the cap it rounded, and is tight") {
   std::mt19937_64 rng(1507);
   std::normal_distribution<double> normal;
@@ -362,29 +362,27 @@ TEST_CASE("index scan: the cells a query reads hold its cap's extreme at cell bo
       const double turn = border - top + (2 * unit(rng) - 1) * (i / 3 % 3 == 0 ? 4e-7 : i / 3 % 3 == 1 ? 1e-12 : 1e-15);
       const double a = d[axis], b = d[u_axis];
       d[axis] = a * std::cos(turn) - b * std::sin(turn), d[u_axis] = a * std::sin(turn) + b * std::cos(turn);
-      {
-        // The query's centre (NormalIndex::query: dir(h) in double), and
-        // the column of its cap's extreme.
-        const glm::dvec3 q = glm::normalize(d);
-        const double centre[3] = {q.x, q.y, q.z};
-        const glint::detail::FaceView view = glint::detail::CubeMap::view_of(centre);
-        const double extreme = view.alpha + std::asin(std::sin(rho) / view.reach_alpha);
-        if (!(extreme < kQuarter)) continue;  // (the cap leaves the face: boxes() decides)
-        const double cells = (extreme + kQuarter) / step;
-        const std::uint32_t column = std::uint32_t(std::floor(cells));
-        near_border += std::fabs(cells - std::round(cells)) * step < 1e-9;
-        glint::detail::CellBox box[6];
-        const int boxes = map.boxes_near(view, rho, std::sin(rho), box);
-        bool held = false;
-        for (int k = 0; k < boxes; ++k) held = held || (box[k].face == std::uint32_t(2 * axis) && box[k].i1 >= column);
-        if (!held) {
-          CAPTURE(R);
-          CAPTURE(i);
-          CAPTURE(rho);
-          REQUIRE(held);
-        }
-        ++probes;
+      // The query's centre (NormalIndex::query: dir(h) in double), and
+      // the column of its cap's extreme.
+      const glm::dvec3 q = glm::normalize(d);
+      const double centre[3] = {q.x, q.y, q.z};
+      const glint::detail::FaceView view = glint::detail::CubeMap::view_of(centre);
+      const double extreme = view.alpha + std::asin(std::sin(rho) / view.reach_alpha);
+      if (!(extreme < kQuarter)) continue;  // (the cap leaves the face: boxes() decides)
+      const double cells = (extreme + kQuarter) / step;
+      const std::uint32_t column = std::uint32_t(std::floor(cells));
+      near_border += std::fabs(cells - std::round(cells)) * step < 1e-9;
+      glint::detail::CellBox box[6];
+      const int boxes = map.boxes_near(view, rho, std::sin(rho), box);
+      bool held = false;
+      for (int k = 0; k < boxes; ++k) held = held || (box[k].face == std::uint32_t(2 * axis) && box[k].i1 >= column);
+      if (!held) {
+        CAPTURE(R);
+        CAPTURE(i);
+        CAPTURE(rho);
+        REQUIRE(held);
       }
+      ++probes;
     }
   }
   MESSAGE("probes " << probes << ", within 1e-9 of a border " << near_border);
