@@ -232,7 +232,7 @@ TEST_CASE("index scan: the culled scan's blocks hold every member's corners, eve
 // component of a scaled copy rounded either way; scales across the float
 // range, subnormal to huge), normalized as query() does, must pass the
 // float chord test against float(C) with the limit of the cap whose edge
-// each lies on exactly (its own angle from C, in double). And the probes
+// each unit h's direction lies on exactly (its angle from C, in double). And the probes
 // must spend over 0.28 of the pad somewhere (they spend 0.32), so that a
 // quarter of it fails this case.
 TEST_CASE("index scan: a block's chord test passes every direction on its cap's edge, and the pad is tight") {
