@@ -648,21 +648,16 @@ std::size_t NormalIndex::query_spot(const glm::vec3& h, Spot spot, std::vector<s
   {
     Stager stage(d, run, lit_class, lit);
     // place() says something other than `outside` only when h is in the
-    // triangle's exact (or cone) region, which its cap holds, or when a
-    // corner is within the widened chord reach_chord + |edge| +
-    // spot_absolute of h (its "near" test; the corner and cover tests need
-    // less). Corners lie in the cap too, and an edge between two points of
-    // a cap of radius rho <= pi/2 is at most 2 sin(rho) long (the kernels'
-    // float corners are within 1e-6 of those directions): the cap's centre
-    // is within rho + 2 asin(reach / 2) of h.
+    // triangle's exact (or cone) region, which its cap holds, or when the
+    // spot nearly reaches a corner, which the cap holds too (a corner is a
+    // direction the triangle truly contains, so detect(exact) accepts it):
+    // within spot_cap_reach of the cap's centre (src/spot_limits.hpp), which
+    // grows with the cap's radius, at most the level's cap_limit.
     const glm::dvec3 c = glm::normalize(glm::dvec3(unit.n.x, unit.n.y, unit.n.z));
     CellBox box[6];
     for (const Level& level : d.levels) {
       if (!level.count) continue;
-      const double edge = 2 * std::sin(std::min(level.cap_limit, kPi / 2)) + 2e-6;
-      const double reach =
-          (double(limits.reach_chord) + edge + 2 * double(margins::spot_absolute)) * (1 + 1e-5) + 3e-6;
-      const double around = level.cap_limit + (reach >= 2 ? kPi : 2 * std::asin(reach / 2)) + 4e-6;
+      const double around = detail::spot_cap_reach(limits, level.cap_limit);
       const int boxes = level.map.boxes(Cap{{c.x, c.y, c.z}, std::min(around, kPi)}, box);
       for (int b = 0; b < boxes; ++b)
         for_each_cell(level.map, box[b], [&](std::uint32_t cell) { stage.add_cell(level.first + cell); });
