@@ -13,7 +13,8 @@
 // normalize(), which is what the pad's absolute part pays) to 1.5 rad, two
 // corners on the cap's edge at opposite ends of a diameter (the longest
 // edge the cap allows), inputs scaled over many binades; spots from
-// shininess 8 (about 1 rad) to 3e12 (2.5e-6 rad). Along rays from the cap's
+// shininess 2 at cutoff 0.5 (about 0.8 rad) to 1e30 at 0.99 (none wider
+// than a rounding). Along rays from the cap's
 // centre, beyond each corner and at random, h is bisected to the last lit
 // point, and that point's float neighbours are classified.
 // No main here: it comes from another translation unit.
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -72,8 +74,12 @@ TEST_CASE("spot reach: every lit h lies within spot_cap_reach of its cap's centr
   const int triangles = small && *small && *small != '0' ? 400 : 1000;
   double most_used = 0;  // the largest share of the pad a lit h needed
   std::size_t lit_probes = 0;
-  for (const float shininess : {8.0f, 64.0f, 512.0f, 1e4f, 1e6f, 1e9f, 3e12f}) {
-    const glint::placement::SpotLimits limits = glint::detail::spot_limits(glint::Spot{shininess});
+  // (shininess, cutoff): from about a radian to a spot no wider than a rounding.
+  const std::pair<float, float> spots[] = {{2.0f, 0.5f}, {8.0f, 1.0f / 255}, {64.0f, 1.0f / 255}, {512.0f, 1.0f / 255},
+                                           {1e4f, 1.0f / 255}, {1e6f, 1.0f / 255}, {1e9f, 1.0f / 255}, {3e12f, 1.0f / 255},
+                                           {1e30f, 0.99f}};
+  for (const auto& [shininess, cutoff] : spots) {
+    const glint::placement::SpotLimits limits = glint::detail::spot_limits(glint::Spot{shininess, cutoff});
     for (int t = 0; t < triangles; ++t) {
       const int kind = t % 5;
       dvec3 c = random_unit();
@@ -174,7 +180,9 @@ TEST_CASE("spot reach: every lit h lies within spot_cap_reach of its cap's centr
         for (int k = 0; k < side * side * side; ++k) {
           int steps[3];
           nudge_steps(k, side, steps);
-          const vec3 h = nudged(edge, steps) * float(std::ldexp(1.0, int(rng() % 41) - 20));
+          // (scaled by a factor that is not a power of 2, which normalize()
+          // would undo exactly: the product rounds, a neighbour of its own)
+          const vec3 h = nudged(edge, steps) * float(std::ldexp(1 + unit(rng), int(rng() % 41) - 20));
           if (!lit(h)) continue;
           ++lit_probes;
           const double from_centre = angle(direction(glint::reference::normalize(h).n), c);
