@@ -34,6 +34,14 @@ inline constexpr double cone_relative = 4e-7;
 inline constexpr double cone_absolute = 0x1p-74;
 // Every cap's radius is widened by slack (and slack relative) for the double arithmetic.
 inline constexpr double slack = 1e-6;
+// Half of it is the most a projected cap's lifted vertex may move (its error
+// across plus along the axis, bounded per vertex by src/region_caps.cpp's
+// lift_holds, else no cap); the other half pays the rest of the double
+// arithmetic, whose rounding (~1e-16 relative) the conditioning limits
+// amplify at most 1e9 (docs/index.md §2, "The lifts"). The SIMD filing lifts
+// only vertices far inside the allowance (kernels/simd/filing.hpp).
+inline constexpr double lift_allowance = 5e-7;
+static_assert(lift_allowance <= slack / 2, "the caps' slack no longer pays a lifted vertex's allowance");
 // Beyond this a cap is no use to the index (and the proofs want every
 // corner within 90° of the centre): a corner's cosine to the centre at
 // least 0.17 (~80°), i.e. its chord |c - p|^2 = 2 - 2 c.p at most 1.66.

@@ -218,15 +218,15 @@ double vertex_error(const dvec2 g[3], const double c[3], const double g_length[3
 // A vertex inside the disc (|q|^2 = q2 <= 1) computed within `error`: its
 // lift moves by the error across and along the axis by |sqrt(w*) - sqrt(w)|
 // <= min(sqrt(t), t / sqrt(w)), w = 1 - |q|^2, t = 2 |q| e + e^2 >= |w* -
-// w| (the rounding of w adds a few eps). Together they must stay within a
-// half of the caps' 1e-6 slack. A well-conditioned vertex is far inside
-// that (e ~ 1e-15); at the rim it needs e below ~1.2e-13, which two nearly
-// parallel lines may not give: no cap then.
+// w| (the rounding of w adds a few eps). Together they must stay within
+// filing::lift_allowance, half of the caps' 1e-6 slack. A well-conditioned
+// vertex is far inside that (e ~ 1e-15); at the rim it needs e below
+// ~1.2e-13, which two nearly parallel lines may not give: no cap then.
 bool lift_holds(double q2, double error) {
   constexpr double eps = 0x1p-53;
   const double w = 1 - q2, t = 2 * std::sqrt(q2) * error + error * error + 4 * eps;
   const double along_axis = w > 0 ? std::min(std::sqrt(t), t / std::sqrt(w)) : std::sqrt(t);
-  return error + along_axis <= 5e-7;
+  return error + along_axis <= filing::lift_allowance;
 }
 
 // projected_region when the pushed triangle Q reaches past the unit circle:
