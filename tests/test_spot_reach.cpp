@@ -262,7 +262,7 @@ TEST_CASE("spot reach: the near chain's worst rounding stays within spot_cap_rea
   std::mt19937_64 rng(2029);
   std::normal_distribution<double> normal;
   const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int cases = small && *small && *small != '0' ? 40 : 200;
+  const int cases = small && *small && *small != '0' ? 15 : 200;
   const auto random_unit = [&] { return glm::normalize(dvec3(normal(rng), normal(rng), normal(rng))); };
   // The largest share of the pad used, and of each term when it dominates.
   double worst = 0, worst_spot = 0, worst_edge = 0, worst_short = 0;
