@@ -14,9 +14,11 @@
 // corners on the cap's edge at opposite ends of a diameter (the longest
 // edge the cap allows), inputs scaled over many binades; spots from
 // shininess 2 at cutoff 0.5 (about 0.8 rad) to 1e30 at 0.99 (none wider
-// than a rounding). Along rays from the cap's
-// centre, beyond each corner and at random, h is bisected to the last lit
-// point, and that point's float neighbours are classified.
+// than a rounding). Along rays from the cap's centre, beyond each corner
+// and at random, h is bisected to the last lit point, and that point's
+// float neighbours are classified.
+// The second test case checks the same pad's count under the rounding
+// model, where each of its three terms can be shown to be needed.
 // No main here: it comes from another translation unit.
 #include <doctest/doctest.h>
 
@@ -49,7 +51,7 @@ vec3 nudged(vec3 v, const int steps[3]) {
   return v;
 }
 
-// The k-th of the 7^3 (or 5^3) nudges by -3..3 (-2..2) ulps.
+// The k-th of the side^3 nudges by -side/2..side/2 ulps in each component.
 void nudge_steps(int k, int side, int steps[3]) {
   for (int c = 0; c < 3; ++c, k /= side) steps[c] = k % side - side / 2;
 }
