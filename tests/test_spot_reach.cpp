@@ -203,7 +203,7 @@ TEST_CASE("spot reach: every lit h lies within spot_cap_reach of its cap's centr
   MESSAGE("lit probes " << lit_probes << ", the largest share of the pad used " << most_used);
   CHECK(lit_probes > 100000);
   // Above a quarter, so a pad cut to a quarter fails the check above. (Over
-  // eight other seeds the share was 0.28-0.40, small runs included: real
+  // eight other seeds the share was 0.28-0.39, small runs included: real
   // roundings reach the absolute part's bound only partly.)
   CHECK(most_used > 0.26);
 }
