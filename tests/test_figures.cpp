@@ -248,6 +248,31 @@ TEST_CASE("the accuracy chart shows glint detect's numbers; safe, exact and cone
   CHECK(nlohmann::json::parse(other.out)["truth"]["truly_inside"] != methods["paper"]["truly_inside"]);
 }
 
+TEST_CASE("the accuracy chart of a flat-shaded mesh: every value 0, a valid chart") {
+  // No sampled h is truly inside a triangle whose corners share one normal,
+  // so every bar is 0: the axis was 0 high, y_of 0/0, and the PNG path's
+  // int(floor(NaN)) undefined (UBSan: signed overflow in raster.cpp).
+  const fs::path cube = scratch() / "flat_cube.obj";
+  {
+    std::ofstream f(cube);
+    f << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+         "vn 0 0 -1\nvn 0 0 1\nvn 0 -1 0\nvn 0 1 0\nvn -1 0 0\nvn 1 0 0\n"
+         "f 1//1 3//1 2//1\nf 1//1 4//1 3//1\nf 5//2 6//2 7//2\nf 5//2 7//2 8//2\n"
+         "f 1//3 2//3 6//3\nf 1//3 6//3 5//3\nf 4//4 7//4 3//4\nf 4//4 8//4 7//4\n"
+         "f 1//5 5//5 8//5\nf 1//5 8//5 4//5\nf 2//6 3//6 7//6\nf 2//6 7//6 6//6\n";
+  }
+  for (const char* extension : {".svg", ".png"}) {
+    const fs::path out = scratch() / (std::string("flat_accuracy") + extension);
+    fs::remove(out);
+    const Run r = run("figure accuracy --mesh " + cube.string() + " --samples 2 --out " + out.string());
+    CAPTURE(extension);
+    CAPTURE(r.err);
+    CHECK(r.code == 0);
+    CHECK(fs::exists(out));
+    if (std::string(extension) == ".svg") CHECK(xml_problem(slurp(out)).empty());
+  }
+}
+
 TEST_CASE("bad figure input: exit 2, one line naming the problem, nothing written") {
   const fs::path out = scratch() / "never.svg";
   const struct {
@@ -265,6 +290,12 @@ TEST_CASE("bad figure input: exit 2, one line naming the problem, nothing writte
       {"figure accuracy --mesh /nonexistent.obj --out " + out.string(), "cannot open"},
       {"figure accuracy --mesh " + bunny() + " --samples 0 --out " + out.string(), "--samples"},
       {"detect " + bunny() + " --truth-samples -1", "--truth-samples"},
+      // Both outputs are checked before either is written (the figure was
+      // written, then the --data write failed).
+      {"figure accuracy --mesh " + bunny() + " --samples 1 --out " + out.string() + " --data /nonexistent/d.json",
+       "--data"},
+      {"figure accuracy --mesh " + bunny() + " --samples 1 --out " + out.string() + " --data " + scratch().string(),
+       "is a directory"},
   };
   for (const auto& c : cases) {
     fs::remove(out);

@@ -4,6 +4,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -53,6 +54,17 @@ void write_meshes() {
   for (auto& t : f) ply << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
   std::ofstream(scratch() / "garbage.obj") << "this is not a mesh\n\x01\x02\x03 v v v f 9 9 9\n";
   std::ofstream(scratch() / "points.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  // Hostile files: a PLY whose end_header is only a comment's word (assimp
+  // loops on it until the import's time limit), a mesh beyond the ray
+  // tracer's range, and a material name that is not UTF-8.
+  std::ofstream(scratch() / "comment_end.ply") << "ply\nformat ascii 1.0\ncomment end_header\nelement vertex 3\n"
+                                                  "property float x\n";
+  std::ofstream(scratch() / "far.obj") << "v 1e18 0 0\nv -1e18 0 0\nv 0 1e18 0\nv 0 0 1e18\nvn 0 0 1\n"
+                                          "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\nf 2//1 4//1 3//1\nf 1//1 4//1 2//1\n";
+  std::ofstream(scratch() / "farther.obj") << "v 3e18 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+  std::ofstream(scratch() / "latin1.mtl") << "newmtl caf\xe9\nNs 50\n";
+  std::ofstream(scratch() / "latin1.obj") << "mtllib latin1.mtl\nusemtl caf\xe9\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                             "vn 0 0 1\nf 1//1 2//1 3//1\n";
 }
 
 std::vector<std::uint8_t> library_detect(const std::string& mesh, glint::Method m, glm::vec3 h) {
@@ -190,6 +202,17 @@ TEST_CASE("bad input: exit 2, one line naming the problem, nothing written") {
       {"render --light 1,2", "malformed vector"},
       {"render --eye 0,0,x", "malformed vector"},
       {"render " + (scratch() / "garbage.obj").string(), "garbage.obj"},
+      // sscanf's %d wrapped 4294967297 to 1 (a 1x1 render, exit 0).
+      {"render --size 4294967297x1", "out of range"},
+      {"render --size 100x-5", "malformed size"},
+      {"render --size 100x100junk", "malformed size"},
+      // Embree asserts on a ray origin past +-1.844e18 (SIGABRT before).
+      {"render --eye 2e18,0,0", "--eye"},
+      {"render " + (scratch() / "far.obj").string(), "camera that frames this mesh is beyond"},
+      {"render " + (scratch() / "farther.obj").string(), "the mesh has a coordinate beyond"},
+      {"detect " + (scratch() / "comment_end.ply").string(), "end_header"},
+      {"detect " + scratch().string(), "directory"},
+      {"detect /dev/null", "not a regular file"},
       {"frobnicate", ""},
   };
   for (const auto& c : cases) {
@@ -205,6 +228,45 @@ TEST_CASE("bad input: exit 2, one line naming the problem, nothing written") {
     CHECK_FALSE(fs::exists(out));
     CHECK_FALSE(fs::exists(scratch() / "never_dir"));
   }
+}
+
+TEST_CASE("hostile but valid input: a FIFO is refused at once, any finite --h, names that are not UTF-8") {
+  write_meshes();
+  const std::string octa = (scratch() / "octa.obj").string();
+  // Opening a FIFO blocked in the probe before the import's time limit.
+  const fs::path fifo = scratch() / "fifo.obj";
+  fs::remove(fifo);
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const Run f = run_command("timeout 20 " + std::string(GLINT_TOOL) + " detect " + fifo.string());
+  CAPTURE(f.err);
+  CHECK(f.code == 2);
+  CHECK(f.err.find("not a regular file") != std::string::npos);
+  fs::remove(fifo);
+  // h is normalized in double: float's squared length overflowed at 2e19
+  // (h printed as 0, every triangle flagged) and underflowed at 1e-30.
+  const Run unit = run("detect " + octa + " --h 1,2,3 --json");
+  REQUIRE(unit.code == 0);
+  for (const char* h : {"2e19,4e19,6e19", "1e-30,2e-30,3e-30", "3e38,6e37,9e37"}) {
+    CAPTURE(h);
+    const Run r = run("detect " + octa + " --h " + h + " --json");
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    const auto a = nlohmann::json::parse(unit.out), b = nlohmann::json::parse(r.out);
+    if (std::string(h).rfind("3e38", 0) != 0) {
+      CHECK(a["h"] == b["h"]);
+      CHECK(a["flagged"] == b["flagged"]);
+    }
+    for (const auto& c : b["h"]) CHECK(c.is_number());
+  }
+  // A Latin-1 material name: the JSON replaces the byte (it threw, after
+  // --out was written, and every render of such a file failed).
+  const fs::path out = scratch() / "latin1.bin";
+  fs::remove(out);
+  const Run l = run("detect " + (scratch() / "latin1.obj").string() + " --json --out " + out.string());
+  CAPTURE(l.err);
+  CHECK(l.code == 0);
+  CHECK(fs::exists(out));
+  CHECK_NOTHROW(static_cast<void>(nlohmann::json::parse(l.out).size()));
 }
 
 TEST_CASE("render: 1, 3 and 64 lights, near and far: four valid PNGs, the numbers in JSON, difference <= 1") {

@@ -1,4 +1,6 @@
 // glint figure: the figures of docs/method.md, as SVG or PNG.
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +42,17 @@ void write_text(const std::string& path, const std::string& text) {
   if (!f || !f.write(text.data(), std::streamsize(text.size()))) throw UsageError(path + ": cannot write");
 }
 
+// Whether `path` can be created or replaced, without touching it: an
+// output that cannot be written is an error before any output is.
+void check_writable(const std::string& path, const char* what) {
+  const std::filesystem::path p(path);
+  const std::filesystem::path dir = p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path();
+  std::error_code ec;
+  if (std::filesystem::is_directory(p, ec)) throw UsageError(std::string(what) + ": " + path + " is a directory");
+  if (!std::filesystem::is_directory(dir, ec) || ::access(dir.c_str(), W_OK) != 0)
+    throw UsageError(std::string(what) + ": " + path + ": cannot write (no writable folder " + dir.string() + ")");
+}
+
 std::string mesh_name(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
 }  // namespace
@@ -52,6 +65,8 @@ int run_figure(const FigureArgs& args) {
     throw UsageError("--normals and --h apply to the projection and miss figures only");
   if (args.kind != "accuracy" && (!args.meshes.empty() || !args.data.empty()))
     throw UsageError("--mesh and --data apply to the accuracy figure only");
+  check_writable(args.out, "--out");
+  if (!args.data.empty()) check_writable(args.data, "--data");
 
   draw::Drawing drawing;
   nlohmann::json data;
@@ -101,7 +116,7 @@ int run_figure(const FigureArgs& args) {
       throw UsageError(e.what());
     }
   }
-  if (!args.data.empty()) write_text(args.data, data.dump(2) + "\n");
+  if (!args.data.empty()) write_text(args.data, data.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   return 0;
 }
 

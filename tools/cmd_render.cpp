@@ -30,13 +30,21 @@ namespace glint::tools {
 namespace {
 
 void parse_size(const std::string& text, int& w, int& h) {
-  int a = 0, b = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
+  // Digits, 'x' or 'X', digits, nothing else; each side parsed as a long
+  // long and range-checked (sscanf's %d is undefined past int's range, and
+  // glibc wrapped 4294967297 to 1).
+  const std::size_t cut = text.find_first_of("xX");
+  const auto side = [&](const std::string& part, long long& value) {
+    if (part.empty() || part.size() > 18 || part.find_first_not_of("0123456789") != std::string::npos) return false;
+    value = std::stoll(part);
+    return true;
+  };
+  long long a = 0, b = 0;
+  if (cut == std::string::npos || !side(text.substr(0, cut), a) || !side(text.substr(cut + 1), b))
     throw UsageError("--size: malformed size '" + text + "' (want WxH)");
   if (a < 1 || b < 1 || a > 16384 || b > 16384)
     throw UsageError("--size: " + text + " is out of range (1 to 16384 per side)");
-  w = a, h = b;
+  w = int(a), h = int(b);
 }
 
 // A whole number in [lo, hi]; not given: `fallback`.
@@ -90,6 +98,14 @@ int run_render(const RenderArgs& args) {
     throw UsageError("--shininess " + std::to_string(args.shininess) + " is out of a float's range");
   const std::optional<glm::vec3> eye_arg =
       args.eye.empty() ? std::nullopt : std::optional(parse_vector(args.eye, "--eye"));
+  // Embree 3 takes a ray as valid only with its origin inside +-1.844e18
+  // (its FLT_LARGE), and Debian's build asserts on an invalid one: the eye,
+  // and so the scene it frames, must stay within that (with room to spare).
+  constexpr float kEmbreeRange = 1e18f;
+  const auto beyond_embree = [&](const glm::vec3& p) {
+    return !(std::fabs(p.x) <= kEmbreeRange && std::fabs(p.y) <= kEmbreeRange && std::fabs(p.z) <= kEmbreeRange);
+  };
+  if (eye_arg && beyond_embree(*eye_arg)) throw UsageError("--eye: a coordinate is beyond +-1e18 (the ray tracer's range)");
   const std::optional<glm::vec3> light_arg =
       args.light.empty() ? std::nullopt : std::optional(parse_vector(args.light, "--light"));
   const int light_count = parse_count(args.lights, "--lights", 1, int(max_lights), light_arg ? 1 : 8);
@@ -103,6 +119,8 @@ int run_render(const RenderArgs& args) {
   const Mesh& mesh = loaded.mesh;
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (const auto& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  if (!mesh.positions.empty() && (beyond_embree(lo) || beyond_embree(hi)))
+    throw UsageError("the mesh has a coordinate beyond +-1e18 (the ray tracer's range, with its camera): scale it down");
   const glm::vec3 centre = (lo + hi) * 0.5f;
   float radius = 0.0f;
   for (const auto& p : mesh.positions) radius = std::max(radius, glm::length(p - centre));
@@ -111,6 +129,8 @@ int run_render(const RenderArgs& args) {
   // mesh's box in 90% of the frame.
   const Camera camera = eye_arg ? Camera{*eye_arg, centre} : framing_camera(lo, hi, centre, default_view_direction(), width, height);
   if (glm::length(camera.eye - centre) <= 1e-6f * radius) throw UsageError("--eye is at the mesh's centre");
+  if (beyond_embree(camera.eye))
+    throw UsageError("the camera that frames this mesh is beyond +-1e18 (the ray tracer's range): give --eye or scale the mesh");
   Lighting lighting = light_arg ? single_light(*light_arg, centre, radius) : default_lighting(light_count, centre, radius);
   lighting.material.shininess = float(args.shininess);
   // --shininess given: one exponent for everything; otherwise each
@@ -238,10 +258,10 @@ int run_render(const RenderArgs& args) {
     e["specular_evaluations"] = {
         {"reference", ref}, {"glint", gl}, {"skipped_share", ref ? 1.0 - double(gl) / double(ref) : 0.0}};
   }
-  std::ofstream((dir / "render.json").string()) << j.dump(2) << "\n";
+  std::ofstream((dir / "render.json").string()) << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   progress.step("");
   if (args.json)
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   else
     print_report(summary, j, args.out_dir);
   if (summary.max_pixel_difference > 1) {

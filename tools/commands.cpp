@@ -72,7 +72,9 @@ Prepared prepare_inputs(const CommonArgs& a) {
     throw UsageError("give either --h or --light/--view, not both");
   Prepared p;
   if (!a.h.empty()) {
-    p.h = glm::normalize(nonzero(parse_vector(a.h, "--h"), "--h"));
+    // In double: float's squared length overflows past about 1.8e19 and
+    // underflows below about 1e-23, and the library takes any finite h.
+    p.h = glm::vec3(glm::normalize(glm::dvec3(nonzero(parse_vector(a.h, "--h"), "--h"))));
   } else {
     const glm::vec3 l = a.light.empty() ? default_light_direction() : nonzero(parse_vector(a.light, "--light"), "--light");
     const glm::vec3 v = a.view.empty() ? default_view_direction() : nonzero(parse_vector(a.view, "--view"), "--view");
@@ -225,7 +227,7 @@ int run_detect(const DetectArgs& args) {
                     {"entries_per_triangle", double(ix.entries) / double(std::max<std::size_t>(p.tris.size(), 1))},
                     {"overflow", ix.overflow}};
     if (truth) j["truth"] = truth_json(*truth, args.truth_samples, args.truth_seed);
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     print_common(args.common, p, seconds);
     std::printf("method     %s\n", args.method.c_str());
@@ -327,7 +329,7 @@ int run_place(const PlaceArgs& args) {
       j["materials"][m]["spot_radius_degrees"] =
           degrees(Spot{float(choice.of(p.loaded.materials[m])), float(args.cutoff)});
     for (int k = 0; k < 5; ++k) j["classes"][std::string(to_string(Placement(k)))] = counts[k];
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     print_common(args.common, p, seconds);
     if (choice.given)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -265,16 +266,32 @@ LoadedMesh import_isolated(const std::string& what, const std::function<Imported
 // assimp 5.2's PLY reader loops forever on a header without its
 // "end_header" line (found by tests/fuzz): refuse such files up front
 // rather than wait for the time limit. `head` is the file's first bytes.
+// The line must be exactly end_header (a CR before its LF allowed): the
+// word inside a comment or as "end_headerX" is no end, and assimp looped
+// on those too.
 void check_ply_header(std::string_view head, const std::string& what) {
   if (head.substr(0, 3) != "ply") return;
-  if (head.find("end_header") == std::string_view::npos)
-    throw MeshError(what + ": cannot parse: PLY header without end_header (in its first " +
-                    std::to_string(head.size()) + " bytes)");
+  constexpr std::string_view word = "end_header";
+  for (std::size_t at = head.find(word); at != std::string_view::npos; at = head.find(word, at + 1)) {
+    const std::string_view rest = head.substr(at + word.size());
+    const bool line_start = at > 0 && (head[at - 1] == '\n' || head[at - 1] == '\r');
+    const bool line_end = rest.empty() || rest[0] == '\n' || rest.substr(0, 2) == "\r\n";
+    if (line_start && line_end) return;
+  }
+  throw MeshError(what + ": cannot parse: PLY header without an end_header line in its first " +
+                  std::to_string(head.size()) + " bytes");
 }
 
 }  // namespace
 
 LoadedMesh load_mesh(const std::string& path) {
+  // A regular file only: opening a FIFO blocks (before the import's time
+  // limit applies), and a directory or a device is no mesh.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw MeshError(path + ": cannot open file");
+  if (std::filesystem::is_directory(status)) throw MeshError(path + ": is a directory, not a mesh file");
+  if (!std::filesystem::is_regular_file(status)) throw MeshError(path + ": not a regular file");
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw MeshError(path + ": cannot open file");
   std::string head(1 << 16, '\0');

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "font.hpp"
 
@@ -19,6 +20,10 @@ struct Coverage {
   std::vector<float> value;
 
   Coverage(const Image& image, double xmin, double ymin, double xmax, double ymax) {
+    // int(floor(NaN or 1e300)) is undefined: a drawing's coordinates must be
+    // finite (to_svg refuses them too).
+    for (const double v : {xmin, ymin, xmax, ymax})
+      if (!std::isfinite(v) || std::fabs(v) > 1e9) throw std::runtime_error("png: non-finite or huge coordinate");
     x0 = std::clamp(int(std::floor(xmin)) - 1, 0, image.width);
     y0 = std::clamp(int(std::floor(ymin)) - 1, 0, image.height);
     const int x1 = std::clamp(int(std::ceil(xmax)) + 1, 0, image.width);

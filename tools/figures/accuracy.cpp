@@ -29,7 +29,9 @@ void add_chart(draw::Drawing& d, const Chart& chart, const std::vector<MeshAccur
   for (const auto& m : meshes)
     for (const auto& t : m.per_method) highest = std::max(highest, chart.value(t));
   const double step = tick_step(std::max(highest * 1.15, 1e-9));
-  const double top_value = step * std::ceil(highest * 1.15 / step);
+  // At least one step: every value 0 (a flat-shaded mesh, where no sampled h
+  // is truly inside any triangle) would make the axis 0 high and y_of 0/0.
+  const double top_value = step * std::max(1.0, std::ceil(highest * 1.15 / step));
   const double bottom = chart.top + chart.height;
   const auto y_of = [&](double v) { return bottom - v / top_value * chart.height; };
   for (double v = 0; v <= top_value * (1 + 1e-9); v += step) {
