@@ -3,6 +3,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "aligned_floats.hpp"
@@ -153,16 +154,17 @@ constexpr std::size_t kSideRun = 4096;
 // The side table entries of triangles [first, first + count) of one form,
 // evaluated in runs of up to kSideRun (a stack buffer, no allocation; one run
 // per block of the index's scan, as a kernel call's partial last block
-// costs a copy of each array); each run's bytes and their triangles'
-// positions go to replace(positions, bytes, m), to replace the main frame's
-// verdicts.
-template <class Run, class Replace>
+// costs a copy of each array); each run's verdicts (Verdict: a byte per
+// entry, or a bit per entry in 64-bit words) and their triangles' positions
+// go to replace(positions, verdicts, m), to replace the main frame's.
+template <class Verdict, class Run, class Replace>
 void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std::size_t count, Run&& run,
                 Replace&& replace) {
   const auto begin = std::lower_bound(index.begin(), index.end(), std::uint32_t(first));
   const auto end = std::lower_bound(begin, index.end(), std::uint32_t(first + count));
   constexpr std::size_t run_length = kSideRun;
-  std::uint8_t side[run_length];
+  static_assert(run_length % 64 == 0);
+  Verdict side[std::is_same_v<Verdict, std::uint64_t> ? run_length / 64 : run_length];
   for (auto at = begin; at < end; at += std::ptrdiff_t(std::min<std::size_t>(run_length, std::size_t(end - at)))) {
     const std::size_t j = std::size_t(at - index.begin()), m = std::min<std::size_t>(run_length, std::size_t(end - at));
     run(j, m, side);
@@ -170,21 +172,23 @@ void side_range(const std::vector<std::uint32_t>& index, std::size_t first, std:
   }
 }
 
-// Side verdicts into the bits of triangles from `first` on. A side-table
-// triangle's main form rejects every h (prepare stores lines or planes that
-// no h passes: kernels/prepared_layout.hpp), so its main bit is already 0
-// and only the side table's hits are set: the few nonzero of its m bytes,
-// found by the dispatched nonzero_indices, each OR'd into its word. Clearing
-// and setting every entry's bit cost the scan of a mesh with many side
-// entries (the spider: an eighth of its triangles) a sixth of its time.
-void set_side_hits(std::uint64_t* words, std::size_t first, const std::uint32_t* positions, const std::uint8_t* side,
-                   std::size_t m) {
-  std::uint32_t hit[kSideRun + dispatch::kNonzeroIndicesSlack];  // m <= kSideRun
-  const std::size_t hits = dispatch::active_kernels().nonzero_indices(side, m, 0, hit);
-  for (std::size_t e = 0; e < hits; ++e) {
-    const std::size_t at = positions[hit[e]] - first;
-    words[at / 64] |= std::uint64_t{1} << (at % 64);
-  }
+// Side verdicts into the bits of triangles from `first` on: a side run's
+// verdicts as bits (the side frames' bit form), each set bit OR'd into its
+// triangle's word. A side-table triangle's main form rejects every h
+// (prepare stores lines or planes that no h passes:
+// kernels/prepared_layout.hpp), so its main bit is already 0 and only the
+// side table's hits are set. Clearing and setting every entry's bit cost
+// the scan of a mesh with many side entries (the spider: an eighth of its
+// triangles) a sixth of its time; bytes and a dispatched nonzero_indices over
+// them cost the spider's query 6% more than these bits (docs/index.md §1,
+// "The scan's hits").
+void set_side_hits(std::uint64_t* words, std::size_t first, const std::uint32_t* positions,
+                   const std::uint64_t* side, std::size_t m) {
+  for (std::size_t w = 0; 64 * w < m; ++w)
+    for (std::uint64_t bits = side[w]; bits; bits &= bits - 1) {
+      const std::size_t at = positions[64 * w + std::size_t(__builtin_ctzll(bits))] - first;
+      words[at / 64] |= std::uint64_t{1} << (at % 64);
+    }
 }
 
 // The main frame over triangles [first, first + count): the method's
@@ -242,6 +246,23 @@ void detail::PreparedFrames::side_entries(const Prepared& p, std::uint8_t route,
   }
 }
 
+void detail::PreparedFrames::side_entries_bits(const Prepared& p, std::uint8_t route, const float u[3],
+                                               std::size_t entry, std::size_t count, std::uint64_t* words) {
+  const dispatch::Kernels& k = dispatch::active_kernels();
+  const Prepared::Data& d = *p.data_;
+  if (route == prepared::to_cone) {
+    prepared::ConeCaps caps = caps_of(d.cone);
+    for (float*& a : caps.axis) a += entry;
+    caps.limit2 += entry;
+    k.cone_uniform_bits(caps, count, u, words);
+  } else {
+    prepared::ExactPlanes planes = planes_of(d.exact);
+    for (float*& a : planes.normal) a += entry;
+    for (float*& a : planes.tolerance) a += entry;
+    k.exact_uniform_bits(planes, count, u, words);
+  }
+}
+
 namespace {
 
 // Every cache line of a[first, first + count).
@@ -279,10 +300,23 @@ template <class Replace>
 void replace_side_verdicts(const Prepared& p, const Prepared::Data& d, const float u[3], std::size_t first,
                            std::size_t count, Replace&& replace) {
   for (const auto route : {prepared::to_cone, prepared::to_exact}) {
-    side_range(route == prepared::to_cone ? d.cone_index : d.exact_index, first, count,
-               [&](std::size_t j, std::size_t m, std::uint8_t* side) {
-                 detail::PreparedFrames::side_entries(p, route, u, j, m, side);
-               }, replace);
+    side_range<std::uint8_t>(route == prepared::to_cone ? d.cone_index : d.exact_index, first, count,
+                             [&](std::size_t j, std::size_t m, std::uint8_t* side) {
+                               detail::PreparedFrames::side_entries(p, route, u, j, m, side);
+                             }, replace);
+  }
+}
+
+// The same as bits (side_entries_bits), each run's set bits OR'd into words.
+void set_side_verdict_bits(const Prepared& p, const Prepared::Data& d, const float u[3], std::size_t first,
+                           std::size_t count, std::uint64_t* words) {
+  for (const auto route : {prepared::to_cone, prepared::to_exact}) {
+    side_range<std::uint64_t>(route == prepared::to_cone ? d.cone_index : d.exact_index, first, count,
+                              [&](std::size_t j, std::size_t m, std::uint64_t* side) {
+                                detail::PreparedFrames::side_entries_bits(p, route, u, j, m, side);
+                              }, [&](const std::uint32_t* positions, const std::uint64_t* side, std::size_t m) {
+                                set_side_hits(words, first, positions, side, m);
+                              });
   }
 }
 
@@ -300,10 +334,7 @@ void detail::PreparedFrames::detect_range(const Prepared& p, const float u[3], s
 void detail::PreparedFrames::detect_range_bits(const Prepared& p, const float u[3], std::size_t first,
                                                std::size_t count, std::uint64_t* words) {
   main_range_bits(p, u, first, count, words);
-  replace_side_verdicts(p, *p.data_, u, first, count, [words, first](const std::uint32_t* positions, const std::uint8_t* side,
-                                                           std::size_t m) {
-    set_side_hits(words, first, positions, side, m);
-  });
+  set_side_verdict_bits(p, *p.data_, u, first, count, words);
 }
 
 void detect(const Prepared& p, const glm::vec3& h, std::span<std::uint8_t> out) {

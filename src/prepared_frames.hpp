@@ -35,6 +35,10 @@ struct PreparedFrames {
   // side_positions(p, route)[entry + e].
   static void side_entries(const Prepared& p, std::uint8_t route, const float unit_h[3], std::size_t entry,
                            std::size_t count, std::uint8_t* out);
+  // The same as bits: bit e % 64 of words[e / 64] for entry entry + e
+  // ((count + 63) / 64 words, bits past count zero).
+  static void side_entries_bits(const Prepared& p, std::uint8_t route, const float unit_h[3], std::size_t entry,
+                                std::size_t count, std::uint64_t* words);
   // Asks the memory system for the data main_range (route prepared::main_pass,
   // from position `at`) or side_entries (a side route, from entry `at`) will
   // read for `count` triangles, without waiting for it: the culled scan's
