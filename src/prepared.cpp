@@ -229,38 +229,38 @@ void detail::PreparedFrames::main_range_bits(const Prepared& p, const float u[3]
              k.cone_uniform_bits);
 }
 
-void detail::PreparedFrames::side_entries(const Prepared& p, std::uint8_t route, const float u[3], std::size_t entry,
-                                          std::size_t count, std::uint8_t* out) {
-  const dispatch::Kernels& k = dispatch::active_kernels();
-  const Prepared::Data& d = *p.data_;
+namespace {
+
+// Entries [entry, entry + count) of side table `route`: its cone or exact
+// kernel on its arrays from `entry` on, `out` their bytes or bits.
+template <class Out, class Exact, class Cone>
+void side_frame(const Prepared::Data& d, std::uint8_t route, const float u[3], std::size_t entry, std::size_t count,
+                Out* out, Exact exact_kernel, Cone cone_kernel) {
   if (route == prepared::to_cone) {
     prepared::ConeCaps caps = caps_of(d.cone);
     for (float*& a : caps.axis) a += entry;
     caps.limit2 += entry;
-    k.cone_uniform(caps, count, u, out);
+    cone_kernel(caps, count, u, out);
   } else {
     prepared::ExactPlanes planes = planes_of(d.exact);
     for (float*& a : planes.normal) a += entry;
     for (float*& a : planes.tolerance) a += entry;
-    k.exact_uniform(planes, count, u, out);
+    exact_kernel(planes, count, u, out);
   }
+}
+
+}  // namespace
+
+void detail::PreparedFrames::side_entries(const Prepared& p, std::uint8_t route, const float u[3], std::size_t entry,
+                                          std::size_t count, std::uint8_t* out) {
+  const dispatch::Kernels& k = dispatch::active_kernels();
+  side_frame(*p.data_, route, u, entry, count, out, k.exact_uniform, k.cone_uniform);
 }
 
 void detail::PreparedFrames::side_entries_bits(const Prepared& p, std::uint8_t route, const float u[3],
                                                std::size_t entry, std::size_t count, std::uint64_t* words) {
   const dispatch::Kernels& k = dispatch::active_kernels();
-  const Prepared::Data& d = *p.data_;
-  if (route == prepared::to_cone) {
-    prepared::ConeCaps caps = caps_of(d.cone);
-    for (float*& a : caps.axis) a += entry;
-    caps.limit2 += entry;
-    k.cone_uniform_bits(caps, count, u, words);
-  } else {
-    prepared::ExactPlanes planes = planes_of(d.exact);
-    for (float*& a : planes.normal) a += entry;
-    for (float*& a : planes.tolerance) a += entry;
-    k.exact_uniform_bits(planes, count, u, words);
-  }
+  side_frame(*p.data_, route, u, entry, count, words, k.exact_uniform_bits, k.cone_uniform_bits);
 }
 
 namespace {
