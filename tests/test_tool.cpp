@@ -258,6 +258,27 @@ TEST_CASE("hostile but valid input: a FIFO is refused at once, any finite --h, n
     }
     for (const auto& c : b["h"]) CHECK(c.is_number());
   }
+  // A node name holding a newline and a terminal escape, in the note that its
+  // zero scale drops it: escaped, so the note stays one line.
+  {
+    std::ofstream g(scratch() / "evil_name.gltf");
+    g << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"name": "root",)"
+         R"( "children": [1, 2]}, {"name": "ok", "mesh": 0}, {"name": "evil\nglint: fake\u001b[31m", "mesh": 0,)"
+         R"( "scale": [0, 0, 0]}], "meshes": [{"name": "m0", "primitives": [{"attributes": {"POSITION": 0,)"
+         R"( "NORMAL": 1}, "indices": 2}]}], "buffers": [{"byteLength": 80, "uri":)"
+         R"( "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/)"
+         R"(AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAA="}], "bufferViews": [{"buffer": 0, "byteOffset": 0,)"
+         R"( "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}, {"buffer": 0, "byteOffset": 72,)"
+         R"( "byteLength": 6}], "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",)"
+         R"( "min": [0, 0, 0], "max": [1, 1, 0]}, {"bufferView": 1, "componentType": 5126, "count": 3,)"
+         R"( "type": "VEC3"}, {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
+  }
+  const Run e = run("detect " + (scratch() / "evil_name.gltf").string());
+  CAPTURE(e.err);
+  CHECK(e.code == 0);
+  CHECK(e.err.find("node 'evil\\x0aglint: fake\\x1b[31m'") != std::string::npos);
+  CHECK(std::count(e.err.begin(), e.err.end(), '\n') == 1);
+  CHECK(e.err.find('\x1b') == std::string::npos);
   // A Latin-1 material name: the JSON replaces the byte (it threw, after
   // --out was written, and every render of such a file failed).
   const fs::path out = scratch() / "latin1.bin";

@@ -34,15 +34,16 @@ LoadedMesh load_for_tool(const std::string& path) {
   } catch (const MeshError& e) {
     throw UsageError(e.what());
   }
-  const char* p = path.c_str();
+  const std::string shown = printable(path);
+  const char* p = shown.c_str();
   if (loaded.normals_generated)
     std::fprintf(stderr, "glint: %s has no vertex normals: using area-weighted smooth normals\n", p);
   for (const DroppedInstance& d : loaded.dropped)
     std::fprintf(stderr,
                  "glint: %s: node '%s' draws mesh '%s' (%s) with a matrix that cannot place them: %s; "
                  "not imported\n",
-                 p, d.node.c_str(), d.mesh.c_str(), plural(d.triangles, "triangle", "triangles").c_str(),
-                 d.reason.c_str());
+                 p, printable(d.node).c_str(), printable(d.mesh).c_str(),
+                 plural(d.triangles, "triangle", "triangles").c_str(), d.reason.c_str());
   if (loaded.unreferenced_meshes)
     std::fprintf(stderr, "glint: %s: %s drawn by no node: not imported\n", p,
                  plural(loaded.unreferenced_meshes, "mesh with triangles is", "meshes with triangles are").c_str());

@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "glint: %s\n", e.what());
+    std::fprintf(stderr, "glint: %s\n", printable(e.what()).c_str());
     return 2;
   }
   render.lights.given = lights->count() > 0;
@@ -99,10 +99,10 @@ int main(int argc, char** argv) {
     if (*f) return run_figure(figure);
     if (*info) return run_info(info_mesh);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "glint: %s\n", e.what());
+    std::fprintf(stderr, "glint: %s\n", printable(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "glint: %s\n", e.what());
+    std::fprintf(stderr, "glint: %s\n", printable(e.what()).c_str());
     return 2;
   }
   return 2;
