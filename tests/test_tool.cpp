@@ -279,6 +279,30 @@ TEST_CASE("hostile but valid input: a FIFO is refused at once, any finite --h, n
   CHECK(e.err.find("node 'evil\\x0aglint: fake\\x1b[31m'") != std::string::npos);
   CHECK(std::count(e.err.begin(), e.err.end(), '\n') == 1);
   CHECK(e.err.find('\x1b') == std::string::npos);
+  // A 2 KB glTF whose every node draws the next twice: assimp expands the
+  // 2^20 instances (about 3 GB) before glint can count them; the child's
+  // address-space limit stops it (not under the sanitizers, which reserve
+  // terabytes of address space and so run the importer without a limit).
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+  {
+    std::ofstream g(scratch() / "dag.gltf");
+    g << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [)";
+    for (int i = 0; i < 20; ++i) g << R"({"children": [)" << i + 1 << ", " << i + 1 << "]}, ";
+    g << R"({"mesh": 0}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}],)"
+         R"( "buffers": [{"byteLength": 80, "uri":)"
+         R"( "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/)"
+         R"(AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAA="}], "bufferViews": [{"buffer": 0, "byteOffset": 0,)"
+         R"( "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}, {"buffer": 0, "byteOffset": 72,)"
+         R"( "byteLength": 6}], "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",)"
+         R"( "min": [0, 0, 0], "max": [1, 1, 0]}, {"bufferView": 1, "componentType": 5126, "count": 3,)"
+         R"( "type": "VEC3"}, {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
+  }
+  const Run dag = run_command("GLINT_IMPORT_MAX_MEMORY_MB=400 " + std::string(GLINT_TOOL) + " detect " +
+                              (scratch() / "dag.gltf").string());
+  CAPTURE(dag.err);
+  CHECK(dag.code == 2);
+  CHECK(dag.err.find("GLINT_IMPORT_MAX_MEMORY_MB") != std::string::npos);
+#endif
   // A Latin-1 material name: the JSON replaces the byte (it threw, after
   // --out was written, and every render of such a file failed).
   const fs::path out = scratch() / "latin1.bin";

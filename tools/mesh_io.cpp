@@ -1,6 +1,7 @@
 #include "mesh_io.hpp"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <new>
 #include <string_view>
 
 #include <assimp/Importer.hpp>
@@ -189,6 +191,35 @@ unsigned import_timeout_seconds() {
   return s > 0 && s < 100000 ? unsigned(s) : 120u;
 }
 
+// The importer's address space, in bytes (0: no limit). assimp expands a
+// glTF's shared nodes into a tree before glint can count the instances'
+// triangles, so a 2 KB file whose every node draws the next one twice asks
+// for gigabytes (2^24 instances: 5.9 GB and climbing when a hostile-file
+// probe stopped it); with a limit that is a bad_alloc in the child, reported
+// as a failure, not the machine's memory. GLINT_IMPORT_MAX_MEMORY_MB, by
+// default half the physical memory (at least 2 GiB). None under
+// AddressSanitizer or ThreadSanitizer, which reserve terabytes of address
+// space up front.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define GLINT_SANITIZED_ADDRESS_SPACE 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define GLINT_SANITIZED_ADDRESS_SPACE 1
+#endif
+#endif
+std::uint64_t import_memory_limit() {
+#ifdef GLINT_SANITIZED_ADDRESS_SPACE
+  return 0;
+#else
+  const char* v = std::getenv("GLINT_IMPORT_MAX_MEMORY_MB");
+  const unsigned long long mb = v && *v ? std::strtoull(v, nullptr, 10) : 0;
+  if (mb > 0 && mb < (1ull << 40)) return mb << 20;
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  const std::uint64_t half = pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) / 2 : 0;
+  return std::max<std::uint64_t>(half, 2ull << 30);
+#endif
+}
+
 LoadedMesh import_isolated(const std::string& what, const std::function<Imported()>& import) {
   int fds[2];
   if (::pipe(fds) != 0) throw MeshError(what + ": cannot create a pipe: " + std::strerror(errno));
@@ -206,14 +237,25 @@ LoadedMesh import_isolated(const std::string& what, const std::function<Imported
     // A parser that loops forever (assimp's PLY header reader without an
     // end_header line does) is stopped by SIGALRM and reported as a failure.
     ::alarm(import_timeout_seconds());
+    if (const std::uint64_t limit = import_memory_limit()) {
+      const struct rlimit address_space{rlim_t(limit), rlim_t(limit)};
+      ::setrlimit(RLIMIT_AS, &address_space);  // (a failure leaves the import unlimited, as before)
+    }
     char status = 'E';
     std::string message;
     Imported result;
     try {
       result = import();
       status = 'M';
+    } catch (const std::bad_alloc&) {
+      message = what + ": cannot import: the importer ran out of memory (its limit: " +
+                std::to_string(import_memory_limit() >> 20) + " MiB, GLINT_IMPORT_MAX_MEMORY_MB)";
     } catch (const std::exception& e) {
       message = e.what();
+      // assimp catches its own bad_alloc and reports it as its error text.
+      if (message.ends_with("std::bad_alloc") && import_memory_limit())
+        message += " (the importer's memory limit: " + std::to_string(import_memory_limit() >> 20) +
+                   " MiB, GLINT_IMPORT_MAX_MEMORY_MB)";
     }
     bool ok = write_all(fds[1], &status, 1);
     if (status == 'M')

@@ -71,8 +71,11 @@ struct LoadedMesh {
 // (listed in `dropped`, docs/import.md §2). Each mesh's faces in order,
 // polygons fan-triangulated by assimp, points and lines dropped.
 // assimp runs in a child process, so a file that makes it abort, crash or
-// hang (stopped after GLINT_IMPORT_TIMEOUT seconds, default 120) is reported
-// as a MeshError, never a crash or a hang of the caller. The caller must not
+// hang (stopped after GLINT_IMPORT_TIMEOUT seconds, default 120) or run out
+// of its address space (GLINT_IMPORT_MAX_MEMORY_MB, default half the
+// physical memory; docs/import.md) is reported as a MeshError, never a
+// crash, a hang or the machine's memory taken. Only a regular file is
+// opened (a FIFO would block). The caller must not
 // hold locks another thread needs across the call (fork).
 // Vertex normals come from the file; vertices without one get area-weighted
 // smooth normals computed in world space (smooth_normals()). Throws
