@@ -157,6 +157,52 @@ TEST_CASE("flatten_scene: NaN and zero matrices drop their instance; deep nestin
   CHECK(e.find("expand to 5 triangles") != std::string::npos);
 }
 
+// docs/import.md §2: a bottom row other than 0 0 0 1 is projective, and a
+// homogeneous scale (d4 != 1) is as projective as a perspective row: the
+// affine transform of the vertices would ignore it. A finite matrix that
+// sends a finite vertex beyond float range drops its instance; a vertex the
+// file itself gives as non-finite passes through (as without a scene graph),
+// under any matrix.
+TEST_CASE("flatten_scene: a homogeneous scale is projective; only the matrix's own overflow drops an instance") {
+  auto s = scene_with(2);
+  s->mMeshes[1]->mVertices[2] = aiVector3D(NAN, 0, 0);  // the file's own NaN vertex
+  aiNode* scaled = add_child(s->mRootNode, "homogeneous");
+  scaled->mTransformation.d4 = 2;
+  draw(scaled, {0});
+  aiNode* huge = add_child(s->mRootNode, "huge");
+  huge->mTransformation.a1 = 1e38f, huge->mTransformation.b2 = 1e38f, huge->mTransformation.c3 = 1e38f;
+  huge->mTransformation.a4 = 1e38f;  // with grow's 10: (1, 0, 0) goes to 1.1e39, past float range
+  aiNode* grow = add_child(huge, "grow");
+  grow->mTransformation.a1 = 10, grow->mTransformation.b2 = 10, grow->mTransformation.c3 = 10;
+  draw(grow, {0});
+  aiNode* plain = add_child(s->mRootNode, "plain");
+  draw(plain, {1});
+  const Imported r = flatten_scene(s.get(), "test", nullptr);
+  REQUIRE(r.dropped.size() == 2);
+  CHECK(r.dropped[0].node == "homogeneous");
+  CHECK(r.dropped[0].reason.find("projective") != std::string::npos);
+  CHECK(r.dropped[1].node == "grow");
+  CHECK(r.dropped[1].reason.find("beyond float range") != std::string::npos);
+  REQUIRE(r.instances.size() == 1);
+  CHECK(r.instances[0].node == "plain");
+  REQUIRE(r.positions.size() == 3);
+  CHECK(std::isnan(r.positions[2].x));
+}
+
+// The instancing limit counts the triangles that would be imported: a
+// dropped instance's do not count.
+TEST_CASE("flatten_scene: dropped instances do not count towards the instancing limit") {
+  auto s = scene_with(1);
+  aiNode* zero = add_child(s->mRootNode, "zero");
+  zero->mTransformation.b2 = 0;  // singular: dropped
+  draw(zero, {0});
+  draw(add_child(s->mRootNode, "kept"), {0});
+  ::setenv("GLINT_IMPORT_MAX_TRIANGLES", "1", 1);
+  const std::string e = error_of(s.get());
+  ::unsetenv("GLINT_IMPORT_MAX_TRIANGLES");
+  CHECK(e == "");
+}
+
 TEST_CASE("flatten_scene: glossiness, then roughness, then a stated exponent > 0, else none") {
   auto s = scene_with(4);
   delete s->mMaterials[0];

@@ -363,6 +363,38 @@ TEST_CASE("index: slivers whose exact region reaches the antipode") {
   }
 }
 
+// safe files a sliver's first cap around its own region and exact's front
+// piece, so the first cap may be wider, and a level coarser, than the
+// second (exact's antipodal piece, which serves query_spot). A level with
+// few records joins the overflow list: when the second cap's level does and
+// the first's does not, both pieces must leave the cells, or the second
+// stays in a level no query visits and query_spot misses the sliver near its
+// antipode. At R = 4096 the slivers' caps spread over the fine levels, which
+// hold little else (the tiled sphere's 20,480 caps are coarser), and the
+// overflow list has room (n / 256) for them.
+TEST_CASE("index: a sliver whose second cap's level joins the overflow list leaves the cells whole") {
+  for (std::uint64_t seed : {5u, 6u, 7u}) {
+    CAPTURE(seed);
+    Soup s = tiled_sphere(5);
+    std::vector<glm::vec3> antipodes;
+    push_antipodal_slivers(s, antipodes, 40, seed);
+    const NormalIndex index = NormalIndex::build(Method::safe, s.view(), {4096});
+    std::mt19937_64 rng(seed);
+    for (glm::vec3 a : antipodes)
+      for (int k = 0; k < 4; ++k) {
+        const glm::vec3 h = k == 0 ? a : glint::test::random_in_cap(rng, a, 0.02);
+        CAPTURE(h.x);
+        CAPTURE(h.y);
+        CAPTURE(h.z);
+        for (float shininess : {8.0f, 512.0f}) {
+          std::vector<std::uint32_t> lit;
+          index.query_spot(h, glint::Spot{shininess}, lit);
+          REQUIRE(lit == place_scan(s.view(), h, glint::Spot{shininess}));
+        }
+      }
+  }
+}
+
 TEST_CASE("index: exact at explicit resolutions, the coarsest and finer than the default") {
   const Soup sphere = tiled_sphere();
   const Soup soup = random_soup(3);

@@ -162,6 +162,46 @@ TEST_CASE("the stored balls hold their triangles and the cones their normals, ex
   }
 }
 
+// A cluster's normal cone bounds the blends of its normals only while it is
+// convex, under 90 degrees: past that the shorter arc between two normals
+// inside it can leave it. Here one cluster's normals average to +z, but one
+// triangle has corners a = (1, 0, -0.3) and b = (-1, 0, -0.3) (about 107
+// degrees from the axis): halfway along its edge ab the normal is -z, so
+// h = -z truly reaches that triangle, 180 degrees from the axis. Such a
+// cluster must be decided per triangle only.
+TEST_CASE("a cluster whose normals spread past 90 degrees still keeps a triangle lit by a blend outside its cone") {
+  std::vector<glm::vec3> positions, normals;
+  std::vector<std::uint32_t> indices;
+  const auto vertex = [&](glm::vec3 p, glm::vec3 n) {
+    positions.push_back(p);
+    normals.push_back(glm::normalize(n));
+    return std::uint32_t(positions.size() - 1);
+  };
+  // A strip of 40 flat triangles facing +z, then the wide one.
+  for (int i = 0; i < 40; ++i) {
+    const float x = 0.1f * float(i);
+    indices.insert(indices.end(), {vertex({x, 0, 0}, {0, 0, 1}), vertex({x + 0.1f, 0, 0}, {0, 0, 1}),
+                                   vertex({x, 0.1f, 0}, {0, 0, 1})});
+  }
+  const std::size_t wide = indices.size() / 3;
+  indices.insert(indices.end(), {vertex({0, -0.1f, 0}, {1, 0, -0.3f}), vertex({0.1f, -0.1f, 0}, {-1, 0, -0.3f}),
+                                 vertex({0, -0.2f, 0}, {0, 0, 1})});
+  const Mesh m = Mesh::build(positions, normals, indices);
+  REQUIRE(m.cluster_count() == 1);
+  std::vector<std::uint64_t> bits(m.size());
+  std::vector<Placement> classes(m.size());
+  // Light and eye both along -z, far away: h = -z for every triangle.
+  const Light light = Light::directional({0, 0, -1});
+  const Eye eye = Eye::distant({0, 0, -1});
+  for (float shininess : {64.0f, 1000.0f}) {
+    CAPTURE(shininess);
+    m.specular_masks(std::span(&light, 1), eye, Spot{shininess}, bits);
+    CHECK(bits[wide] == 1);
+    m.place(light, eye, Spot{shininess}, classes);
+    CHECK(classes[wide] != Placement::outside);
+  }
+}
+
 TEST_CASE("hostile input gets the conservative answer, never a crash") {
   auto s = small_scene();
   const std::size_t n = s.triangles();

@@ -37,6 +37,33 @@ TEST_CASE("prepared storage per method, side tables included") {
   CHECK(glint::prepare(Method::safe, s.view()).exact_side_count() > 0);
 }
 
+// detect(Prepared, one h per triangle) runs the main form, whose side-table
+// triangles reject every h, then writes each side table's own verdicts over
+// theirs: it must answer exactly as detect() on the normals, side tables
+// included. random_corpus's wide triangles fill safe's exact side table, and
+// its h (in a cap around each triangle, on its corners and edges) are
+// accepted there often enough to see a side table's verdict go missing.
+TEST_CASE("prepared detect with one h per triangle equals detect on the normals, side tables included") {
+  std::mt19937_64 rng(19);
+  const auto s = glint::test::random_corpus(rng, 20000);
+  for (Method m : glint::all_methods) {
+    CAPTURE(glint::to_string(m));
+    const glint::Prepared p = glint::prepare(m, s.view());
+    std::vector<std::uint8_t> direct(s.size()), prepared(s.size());
+    glint::detect(m, s.view(), s.h_view(), direct);
+    glint::detect(p, s.h_view(), prepared);
+    CHECK(prepared == direct);
+  }
+  // The exact side table is in play, and accepts some of its h.
+  const glint::Prepared safe = glint::prepare(Method::safe, s.view());
+  REQUIRE(safe.exact_side_count() > 0);
+  std::vector<std::uint8_t> out(s.size());
+  glint::detect(safe, s.h_view(), out);
+  std::size_t accepted = 0;
+  for (std::uint8_t b : out) accepted += b;
+  CHECK(accepted > 0);
+}
+
 TEST_CASE("prepared projected methods stay within 28 bytes per triangle on mesh-like triangles") {
   std::mt19937_64 rng(11);
   glint::test::Soa s;
