@@ -369,16 +369,18 @@ TEST_CASE("index: slivers whose exact region reaches the antipode") {
 // few records joins the overflow list: when the second cap's level does and
 // the first's does not, both pieces must leave the cells, or the second
 // stays in a level no query visits and query_spot misses the sliver near its
-// antipode. At R = 4096 the slivers' caps spread over the fine levels, which
+// antipode. At R = 1024 the slivers' caps spread over the fine levels, which
 // hold little else (the tiled sphere's 20,480 caps are coarser), and the
-// overflow list has room (n / 256) for them.
+// overflow list has room (n / 256) for them. (Seed 5 alone catches the
+// mutant that keeps the second cap; GLINT_TEST_SMALL runs it alone.)
 TEST_CASE("index: a sliver whose second cap's level joins the overflow list leaves the cells whole") {
   for (std::uint64_t seed : {5u, 6u, 7u}) {
+    if (small() && seed != 5) continue;
     CAPTURE(seed);
     Soup s = tiled_sphere(5);
     std::vector<glm::vec3> antipodes;
     push_antipodal_slivers(s, antipodes, 40, seed);
-    const NormalIndex index = NormalIndex::build(Method::safe, s.view(), {4096});
+    const NormalIndex index = NormalIndex::build(Method::safe, s.view(), {1024});
     std::mt19937_64 rng(seed);
     for (glm::vec3 a : antipodes)
       for (int k = 0; k < 4; ++k) {
