@@ -208,6 +208,32 @@ TEST_CASE("normals: unit to float precision kept bit for bit, others normalized,
   CHECK(m.mesh.normals[5] == glm::vec3(0, 0, 0));
 }
 
+TEST_CASE("normals: a scene where one mesh has normals and one has none keeps the file's, smooths the other's") {
+  // Two OBJ objects: `a` with normals tilted off its faces, `b` with none.
+  // Only b's vertices get generated normals; a's stay the file's.
+  {
+    std::ofstream f(scratch() / "half_normals.obj");
+    f << "o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0.6 0 0.8\nf 1//1 2//1 3//1\n"
+         "o b\nv 10 0 0\nv 11 0 0\nv 10 1 0\nf 4 5 6\n";
+  }
+  const auto m = glint::tools::load_mesh((scratch() / "half_normals.obj").string());
+  REQUIRE(m.mesh.positions.size() == 6);
+  CHECK(m.normals_generated);
+  int file = 0, generated = 0;
+  for (std::size_t v = 0; v < m.mesh.positions.size(); ++v) {
+    CAPTURE(v);
+    if (m.mesh.positions[v].x < 5) {
+      CHECK(glm::length(m.mesh.normals[v] - glm::vec3(0.6f, 0, 0.8f)) < 1e-6f);
+      ++file;
+    } else {
+      CHECK(glm::length(m.mesh.normals[v] - glm::vec3(0, 0, 1)) < 1e-6f);
+      ++generated;
+    }
+  }
+  CHECK(file == 3);
+  CHECK(generated == 3);
+}
+
 TEST_CASE("Collada: instancing, a mirrored node, a projective matrix, <shininess>; generated normals face out") {
   // Node a draws the triangle, its child b mirrors it in x (and moves it),
   // its child c has a projective bottom row.
