@@ -144,6 +144,8 @@ TEST_CASE("flatten_scene: NaN and zero matrices drop their instance; deep nestin
   REQUIRE(r.dropped.size() == 2);
   CHECK(r.dropped[0].reason.find("not finite") != std::string::npos);
   CHECK(r.dropped[1].reason.find("singular") != std::string::npos);
+  // A zero-length axis is a volume ratio of 0, not 0/0 (it printed "-nan").
+  CHECK(r.dropped[1].reason.find("volume ratio 0)") != std::string::npos);
   REQUIRE(r.instances.size() == 1);
   CHECK(r.positions[0].x == doctest::Approx(5.0).epsilon(1e-4));
   for (const auto& n : r.normals) CHECK(n == glm::vec3(0, 0, 1));

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/glint.hpp"
+#include "tests/support/one_triangle_gltf.hpp"
 #include "tests/support/run_command.hpp"
 #include "tools/mesh_io.hpp"
 #include "tools/png.hpp"
@@ -261,17 +262,12 @@ TEST_CASE("hostile but valid input: a FIFO is refused at once, any finite --h, n
   // A node name holding a newline and a terminal escape, in the note that its
   // zero scale drops it: escaped, so the note stays one line.
   {
+    using nlohmann::json;
     std::ofstream g(scratch() / "evil_name.gltf");
-    g << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"name": "root",)"
-         R"( "children": [1, 2]}, {"name": "ok", "mesh": 0}, {"name": "evil\nglint: fake\u001b[31m", "mesh": 0,)"
-         R"( "scale": [0, 0, 0]}], "meshes": [{"name": "m0", "primitives": [{"attributes": {"POSITION": 0,)"
-         R"( "NORMAL": 1}, "indices": 2}]}], "buffers": [{"byteLength": 80, "uri":)"
-         R"( "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/)"
-         R"(AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAA="}], "bufferViews": [{"buffer": 0, "byteOffset": 0,)"
-         R"( "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}, {"buffer": 0, "byteOffset": 72,)"
-         R"( "byteLength": 6}], "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",)"
-         R"( "min": [0, 0, 0], "max": [1, 1, 0]}, {"bufferView": 1, "componentType": 5126, "count": 3,)"
-         R"( "type": "VEC3"}, {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
+    g << glint::test::one_triangle_gltf(json::array({{{"name", "root"}, {"children", {1, 2}}},
+                                              {{"name", "ok"}, {"mesh", 0}},
+                                              {{"name", "evil\nglint: fake\x1b[31m"}, {"mesh", 0}, {"scale", {0, 0, 0}}}}))
+              .dump();
   }
   const Run e = run("detect " + (scratch() / "evil_name.gltf").string());
   CAPTURE(e.err);
@@ -285,17 +281,10 @@ TEST_CASE("hostile but valid input: a FIFO is refused at once, any finite --h, n
   // terabytes of address space and so run the importer without a limit).
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
   {
-    std::ofstream g(scratch() / "dag.gltf");
-    g << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [)";
-    for (int i = 0; i < 20; ++i) g << R"({"children": [)" << i + 1 << ", " << i + 1 << "]}, ";
-    g << R"({"mesh": 0}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}],)"
-         R"( "buffers": [{"byteLength": 80, "uri":)"
-         R"( "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/)"
-         R"(AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAA="}], "bufferViews": [{"buffer": 0, "byteOffset": 0,)"
-         R"( "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}, {"buffer": 0, "byteOffset": 72,)"
-         R"( "byteLength": 6}], "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",)"
-         R"( "min": [0, 0, 0], "max": [1, 1, 0]}, {"bufferView": 1, "componentType": 5126, "count": 3,)"
-         R"( "type": "VEC3"}, {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
+    nlohmann::json nodes = nlohmann::json::array();
+    for (int i = 0; i < 20; ++i) nodes.push_back({{"children", {i + 1, i + 1}}});
+    nodes.push_back({{"mesh", 0}});
+    std::ofstream(scratch() / "dag.gltf") << glint::test::one_triangle_gltf(nodes).dump();
   }
   const Run dag = run_command("GLINT_IMPORT_MAX_MEMORY_MB=400 " + std::string(GLINT_TOOL) + " detect " +
                               (scratch() / "dag.gltf").string());

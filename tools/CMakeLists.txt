@@ -8,11 +8,13 @@ target_compile_features(glint_scene PUBLIC cxx_std_20)
 # the target has no assimp (CMakeLists.txt).
 if(GLINT_MESH_IO)
 find_package(assimp REQUIRED CONFIG)
+# The glTF reference check reads the JSON itself (tools/gltf_check.hpp).
+find_package(nlohmann_json REQUIRED CONFIG)
 # A static library's private dependency is linked by whoever links it (the
-# tests, the fuzzers), in other folders: make the imported target global.
-set_target_properties(assimp::assimp PROPERTIES IMPORTED_GLOBAL TRUE)
-add_library(glint_mesh_io STATIC mesh_io.cpp scene_import.cpp)
-target_link_libraries(glint_mesh_io PUBLIC glint_scene PRIVATE assimp::assimp)
+# tests, the fuzzers), in other folders: make the imported targets global.
+set_target_properties(assimp::assimp nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
+add_library(glint_mesh_io STATIC mesh_io.cpp scene_import.cpp gltf_check.cpp)
+target_link_libraries(glint_mesh_io PUBLIC glint_scene PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
 endif()
 
 if(GLINT_BUILD_TOOLS)

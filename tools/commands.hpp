@@ -9,6 +9,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "printable.hpp"
+
 namespace CLI {
 class App;
 }
@@ -19,22 +21,6 @@ namespace glint::tools {
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-// `text` for one line of a terminal: control bytes (a file's node name may
-// hold a newline or an escape sequence) as \xNN, everything else as is.
-inline std::string printable(const std::string& text) {
-  static constexpr char hex[] = "0123456789abcdef";
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto b = static_cast<unsigned char>(c);
-    if (b < 0x20 || b == 0x7f)
-      out += {'\\', 'x', hex[b >> 4], hex[b & 15]};
-    else
-      out += c;
-  }
-  return out;
-}
 
 struct CommonArgs {
   std::string mesh;

@@ -21,6 +21,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "gltf_check.hpp"
 #include "scene_import.hpp"
 
 namespace glint::tools {
@@ -341,6 +342,7 @@ LoadedMesh load_mesh(const std::string& path) {
   head.resize(std::size_t(probe.gcount()));
   check_ply_header(head, path);
   return import_isolated(path, [&] {
+    check_gltf_file(path);  // (in the child: its time and memory limits hold)
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(path, kFlags);  // before GetErrorString (argument order is unspecified)
     return flatten_scene(scene, path, importer.GetErrorString());
@@ -353,6 +355,7 @@ LoadedMesh load_mesh_from_memory(std::span<const std::uint8_t> bytes, const std:
   check_ply_header(std::string_view(reinterpret_cast<const char*>(bytes.data()), std::min<std::size_t>(bytes.size(), 1 << 16)),
                    what);
   return import_isolated(what, [&] {
+    check_gltf_memory(bytes, extension, what);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags, extension.c_str());
     return flatten_scene(scene, what, importer.GetErrorString());

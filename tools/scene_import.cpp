@@ -10,6 +10,7 @@
 #include "scene_import.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <unordered_set>
@@ -73,9 +74,12 @@ WorldTransform check(const glm::dmat4& m) {
   p.normal_columns[1] = glm::cross(a2, a0);
   p.normal_columns[2] = glm::cross(a0, a1);
   const double det = glm::dot(a0, p.normal_columns[0]);
-  const double ratio = std::abs(det) / (glm::length(a0) * glm::length(a1) * glm::length(a2));
+  const double box = glm::length(a0) * glm::length(a1) * glm::length(a2);
+  const double ratio = box > 0.0 ? std::abs(det) / box : 0.0;  // (a zero-length axis: 0, not 0/0)
   if (!(ratio > kMinVolumeRatio) || !std::isfinite(det)) {
-    p.unusable = "its world matrix is singular (a zero or near-zero scale: volume ratio " + std::to_string(ratio) + ")";
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%.3g", ratio);
+    p.unusable = std::string("its world matrix is singular (a zero or near-zero scale: volume ratio ") + shown + ")";
     return p;
   }
   p.mirrored = det < 0;

@@ -1,0 +1,355 @@
+#include "gltf_check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mesh_io.hpp"
+#include "printable.hpp"
+
+namespace glint::tools {
+namespace {
+
+using json = nlohmann::json;
+using u128 = unsigned __int128;  // byte ends: count × stride overflows 64 bits on hostile counts
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;
+constexpr std::uint32_t kChunkBin = 0x004E4942;
+
+std::uint32_t read_u32(const std::uint8_t* p) {
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string show(u128 v) {
+  if (v == 0) return "0";
+  std::string s;
+  for (; v; v /= 10) s.insert(s.begin(), char('0' + int(v % 10)));
+  return s;
+}
+
+// What the check knows besides the JSON: the file's name for messages, the
+// folder relative uris resolve in (none in memory), a GLB's BIN chunk.
+struct Source {
+  std::string what;
+  std::optional<std::filesystem::path> folder;
+  std::optional<std::uint64_t> glb_bin_length;
+};
+
+[[noreturn]] void refuse(const Source& s, const std::string& object, const std::string& problem) {
+  throw MeshError(s.what + ": cannot parse: glTF " + object + ": " + problem);
+}
+
+std::string name_of(const char* array, std::size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
+
+// A count, offset or index: a non-negative integer (an integral float such
+// as 36.0 is taken as its integer, as lenient readers do); absent gives
+// nullopt.
+std::optional<std::uint64_t> integer(const Source& s, const json& object, const char* key, const std::string& where) {
+  const auto it = object.find(key);
+  if (it == object.end()) return std::nullopt;
+  if (it->is_number_unsigned()) return it->get<std::uint64_t>();
+  if (it->is_number_integer() && it->get<std::int64_t>() >= 0) return std::uint64_t(it->get<std::int64_t>());
+  if (it->is_number_float()) {
+    const double d = it->get<double>();
+    if (d >= 0 && d <= 0x1p53 && std::floor(d) == d) return std::uint64_t(d);
+  }
+  refuse(s, where, std::string(key) + " is not a non-negative integer");
+}
+
+std::uint64_t required(const Source& s, const json& object, const char* key, const std::string& where) {
+  const auto v = integer(s, object, key, where);
+  if (!v) refuse(s, where, std::string("has no ") + key);
+  return *v;
+}
+
+const json& array_of(const Source& s, const json& root, const char* key) {
+  static const json empty = json::array();
+  const auto it = root.find(key);
+  if (it == root.end()) return empty;
+  if (!it->is_array()) refuse(s, key, "is not an array");
+  for (std::size_t i = 0; i < it->size(); ++i)
+    if (!(*it)[i].is_object()) refuse(s, name_of(key, i), "is not an object");
+  return *it;
+}
+
+// A uri's %XX escapes decoded (glTF uris are URI references).
+std::optional<std::string> percent_decoded(std::string_view uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] != '%') {
+      out += uri[i];
+      continue;
+    }
+    if (i + 2 >= uri.size() || !std::isxdigit(static_cast<unsigned char>(uri[i + 1])) ||
+        !std::isxdigit(static_cast<unsigned char>(uri[i + 2])))
+      return std::nullopt;
+    out += char(std::stoi(std::string(uri.substr(i + 1, 2)), nullptr, 16));
+    i += 2;
+  }
+  return out;
+}
+
+// The byte length a base64 data: uri decodes to (nullopt when it is not
+// base64: plain data: payloads are left to assimp).
+std::optional<std::uint64_t> data_uri_length(std::string_view uri) {
+  const std::size_t comma = uri.find(',');
+  if (comma == std::string_view::npos) return std::nullopt;
+  if (lower(std::string(uri.substr(0, comma))).ends_with(";base64") == false) return std::nullopt;
+  std::string_view payload = uri.substr(comma + 1);
+  while (!payload.empty() && payload.back() == '=') payload.remove_suffix(1);
+  return std::uint64_t(payload.size()) * 3 / 4;
+}
+
+// docs/import.md §4: a buffer's bytes come from the GLB's BIN chunk, a
+// data: uri, or a regular file inside the glTF's folder.
+std::uint64_t check_buffer(const Source& s, const json& buffer, std::size_t index) {
+  const std::string where = name_of("buffers", index);
+  const std::uint64_t length = required(s, buffer, "byteLength", where);
+  const auto uri_it = buffer.find("uri");
+  if (uri_it == buffer.end()) {
+    if (index != 0 || !s.glb_bin_length) refuse(s, where, "has no uri (and is not a GLB's BIN chunk)");
+    if (length > *s.glb_bin_length)
+      refuse(s, where, "byteLength " + std::to_string(length) + " is past the GLB's BIN chunk of " +
+                           std::to_string(*s.glb_bin_length) + " bytes");
+    return length;
+  }
+  if (!uri_it->is_string()) refuse(s, where, "uri is not a string");
+  const std::string& uri = uri_it->get_ref<const std::string&>();
+  if (lower(uri.substr(0, 5)) == "data:") {
+    if (const auto decoded = data_uri_length(uri); decoded && *decoded < length)
+      refuse(s, where, "its data: uri holds " + std::to_string(*decoded) + " bytes, less than its byteLength " +
+                           std::to_string(length));
+    return length;
+  }
+  const std::string shown = "uri '" + printable(uri) + "'";
+  const auto path = percent_decoded(uri);
+  if (!path || path->find('\0') != std::string::npos) refuse(s, where, shown + " is not a valid URI reference");
+  const std::size_t colon = path->find(':'), slash = path->find_first_of("/\\");
+  if (colon != std::string::npos && (slash == std::string::npos || colon < slash))
+    refuse(s, where, shown + " has a scheme (glint reads only data: uris and files in the glTF's folder)");
+  if (path->empty()) refuse(s, where, "uri is empty");
+  if (path->front() == '/' || path->front() == '\\')
+    refuse(s, where, shown + " is an absolute path (a glTF's files must lie in its folder)");
+  for (std::size_t at = 0; at <= path->size();) {
+    const std::size_t end = std::min(path->find_first_of("/\\", at), path->size());
+    if (path->substr(at, end - at) == "..") refuse(s, where, shown + " leaves the glTF's folder (a '..' segment)");
+    at = end + 1;
+  }
+  if (!s.folder) refuse(s, where, shown + " names a file, and a glTF read from memory has no folder");
+  const std::filesystem::path file = *s.folder / *path;
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) refuse(s, where, shown + ": no such file");
+  if (!std::filesystem::is_regular_file(status)) refuse(s, where, shown + " is not a regular file");
+  const std::uint64_t size = std::filesystem::file_size(file, ec);
+  if (ec || size < length)
+    refuse(s, where, shown + " is " + std::to_string(size) + " bytes, less than its byteLength " + std::to_string(length));
+  return length;
+}
+
+struct View {
+  std::uint64_t length = 0;
+  std::optional<std::uint64_t> stride;
+};
+
+View check_view(const Source& s, const json& view, std::size_t index, const std::vector<std::uint64_t>& buffers) {
+  const std::string where = name_of("bufferViews", index);
+  const std::uint64_t buffer = required(s, view, "buffer", where);
+  if (buffer >= buffers.size())
+    refuse(s, where, "buffer " + std::to_string(buffer) + " does not exist (" + std::to_string(buffers.size()) + " buffers)");
+  const std::uint64_t offset = integer(s, view, "byteOffset", where).value_or(0);
+  View v;
+  v.length = required(s, view, "byteLength", where);
+  if (u128(offset) + v.length > buffers[buffer])
+    refuse(s, where, "bytes " + std::to_string(offset) + " to " + show(u128(offset) + v.length) + " are past buffer " +
+                         std::to_string(buffer) + "'s " + std::to_string(buffers[buffer]));
+  v.stride = integer(s, view, "byteStride", where);
+  if (v.stride && (*v.stride < 4 || *v.stride > 252 || *v.stride % 4 != 0))
+    refuse(s, where, "byteStride " + std::to_string(*v.stride) + " is not a multiple of 4 from 4 to 252");
+  return v;
+}
+
+// Bytes of one component type, 0 for an unknown one.
+unsigned component_bytes(std::uint64_t type) {
+  switch (type) {
+    case 5120: case 5121: return 1;  // (un)signed byte
+    case 5122: case 5123: return 2;  // (un)signed short
+    case 5125: case 5126: return 4;  // unsigned int, float
+    default: return 0;
+  }
+}
+
+const View& view_at(const Source& s, const json& object, const std::string& where, const std::vector<View>& views) {
+  const std::uint64_t view = required(s, object, "bufferView", where);
+  if (view >= views.size())
+    refuse(s, where, "bufferView " + std::to_string(view) + " does not exist (" + std::to_string(views.size()) + " views)");
+  return views[view];
+}
+
+void check_range(const Source& s, const std::string& where, u128 end, const View& view, std::uint64_t offset) {
+  if (end > view.length)
+    refuse(s, where, "bytes " + std::to_string(offset) + " to " + show(end) + " are past its bufferView's " +
+                         std::to_string(view.length));
+}
+
+void check_accessor(const Source& s, const json& accessor, std::size_t index, const std::vector<View>& views) {
+  const std::string where = name_of("accessors", index);
+  const std::uint64_t component_type = required(s, accessor, "componentType", where);
+  const unsigned size = component_bytes(component_type);
+  if (!size) refuse(s, where, "componentType " + std::to_string(component_type) + " is not a glTF component type");
+  const auto type_it = accessor.find("type");
+  if (type_it == accessor.end() || !type_it->is_string()) refuse(s, where, "has no type");
+  static constexpr std::array<std::pair<std::string_view, unsigned>, 7> kTypes{
+      {{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}, {"MAT2", 2}, {"MAT3", 3}, {"MAT4", 4}}};
+  const std::string& type = type_it->get_ref<const std::string&>();
+  const auto found = std::find_if(kTypes.begin(), kTypes.end(), [&](const auto& t) { return t.first == type; });
+  if (found == kTypes.end()) refuse(s, where, "type '" + printable(type) + "' is not a glTF accessor type");
+  // A matrix's columns start on 4-byte boundaries (the glTF 2.0 spec,
+  // "Data Alignment"): a MAT3 of bytes is 12 bytes, not 9.
+  const unsigned n = found->second;
+  const std::uint64_t element =
+      type.starts_with("MAT") ? std::uint64_t(n) * ((n * size + 3) / 4 * 4) : std::uint64_t(n) * size;
+  const std::uint64_t count = required(s, accessor, "count", where);
+  if (count == 0) refuse(s, where, "count is 0");
+  if (accessor.contains("bufferView")) {
+    const View& view = view_at(s, accessor, where, views);
+    const std::uint64_t offset = integer(s, accessor, "byteOffset", where).value_or(0);
+    const std::uint64_t stride = view.stride.value_or(element);
+    if (stride < element)
+      refuse(s, where, "its bufferView's byteStride " + std::to_string(stride) + " is shorter than its " +
+                           std::to_string(element) + "-byte element");
+    check_range(s, where, u128(offset) + u128(stride) * (count - 1) + element, view, offset);
+  }
+  const auto sparse_it = accessor.find("sparse");
+  if (sparse_it == accessor.end()) return;
+  const std::string sparse = where + ".sparse";
+  if (!sparse_it->is_object()) refuse(s, sparse, "is not an object");
+  const std::uint64_t changed = required(s, *sparse_it, "count", sparse);
+  if (changed == 0 || changed > count)
+    refuse(s, sparse, "count " + std::to_string(changed) + " is not from 1 to the accessor's " + std::to_string(count));
+  for (const char* part : {"indices", "values"}) {
+    const std::string at = sparse + "." + part;
+    const auto it = sparse_it->find(part);
+    if (it == sparse_it->end() || !it->is_object()) refuse(s, at, "is missing");
+    std::uint64_t bytes = element;
+    if (std::string_view(part) == "indices") {
+      const std::uint64_t index_type = required(s, *it, "componentType", at);
+      if (index_type != 5121 && index_type != 5123 && index_type != 5125)
+        refuse(s, at, "componentType " + std::to_string(index_type) + " is not an unsigned byte, short or int");
+      bytes = component_bytes(index_type);
+    }
+    const View& view = view_at(s, *it, at, views);
+    const std::uint64_t offset = integer(s, *it, "byteOffset", at).value_or(0);
+    check_range(s, at, u128(offset) + u128(bytes) * changed, view, offset);
+  }
+}
+
+void check_document(const Source& s, std::string_view text) {
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::exception& e) {
+    std::string message = e.what();
+    if (const std::size_t at = message.find("] "); at != std::string::npos) message.erase(0, at + 2);
+    throw MeshError(s.what + ": cannot parse: glTF JSON: " + printable(message));
+  }
+  if (!root.is_object()) throw MeshError(s.what + ": cannot parse: glTF JSON is not an object");
+  // glTF 1.0 (dictionaries, not arrays) is assimp's alone.
+  const auto asset = root.find("asset");
+  if (asset == root.end() || !asset->is_object() || !asset->contains("version") || !(*asset)["version"].is_string() ||
+      !(*asset)["version"].get_ref<const std::string&>().starts_with("2"))
+    return;
+  std::vector<std::uint64_t> buffers;
+  const json& buffer_list = array_of(s, root, "buffers");
+  for (std::size_t i = 0; i < buffer_list.size(); ++i) buffers.push_back(check_buffer(s, buffer_list[i], i));
+  std::vector<View> views;
+  const json& view_list = array_of(s, root, "bufferViews");
+  for (std::size_t i = 0; i < view_list.size(); ++i) views.push_back(check_view(s, view_list[i], i, buffers));
+  const json& accessors = array_of(s, root, "accessors");
+  for (std::size_t i = 0; i < accessors.size(); ++i) check_accessor(s, accessors[i], i, views);
+}
+
+// A GLB: a 12-byte header, then a JSON chunk and an optional BIN chunk,
+// each an 8-byte header and its bytes. `read(offset, n)` gives n bytes of
+// the file at offset (the file may be large: only the JSON is read whole).
+template <class Read>
+void check_glb(Source s, std::uint64_t size, const Read& read) {
+  if (size < 20) throw MeshError(s.what + ": cannot parse: a GLB of " + std::to_string(size) + " bytes (its headers are 20)");
+  const std::vector<std::uint8_t> head = read(0, 20);
+  if (read_u32(&head[4]) != 2) return;  // glTF 1.0's binary form is assimp's alone
+  const std::uint64_t stated = read_u32(&head[8]);
+  if (stated < 20 || stated > size)
+    throw MeshError(s.what + ": cannot parse: the GLB header says " + std::to_string(stated) + " bytes; the file has " +
+                    std::to_string(size));
+  const std::uint64_t json_length = read_u32(&head[12]);
+  if (read_u32(&head[16]) != kChunkJson) throw MeshError(s.what + ": cannot parse: the GLB's first chunk is not JSON");
+  if (json_length > stated - 20)
+    throw MeshError(s.what + ": cannot parse: the GLB's JSON chunk of " + std::to_string(json_length) +
+                    " bytes is past the file's " + std::to_string(stated));
+  const std::uint64_t bin_at = 20 + json_length;
+  if (bin_at + 8 <= stated) {
+    const std::vector<std::uint8_t> bin = read(bin_at, 8);
+    if (read_u32(&bin[4]) == kChunkBin) {
+      const std::uint64_t bin_length = read_u32(&bin[0]);
+      if (bin_length > stated - bin_at - 8)
+        throw MeshError(s.what + ": cannot parse: the GLB's BIN chunk of " + std::to_string(bin_length) +
+                        " bytes is past the file's " + std::to_string(stated));
+      s.glb_bin_length = bin_length;
+    }
+  }
+  const std::vector<std::uint8_t> text = read(20, json_length);
+  check_document(s, std::string_view(reinterpret_cast<const char*>(text.data()), text.size()));
+}
+
+}  // namespace
+
+void check_gltf_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;  // (load_mesh reports what it cannot open)
+  std::uint8_t magic[4] = {};
+  in.read(reinterpret_cast<char*>(magic), 4);
+  const bool glb = in.gcount() == 4 && read_u32(magic) == kGlbMagic;
+  if (!glb && lower(path.extension().string()) != ".gltf") return;
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) return;
+  Source s{path.string(), path.parent_path(), std::nullopt};
+  const auto read = [&](std::uint64_t offset, std::uint64_t n) {
+    std::vector<std::uint8_t> bytes(n);
+    in.clear();
+    in.seekg(std::streamoff(offset));
+    in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(n));
+    if (std::uint64_t(in.gcount()) != n) throw MeshError(s.what + ": cannot read: the file changed while it was read");
+    return bytes;
+  };
+  if (glb) return check_glb(s, size, read);
+  const std::vector<std::uint8_t> text = read(0, size);
+  check_document(s, std::string_view(reinterpret_cast<const char*>(text.data()), text.size()));
+}
+
+void check_gltf_memory(std::span<const std::uint8_t> bytes, const std::string& extension, const std::string& what) {
+  const bool glb = bytes.size() >= 4 && read_u32(bytes.data()) == kGlbMagic;
+  if (!glb && lower(extension) != "gltf") return;
+  const Source s{what, std::nullopt, std::nullopt};
+  if (glb)
+    return check_glb(s, bytes.size(), [&](std::uint64_t offset, std::uint64_t n) {
+      return std::vector<std::uint8_t>(bytes.begin() + std::ptrdiff_t(offset), bytes.begin() + std::ptrdiff_t(offset + n));
+    });
+  check_document(s, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+}  // namespace glint::tools
