@@ -288,8 +288,10 @@ TEST_CASE("bad figure input: exit 2, one line naming the problem, nothing writte
       {"figure placements --h 0,0,1 --out " + out.string(), "projection and miss"},
       {"figure accuracy --out " + out.string(), "--mesh"},
       {"figure accuracy --mesh /nonexistent.obj --out " + out.string(), "cannot open"},
-      {"figure accuracy --mesh " + bunny() + " --samples 0 --out " + out.string(), "--samples"},
-      {"detect " + bunny() + " --truth-samples -1", "--truth-samples"},
+      {"figure accuracy --mesh " + bunny() + " --samples 0 --out " + out.string(), "--samples: 0 is out of range"},
+      {"detect " + bunny() + " --truth-samples -1", "--truth-samples: -1 is out of range (0 to 1000000)"},
+      {"detect " + bunny() + " --truth-samples 1000001", "--truth-samples: 1000001 is out of range"},
+      {"figure accuracy --mesh " + bunny() + " --samples 1000001 --out " + out.string(), "--samples: 1000001 is out of range (1 to 1000000)"},
       // Both outputs are checked before either is written (the figure was
       // written, then the --data write failed).
       {"figure accuracy --mesh " + bunny() + " --samples 1 --out " + out.string() + " --data /nonexistent/d.json",

@@ -63,6 +63,9 @@ void write_meshes() {
   std::ofstream(scratch() / "far.obj") << "v 1e18 0 0\nv -1e18 0 0\nv 0 1e18 0\nv 0 0 1e18\nvn 0 0 1\n"
                                           "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\nf 2//1 4//1 3//1\nf 1//1 4//1 2//1\n";
   std::ofstream(scratch() / "farther.obj") << "v 3e18 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+  // A 1e-30 triangle: its float lengths underflowed to "no extent".
+  std::ofstream(scratch() / "tiny.obj") << "v 0 0 0\nv 1e-30 0 0\nv 0 1e-30 0\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+  std::ofstream(scratch() / "flat_point.obj") << "v 1 1 1\nv 1 1 1\nv 1 1 1\nvn 0 0 1\nf 1//1 2//1 3//1\n";
   std::ofstream(scratch() / "latin1.mtl") << "newmtl caf\xe9\nNs 50\n";
   std::ofstream(scratch() / "latin1.obj") << "mtllib latin1.mtl\nusemtl caf\xe9\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
                                              "vn 0 0 1\nf 1//1 2//1 3//1\n";
@@ -211,6 +214,8 @@ TEST_CASE("bad input: exit 2, one line naming the problem, nothing written") {
       {"render --eye 2e18,0,0", "--eye"},
       {"render " + (scratch() / "far.obj").string(), "camera that frames this mesh is beyond"},
       {"render " + (scratch() / "farther.obj").string(), "the mesh has a coordinate beyond"},
+      {"render " + (scratch() / "tiny.obj").string(), "the mesh's radius is 7.07e-31, below 1e-15"},
+      {"render " + (scratch() / "flat_point.obj").string(), "the mesh has no extent"},
       {"detect " + (scratch() / "comment_end.ply").string(), "end_header"},
       {"detect " + scratch().string(), "directory"},
       {"detect /dev/null", "not a regular file"},
@@ -259,6 +264,46 @@ TEST_CASE("hostile but valid input: a FIFO is refused at once, any finite --h, n
     }
     for (const auto& c : b["h"]) CHECK(c.is_number());
   }
+  // A mesh 1e-13 across renders as the same mesh at its own scale does (its
+  // float lengths underflowed to "no extent" before; docs/render.md §2): the
+  // same pixels covered, to a few along the silhouette.
+  {
+    std::ifstream in(octa);
+    std::ofstream tiny(scratch() / "octa_tiny.obj");
+    for (std::string line; std::getline(in, line);) {
+      float x, y, z;
+      if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str(), "v %f %f %f", &x, &y, &z) == 3) {
+        char scaled[128];
+        std::snprintf(scaled, sizeof scaled, "v %.9g %.9g %.9g", x * 1e-13, y * 1e-13, z * 1e-13);
+        line = scaled;
+      }
+      tiny << line << "\n";
+    }
+  }
+  std::size_t covered[2] = {};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path dir = scratch() / (k ? "render_tiny" : "render_octa");
+    const Run r = run("render " + (k ? (scratch() / "octa_tiny.obj").string() : octa) + " --out " + dir.string() +
+                      " --size 64x64 --frames 2 --lights 1");
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    const auto image = glint::tools::read_png((dir / "reference.png").string());
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) covered[k] += !std::equal(image.at(x, y), image.at(x, y) + 3, image.at(0, 0));
+  }
+  CHECK(covered[0] > 500);
+  CHECK(std::abs(double(covered[1]) - double(covered[0])) <= 0.05 * double(covered[0]));
+  // info's bounds name the vertices they leave out (a NaN one was skipped silently).
+  std::ofstream(scratch() / "nan_vertex.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv nan 0 0\nvn 0 0 1\n"
+                                                 "f 1//1 2//1 3//1\nf 1//1 2//1 4//1\n";
+  std::ofstream(scratch() / "nan_all.obj") << "v nan 0 0\nv 0 nan 0\nv 0 0 inf\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+  const Run nan_info = run("info " + (scratch() / "nan_vertex.obj").string());
+  REQUIRE(nan_info.code == 0);
+  CHECK(nan_info.out.find("bounds     (0, 0, 0) to (1, 1, 0), world space; 1 vertex not finite, left out\n") !=
+        std::string::npos);
+  const Run nan_all = run("info " + (scratch() / "nan_all.obj").string());
+  REQUIRE(nan_all.code == 0);
+  CHECK(nan_all.out.find("bounds     none (no finite vertex)\n") != std::string::npos);
   // A node name holding a newline and a terminal escape, in the note that its
   // zero scale drops it: escaped, so the note stays one line.
   {

@@ -81,7 +81,8 @@ int run_figure(const FigureArgs& args) {
       drawing = figures::placements_figure();
     } else if (args.kind == "accuracy") {
       if (args.meshes.empty()) throw UsageError("accuracy: give at least one --mesh");
-      if (args.samples < 1) throw UsageError("--samples must be >= 1");
+      if (args.samples < 1 || args.samples > 1000000)
+        throw UsageError("--samples: " + std::to_string(args.samples) + " is out of range (1 to 1000000)");
       const TruthSampling sampling{args.samples, args.seed};
       std::vector<figures::MeshAccuracy> meshes;
       data = {{"samples", args.samples}, {"seed", args.seed}, {"meshes", nlohmann::json::array()}};

@@ -16,6 +16,7 @@
 #include <functional>
 
 #include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include "commands.hpp"
 #include "glint/glint.hpp"
@@ -122,9 +123,21 @@ int run_render(const RenderArgs& args) {
   if (!mesh.positions.empty() && (beyond_embree(lo) || beyond_embree(hi)))
     throw UsageError("the mesh has a coordinate beyond +-1e18 (the ray tracer's range, with its camera): scale it down");
   const glm::vec3 centre = (lo + hi) * 0.5f;
-  float radius = 0.0f;
-  for (const auto& p : mesh.positions) radius = std::max(radius, glm::length(p - centre));
-  if (!std::isfinite(radius) || !(radius > 0.0f)) throw UsageError("the mesh has no extent (all vertices equal or not finite)");
+  // In double: a 1e-30 mesh's squared lengths underflow in float, and it
+  // was then reported as having no extent at all.
+  double extent = 0.0;
+  for (const auto& p : mesh.positions) extent = std::max(extent, glm::length(glm::dvec3(p) - glm::dvec3(centre)));
+  if (!std::isfinite(extent) || !(extent > 0.0)) throw UsageError("the mesh has no extent (all vertices equal or not finite)");
+  // The ray tracer intersects in float: the bunny renders the same image at
+  // radii from 1e-10 down to 7e-16, loses pixels at 7e-18 (its products of
+  // coordinates reach float's subnormals) and is blank at 7e-20.
+  if (extent < 1e-15) {
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%.3g", extent);
+    throw UsageError(std::string("the mesh's radius is ") + shown +
+                     ", below 1e-15 (the ray tracer's float precision): scale it up");
+  }
+  const float radius = float(extent);
   // The default eye: along the tool's view direction, as near as keeps the
   // mesh's box in 90% of the frame.
   const Camera camera = eye_arg ? Camera{*eye_arg, centre} : framing_camera(lo, hi, centre, default_view_direction(), width, height);

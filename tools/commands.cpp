@@ -192,7 +192,9 @@ int run_detect(const DetectArgs& args) {
   if (!method) throw UsageError("--method: unknown method '" + args.method + "' (paper_xoy, paper, safe, exact, cone)");
   if (args.index && *method != Method::safe && *method != Method::exact)
     throw UsageError("--index: the index serves --method safe or exact, not " + args.method);
-  if (args.truth_samples < 0) throw UsageError("--truth-samples must be >= 0");
+  // (A bound: each sample is an oracle call per triangle; 2^31 of them ran for days.)
+  if (args.truth_samples < 0 || args.truth_samples > 1000000)
+    throw UsageError("--truth-samples: " + std::to_string(args.truth_samples) + " is out of range (0 to 1000000)");
   const Prepared p = prepare_inputs(args.common);
   std::vector<std::uint8_t> out(p.tris.size());
   detect(*method, p.tris.view(), p.h, out);  // warm-up: page in, resolve dispatch

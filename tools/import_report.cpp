@@ -85,9 +85,24 @@ void add_scene_json(nlohmann::json& j, const LoadedMesh& m, const ShininessChoic
 void print_scene(const std::string& path, const LoadedMesh& m, const ShininessChoice& choice) {
   std::printf("mesh       %s%s\n", path.c_str(), m.normals_generated ? " (normals generated)" : "");
   std::printf("triangles  %zu, %zu vertices\n", m.triangle_material.size(), m.mesh.positions.size());
+  // A file's NaN or infinite vertex passes through the import as it is:
+  // said here, not silently left out of the bounds.
   glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const glm::vec3& q : m.mesh.positions) lo = glm::min(lo, q), hi = glm::max(hi, q);
-  std::printf("bounds     (%g, %g, %g) to (%g, %g, %g), world space\n", lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+  std::size_t not_finite = 0;
+  for (const glm::vec3& q : m.mesh.positions) {
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
+      ++not_finite;
+      continue;
+    }
+    lo = glm::min(lo, q), hi = glm::max(hi, q);
+  }
+  if (not_finite == m.mesh.positions.size()) {
+    std::printf("bounds     none (no finite vertex)\n");
+  } else {
+    std::printf("bounds     (%g, %g, %g) to (%g, %g, %g), world space", lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+    if (not_finite) std::printf("; %zu %s not finite, left out", not_finite, not_finite == 1 ? "vertex" : "vertices");
+    std::printf("\n");
+  }
   std::printf("scene      %s", scene_summary(m).c_str());
   if (m.unreferenced_meshes) std::printf(", %u meshes drawn by no node", m.unreferenced_meshes);
   std::printf("\n");
