@@ -134,10 +134,11 @@ TriangleNormalsView view_of(const AlignedFloats& f, std::size_t n) {
   return {f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8], n};
 }
 
+// A box's rows, each as its first cell and its number of cells: a row's
+// cells are consecutive, and so are their records.
 template <class F>
-void for_each_cell(const CubeMap& map, const CellBox& box, F&& f) {
-  for (std::uint32_t j = box.j0; j <= box.j1; ++j)
-    for (std::uint32_t i = box.i0; i <= box.i1; ++i) f(map.cell(box.face, i, j));
+void for_each_row(const CubeMap& map, const CellBox& box, F&& f) {
+  for (std::uint32_t j = box.j0; j <= box.j1; ++j) f(map.cell(box.face, box.i0, j), box.i1 - box.i0 + 1);
 }
 
 struct Level {
@@ -252,22 +253,26 @@ class Stager {
   Stager(const NormalIndex::Data& d, Run& run, Keep& keep, std::vector<std::uint32_t>& hits)
       : d_(d), run_(run), keep_(keep), hits_(hits) {}
   ~Stager() { flush(); }
-  // The cells' record ranges are read first (their offsets load in
-  // parallel) and every cache line of their records prefetched (of up to
-  // kPrefetchRecords a cell), and of their ids, then staged: a query's cost is
+  // The cells come as runs of consecutive cells (a box's rows), whose
+  // records are consecutive too: one range each (a run rather than a cell
+  // at a time measured 2-10% faster at 983K and 3.9M, best of alternated
+  // processes). The runs' record ranges are read first (their offsets load
+  // in parallel) and every cache line of their records prefetched (of up to
+  // kPrefetchRecords a run), and of their ids, then staged: a query's cost is
   // mostly the memory latency of its few dozen cells. Only a cell's first
   // line, as before, left the others to miss one after another (~10% of a
   // query at 1M); the ids, read only for the hits, missed after the kernel
   // had run (prefetched: 3-5% faster at 983K).
-  void add_cell(std::size_t cell) {
+  void add_cells(std::size_t first, std::size_t count) {
     if (cells_ == kCells) stage_cells();
-    cell_[cells_++] = cell;
+    cell_[cells_] = first;
+    cell_end_[cells_++] = first + count;
   }
   void stage_cells() {
     std::uint32_t begin[kCells], end[kCells];
     for (std::size_t c = 0; c < cells_; ++c) {
       begin[c] = d_.cell_begin[cell_[c]];
-      end[c] = d_.cell_begin[cell_[c] + 1];
+      end[c] = d_.cell_begin[cell_end_[c]];
     }
     for (std::size_t c = 0; c < cells_; ++c) {
       const std::size_t first = begin[c], last = std::min<std::size_t>(end[c], first + kPrefetchRecords);
@@ -318,7 +323,7 @@ class Stager {
     for (std::size_t at = from; at < to; at += 64)
       __builtin_prefetch(static_cast<const char*>(base) + at);
   }
-  std::size_t cell_[kCells];
+  std::size_t cell_[kCells], cell_end_[kCells];  // runs of consecutive cells
   std::size_t cells_ = 0;
 };
 
@@ -617,7 +622,7 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
       if (!level.count) continue;
       const int boxes = level.map.boxes_near(view, level.query_radius, level.query_sine, box);
       for (int b = 0; b < boxes; ++b)
-        for_each_cell(level.map, box[b], [&](std::uint32_t cell) { stage.add_cell(level.first + cell); });
+        for_each_row(level.map, box[b], [&](std::uint32_t cell, std::uint32_t n) { stage.add_cells(level.first + cell, n); });
     }
   }
   // Each triangle once, but a sliver's two caps may both be visited.
@@ -660,7 +665,7 @@ std::size_t NormalIndex::query_spot(const glm::vec3& h, Spot spot, std::vector<s
       const double around = detail::spot_cap_reach(limits, level.cap_limit);
       const int boxes = level.map.boxes(Cap{{c.x, c.y, c.z}, std::min(around, kPi)}, box);
       for (int b = 0; b < boxes; ++b)
-        for_each_cell(level.map, box[b], [&](std::uint32_t cell) { stage.add_cell(level.first + cell); });
+        for_each_row(level.map, box[b], [&](std::uint32_t cell, std::uint32_t n) { stage.add_cells(level.first + cell, n); });
     }
   }
   scan(d.overflow_view(), d.overflow_ids.data(), run, lit_class, lit);
