@@ -35,6 +35,9 @@ const fs::path& folder() {
     for (const char* name : {"tri.bin", "sub/tri.bin", "my tri.bin"})
       std::ofstream(p / name, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), 80);
     ::mkfifo((p / "fifo.bin").c_str(), 0600);
+    // The uri "tri%2ebin" decodes to tri.bin (a regular file) and is opened
+    // by assimp as written: a FIFO under that name.
+    ::mkfifo((p / "tri%2ebin").c_str(), 0600);
     return p;
   }();
   return f;
@@ -254,6 +257,7 @@ TEST_CASE("gltf_check: a buffer's uri: data:, or a regular file inside the glTF'
       {"a file beside it", uri("tri.bin"), nullptr},
       {"a file in a subfolder", uri("sub/tri.bin"), nullptr},
       {"a percent-encoded name", uri("my%20tri.bin"), nullptr},
+      {"a FIFO under the name as written", uri("tri%2ebin"), "uri 'tri%2ebin', as written, names something that is not a regular file"},
       {"a file as long as byteLength", uri("tri.bin", 80), nullptr},
       {"one byte short", uri("tri.bin", 81), "uri 'tri.bin' is 80 bytes, less than its byteLength 81"},
       {"a missing file", uri("nowhere.bin"), "glTF buffers[0]: uri 'nowhere.bin': no such file"},

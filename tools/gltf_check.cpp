@@ -158,6 +158,14 @@ std::uint64_t check_buffer(const Source& s, const json& buffer, std::size_t inde
   const std::uint64_t size = std::filesystem::file_size(file, ec);
   if (ec || size < length)
     refuse(s, where, shown + " is " + std::to_string(size) + " bytes, less than its byteLength " + std::to_string(length));
+  // assimp 5.2 opens the uri as written, without decoding it: that name,
+  // when it is another file, must be a regular file too (a FIFO there
+  // blocked the importer until its time limit).
+  if (*path != uri) {
+    const auto literal = std::filesystem::status(*s.folder / uri, ec);
+    if (!ec && std::filesystem::exists(literal) && !std::filesystem::is_regular_file(literal))
+      refuse(s, where, shown + ", as written, names something that is not a regular file");
+  }
   return length;
 }
 

@@ -1,5 +1,6 @@
 #include "mesh_io.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -22,6 +23,7 @@
 #include <assimp/scene.h>
 
 #include "gltf_check.hpp"
+#include "ply_check.hpp"
 #include "scene_import.hpp"
 
 namespace glint::tools {
@@ -235,6 +237,12 @@ LoadedMesh import_isolated(const std::string& what, const std::function<Imported
     // (a sanitizer's, a fuzzer's, a crash reporter's) must not treat the
     // importer's crash as the parent's.
     for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGALRM, SIGTRAP}) ::signal(sig, SIG_DFL);
+    // assimp prints its failed assertions before it aborts: that is not one
+    // line naming the problem (the parent's "the importer crashed" is). Kept
+    // under the sanitizers, whose reports from the child are the point.
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+    if (const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC); null >= 0) ::dup2(null, 2), ::close(null);
+#endif
     // A parser that loops forever (assimp's PLY header reader without an
     // end_header line does) is stopped by SIGALRM and reported as a failure.
     ::alarm(import_timeout_seconds());
@@ -306,25 +314,6 @@ LoadedMesh import_isolated(const std::string& what, const std::function<Imported
   return finish(std::move(result));
 }
 
-// assimp 5.2's PLY reader loops forever on a header without its
-// "end_header" line (found by tests/fuzz): refuse such files up front
-// rather than wait for the time limit. `head` is the file's first bytes.
-// The line must be exactly end_header (a CR before its LF allowed): the
-// word inside a comment or as "end_headerX" is no end, and assimp looped
-// on those too.
-void check_ply_header(std::string_view head, const std::string& what) {
-  if (head.substr(0, 3) != "ply") return;
-  constexpr std::string_view word = "end_header";
-  for (std::size_t at = head.find(word); at != std::string_view::npos; at = head.find(word, at + 1)) {
-    const std::string_view rest = head.substr(at + word.size());
-    const bool line_start = at > 0 && (head[at - 1] == '\n' || head[at - 1] == '\r');
-    const bool line_end = rest.empty() || rest[0] == '\n' || rest.substr(0, 2) == "\r\n";
-    if (line_start && line_end) return;
-  }
-  throw MeshError(what + ": cannot parse: PLY header without an end_header line in its first " +
-                  std::to_string(head.size()) + " bytes");
-}
-
 }  // namespace
 
 LoadedMesh load_mesh(const std::string& path) {
@@ -343,6 +332,7 @@ LoadedMesh load_mesh(const std::string& path) {
   check_ply_header(head, path);
   return import_isolated(path, [&] {
     check_gltf_file(path);  // (in the child: its time and memory limits hold)
+    check_ply_file(path);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(path, kFlags);  // before GetErrorString (argument order is unspecified)
     return flatten_scene(scene, path, importer.GetErrorString());
@@ -356,6 +346,7 @@ LoadedMesh load_mesh_from_memory(std::span<const std::uint8_t> bytes, const std:
                    what);
   return import_isolated(what, [&] {
     check_gltf_memory(bytes, extension, what);
+    check_ply_body(bytes, what);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags, extension.c_str());
     return flatten_scene(scene, what, importer.GetErrorString());

@@ -1,0 +1,260 @@
+#include "ply_check.hpp"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <optional>
+#include <vector>
+
+#include "mesh_io.hpp"
+
+namespace glint::tools {
+namespace {
+
+using u128 = unsigned __int128;  // byte ends: a hostile count times a row overflows 64 bits
+
+// What the header says. A property is a scalar of `value_bytes`, or a list:
+// a count of `count_bytes` (an integer type) and that many values.
+struct Property {
+  bool list = false;
+  unsigned count_bytes = 0, value_bytes = 0;
+  bool count_signed = false;
+};
+
+struct Element {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<Property> properties;
+};
+
+enum class Format { ascii, little_endian, big_endian };
+
+struct Header {
+  Format format = Format::ascii;
+  std::vector<Element> elements;
+  std::size_t body = 0;  // the first byte after the end_header line
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+
+std::vector<std::string_view> words(std::string_view line) {
+  std::vector<std::string_view> out;
+  for (std::size_t at = 0; at < line.size();) {
+    while (at < line.size() && is_space(line[at])) ++at;
+    const std::size_t from = at;
+    while (at < line.size() && !is_space(line[at])) ++at;
+    if (at > from) out.push_back(line.substr(from, at - from));
+  }
+  return out;
+}
+
+// Bytes of a PLY scalar type (0: unknown), and whether it is a signed integer.
+unsigned type_bytes(std::string_view t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+bool is_integer_type(std::string_view t) { return type_bytes(t) && t != "float" && t != "float32" && t != "double" && t != "float64"; }
+bool is_signed_type(std::string_view t) { return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32"; }
+
+std::optional<std::uint64_t> unsigned_number(std::string_view w) {
+  if (w.empty() || w.size() > 19) return std::nullopt;
+  std::uint64_t v = 0;
+  for (const char c : w) {
+    if (c < '0' || c > '9') return std::nullopt;
+    v = v * 10 + std::uint64_t(c - '0');
+  }
+  return v;
+}
+
+// nullopt: a header this check does not understand (assimp's to judge).
+std::optional<Header> parse_header(std::string_view text) {
+  Header h;
+  bool format_seen = false;
+  std::size_t at = 0;
+  bool first = true;
+  while (at < text.size()) {
+    const std::size_t eol = text.find('\n', at);
+    if (eol == std::string_view::npos) return std::nullopt;
+    const std::string_view line = text.substr(at, eol - at);
+    at = eol + 1;
+    const auto w = words(line);
+    if (first) {
+      if (w.size() != 1 || w[0] != "ply") return std::nullopt;
+      first = false;
+      continue;
+    }
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "end_header") {
+      if (w.size() != 1 || !format_seen) return std::nullopt;
+      h.body = at;
+      return h;
+    }
+    if (w[0] == "format") {
+      if (w.size() != 3) return std::nullopt;
+      if (w[1] == "ascii") h.format = Format::ascii;
+      else if (w[1] == "binary_little_endian") h.format = Format::little_endian;
+      else if (w[1] == "binary_big_endian") h.format = Format::big_endian;
+      else return std::nullopt;
+      format_seen = true;
+    } else if (w[0] == "element") {
+      if (w.size() != 3) return std::nullopt;
+      const auto count = unsigned_number(w[2]);
+      if (!count) return std::nullopt;
+      h.elements.push_back({std::string(w[1]), *count, {}});
+    } else if (w[0] == "property") {
+      if (h.elements.empty()) return std::nullopt;
+      Property p;
+      if (w.size() == 5 && w[1] == "list") {
+        if (!is_integer_type(w[2]) || !type_bytes(w[3])) return std::nullopt;
+        p = {true, type_bytes(w[2]), type_bytes(w[3]), is_signed_type(w[2])};
+      } else if (w.size() == 3 && type_bytes(w[1])) {
+        p.value_bytes = type_bytes(w[1]);
+      } else {
+        return std::nullopt;
+      }
+      h.elements.back().properties.push_back(p);
+    } else {
+      return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string where(const Element& e, std::uint64_t i) {
+  return e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
+}
+
+[[noreturn]] void refuse(const std::string& what, const std::string& problem) {
+  throw MeshError(what + ": cannot parse: PLY " + problem);
+}
+
+// assimp 5.2 aborts (a failed assertion in its triangulation) on a face of
+// no vertices.
+void empty_face(const Element& e, std::uint64_t i, const std::string& what) {
+  if (e.name == "face") refuse(what, where(e, i) + " has no vertices");
+}
+
+void walk_binary(const Header& h, std::span<const std::uint8_t> bytes, const std::string& what) {
+  const std::size_t n = bytes.size();
+  u128 at = h.body;
+  const auto read_count = [&](const Property& p, std::size_t from) -> std::int64_t {
+    std::uint64_t v = 0;
+    for (unsigned b = 0; b < p.count_bytes; ++b) {
+      const unsigned shift = h.format == Format::little_endian ? 8 * b : 8 * (p.count_bytes - 1 - b);
+      v |= std::uint64_t(bytes[from + b]) << shift;
+    }
+    if (p.count_signed && (v >> (8 * p.count_bytes - 1)) & 1) return -1;
+    return std::int64_t(v);
+  };
+  for (const Element& e : h.elements) {
+    bool has_list = false;
+    u128 row = 0;
+    for (const Property& p : e.properties) has_list |= p.list, row += p.value_bytes;
+    if (!has_list) {  // fixed rows: no walk
+      if (at + row * e.count > n)
+        refuse(what, "body ends inside " + where(e, (n - std::uint64_t(at)) / std::uint64_t(row ? row : 1)) +
+                         " (the header's counts need more bytes than the file has)");
+      at += row * e.count;
+      continue;
+    }
+    for (std::uint64_t i = 0; i < e.count; ++i)
+      for (const Property& p : e.properties) {
+        if (!p.list) {
+          at += p.value_bytes;
+        } else {
+          if (at + p.count_bytes > n) refuse(what, "body ends inside " + where(e, i));
+          const std::int64_t count = read_count(p, std::size_t(at));
+          if (count < 0) refuse(what, where(e, i) + " has a negative list count");
+          if (count == 0) empty_face(e, i, what);
+          at += p.count_bytes + u128(std::uint64_t(count)) * p.value_bytes;
+        }
+        if (at > n) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
+      }
+  }
+  for (std::size_t k = std::size_t(at); k < n; ++k)
+    if (bytes[k] != 0 && !is_space(char(bytes[k])))
+      refuse(what, "body goes on for " + std::to_string(n - std::size_t(at)) +
+                       " bytes after its last element (a list count or the header's counts are too small)");
+}
+
+void walk_ascii(const Header& h, std::span<const std::uint8_t> bytes, const std::string& what) {
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  std::size_t at = h.body;
+  const auto next = [&]() -> std::string_view {
+    while (at < text.size() && is_space(text[at])) ++at;
+    const std::size_t from = at;
+    while (at < text.size() && !is_space(text[at])) ++at;
+    return text.substr(from, at - from);
+  };
+  for (const Element& e : h.elements) {
+    if (e.properties.empty()) continue;  // (nothing to read, however many)
+    for (std::uint64_t i = 0; i < e.count; ++i)
+      for (const Property& p : e.properties) {
+        const std::string_view word = next();
+        if (word.empty()) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
+        if (!p.list) continue;
+        const auto count = unsigned_number(word);
+        if (!count) refuse(what, where(e, i) + "'s list count '" + std::string(word.substr(0, 32)) + "' is not a count");
+        if (*count == 0) empty_face(e, i, what);
+        for (std::uint64_t k = 0; k < *count; ++k)
+          if (next().empty()) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
+      }
+  }
+  if (!next().empty())
+    refuse(what, "body goes on after its last element (a list count or the header's counts are too small)");
+}
+
+}  // namespace
+
+void check_ply_header(std::string_view head, const std::string& what) {
+  if (head.substr(0, 3) != "ply") return;
+  constexpr std::string_view word = "end_header";
+  for (std::size_t at = head.find(word); at != std::string_view::npos; at = head.find(word, at + 1)) {
+    const std::string_view rest = head.substr(at + word.size());
+    const bool line_start = at > 0 && (head[at - 1] == '\n' || head[at - 1] == '\r');
+    const bool line_end = rest.empty() || rest[0] == '\n' || rest.substr(0, 2) == "\r\n";
+    if (line_start && line_end) return;
+  }
+  throw MeshError(what + ": cannot parse: PLY header without an end_header line in its first " +
+                  std::to_string(head.size()) + " bytes");
+}
+
+void check_ply_body(std::span<const std::uint8_t> bytes, const std::string& what) {
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (text.substr(0, 3) != "ply") return;
+  const auto header = parse_header(text);
+  if (!header) return;
+  if (header->format == Format::ascii)
+    walk_ascii(*header, bytes, what);
+  else
+    walk_binary(*header, bytes, what);
+}
+
+void check_ply_file(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;  // (load_mesh reports what it cannot open)
+  struct stat st{};
+  char magic[3] = {};
+  if (::fstat(fd, &st) != 0 || st.st_size < 3 || ::pread(fd, magic, 3, 0) != 3 || std::string_view(magic, 3) != "ply") {
+    ::close(fd);
+    return;
+  }
+  // Mapped, not read: the walk touches each byte once, and assimp reads the
+  // same pages from the cache after it.
+  void* const map = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) return;
+  struct Unmap {
+    void* p;
+    std::size_t n;
+    ~Unmap() { ::munmap(p, n); }
+  } unmap{map, std::size_t(st.st_size)};
+  check_ply_body({static_cast<const std::uint8_t*>(map), std::size_t(st.st_size)}, path.string());
+}
+
+}  // namespace glint::tools
