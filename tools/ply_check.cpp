@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mesh_io.hpp"
+#include "printable.hpp"
 
 namespace glint::tools {
 namespace {
@@ -126,7 +127,7 @@ std::optional<Header> parse_header(std::string_view text) {
 }
 
 std::string where(const Element& e, std::uint64_t i) {
-  return e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
+  return printable(e.name) + " " + std::to_string(i) + " of " + std::to_string(e.count);
 }
 
 [[noreturn]] void refuse(const std::string& what, const std::string& problem) {
@@ -199,7 +200,7 @@ void walk_ascii(const Header& h, std::span<const std::uint8_t> bytes, const std:
         if (word.empty()) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
         if (!p.list) continue;
         const auto count = unsigned_number(word);
-        if (!count) refuse(what, where(e, i) + "'s list count '" + std::string(word.substr(0, 32)) + "' is not a count");
+        if (!count) refuse(what, where(e, i) + "'s list count '" + printable(std::string(word.substr(0, 32))) + "' is not a count");
         if (*count == 0) empty_face(e, i, what);
         for (std::uint64_t k = 0; k < *count; ++k)
           if (next().empty()) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");

@@ -1,14 +1,15 @@
 # Fuzzing (tests/fuzz/README.md, scripts/fuzz).
 #
-# GLINT_FUZZ=ON with Clang: the libFuzzer targets glint_fuzz_kernels and
-# glint_fuzz_mesh, linked with -fsanitize=fuzzer,address,undefined. For useful
+# GLINT_FUZZ=ON with Clang: the libFuzzer targets glint_fuzz_kernels,
+# glint_fuzz_mesh and glint_fuzz_checks (the last two need mesh import),
+# linked with -fsanitize=fuzzer,address,undefined. For useful
 # coverage the library (and glint_mesh_io) must be instrumented too: configure
 # with CMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined
 # -fno-sanitize-recover=all" (scripts/fuzz does).
 #
 # GLINT_BUILD_TESTS=ON, any compiler: glint_fuzz_replay runs the seed corpora
 # and every saved regression input through the same two sources without
-# libFuzzer (CTest: fuzz_replay.kernels, fuzz_replay.mesh, and .open variants
+# libFuzzer (CTest: fuzz_replay.kernels, fuzz_replay.mesh, fuzz_replay.checks, and .open variants
 # that track known, unfixed findings: files named open-*).
 
 set(GLINT_FUZZ_SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR})
@@ -27,7 +28,11 @@ endfunction()
 if(GLINT_FUZZ)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     set(GLINT_FUZZ_SANITIZE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
-    foreach(t kernels mesh)
+    set(fuzz_targets kernels)
+    if(TARGET glint_mesh_io)
+      list(APPEND fuzz_targets mesh checks)
+    endif()
+    foreach(t IN LISTS fuzz_targets)
       add_executable(glint_fuzz_${t} fuzz_${t}.cpp)
       glint_fuzz_setup(glint_fuzz_${t})
       target_compile_options(glint_fuzz_${t} PRIVATE ${GLINT_FUZZ_SANITIZE})
@@ -47,7 +52,7 @@ if(GLINT_BUILD_TESTS)
   # Without mesh import (GLINT_MESH_IO=OFF) the replay has the kernels target only.
   set(replay_targets kernels)
   if(TARGET glint_mesh_io)
-    list(APPEND replay_targets mesh)
+    list(APPEND replay_targets mesh checks)
   endif()
   list(TRANSFORM replay_targets PREPEND fuzz_ OUTPUT_VARIABLE replay_sources)
   list(TRANSFORM replay_sources APPEND .cpp)

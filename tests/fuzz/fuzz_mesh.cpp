@@ -36,7 +36,9 @@
 
 #include "glint/glint.hpp"
 #include "support/oracle.hpp"
+#include "tools/gltf_check.hpp"
 #include "tools/mesh_io.hpp"
+#include "tools/ply_check.hpp"
 
 #ifdef GLINT_FUZZ_REPLAY
 #define GLINT_FUZZ_MESH_ENTRY glint_fuzz_mesh_one_input
@@ -181,6 +183,14 @@ extern "C" int GLINT_FUZZ_MESH_ENTRY(const std::uint8_t* data, std::size_t size)
   const std::string ext = extension_for(data[0]);
   if (!format_enabled(ext)) return 0;
   const std::span<const std::uint8_t> file(data + 1, size - 1);
+  // The checks load_mesh runs in the importer's child (tools/gltf_check.hpp,
+  // tools/ply_check.hpp) run here in-process too: in the child a sanitizer
+  // report is only "the importer crashed", which is no finding.
+  try {
+    glint::tools::check_gltf_memory(file, ext, "fuzz");
+    glint::tools::check_ply_body(file, "fuzz");
+  } catch (const glint::tools::MeshError&) {
+  }
   glint::tools::LoadedMesh loaded;
   try {
     loaded = glint::tools::load_mesh_from_memory(file, ext);

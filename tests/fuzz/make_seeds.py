@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes the seed corpora tests/fuzz/corpus/{kernels,mesh}/ (committed).
+"""Writes the seed corpora tests/fuzz/corpus/{kernels,mesh,checks}/ (committed).
 
 Run from anywhere: /usr/bin/python3 tests/fuzz/make_seeds.py
 Deterministic: rerunning rewrites the same bytes. The kernels input layout
@@ -268,6 +268,30 @@ def mesh_seeds():
     }
 
 
+def glb_scene():
+    """The glTF scene as a GLB: its data: buffer moved into the BIN chunk."""
+    import base64
+    import json
+    doc = json.loads(gltf_scene()[1:])
+    data = base64.b64decode(doc["buffers"][0].pop("uri").split(",", 1)[1])
+    text = json.dumps(doc, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    data += b"\0" * (-len(data) % 4)
+    total = 12 + 8 + len(text) + 8 + len(data)
+    return (b"b" + struct.pack("<4sII", b"glTF", 2, total) + struct.pack("<I4s", len(text), b"JSON") + text +
+            struct.pack("<I4s", len(data), b"BIN\0") + data)
+
+
+def checks_seeds():
+    # The first byte picks the check (fuzz_checks.cpp): g glTF, b GLB, p PLY.
+    return {
+        "scene.gltf": gltf_scene(),
+        "scene.glb": glb_scene(),
+        "tetra_ascii.ply": ply_ascii(),
+        "tetra_binary_le.ply": ply_binary(),
+    }
+
+
 def write(directory, files, limit):
     os.makedirs(directory, exist_ok=True)
     for name, data in files.items():
@@ -280,3 +304,4 @@ def write(directory, files, limit):
 if __name__ == "__main__":
     write(os.path.join(HERE, "corpus", "kernels"), kernel_seeds(), 4096)
     write(os.path.join(HERE, "corpus", "mesh"), mesh_seeds(), 2048)
+    write(os.path.join(HERE, "corpus", "checks"), checks_seeds(), 4096)

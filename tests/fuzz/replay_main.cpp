@@ -1,9 +1,9 @@
-// Replays fuzz inputs without libFuzzer (the two fuzz sources compiled with
+// Replays fuzz inputs without libFuzzer (the fuzz sources compiled with
 // -DGLINT_FUZZ_REPLAY, which renames their entry points).
 //
 //   glint_fuzz_replay [--open] TARGET PATH...
 //
-// TARGET is `kernels` or `mesh` (when built with mesh import,
+// TARGET is `kernels`, or `mesh` or `checks` (when built with mesh import,
 // GLINT_FUZZ_REPLAY_MESH). Each PATH is a file or a directory whose
 // files (not recursively; README* and hidden files skipped) are taken in name
 // order.
@@ -41,6 +41,7 @@
 extern "C" int glint_fuzz_kernels_one_input(const std::uint8_t* data, std::size_t size);
 #ifdef GLINT_FUZZ_REPLAY_MESH
 extern "C" int glint_fuzz_mesh_one_input(const std::uint8_t* data, std::size_t size);
+extern "C" int glint_fuzz_checks_one_input(const std::uint8_t* data, std::size_t size);
 #endif
 
 namespace fs = std::filesystem;
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
   const bool open_mode = argc > 1 && std::strcmp(argv[1], "--open") == 0;
   if (open_mode) ++arg;
   if (argc - arg < 2) {
-    std::fprintf(stderr, "usage: %s [--open] kernels|mesh PATH...\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [--open] kernels|mesh|checks PATH...\n", argv[0]);
     return 1;
   }
   const std::string target = argv[arg++];
@@ -101,9 +102,10 @@ int main(int argc, char** argv) {
   if (target == "kernels") entry = glint_fuzz_kernels_one_input;
 #ifdef GLINT_FUZZ_REPLAY_MESH
   else if (target == "mesh") entry = glint_fuzz_mesh_one_input;
+  else if (target == "checks") entry = glint_fuzz_checks_one_input;
 #endif
   else {
-    std::fprintf(stderr, "glint_fuzz_replay: unknown target '%s' (kernels, mesh)\n", target.c_str());
+    std::fprintf(stderr, "glint_fuzz_replay: unknown target '%s' (kernels, mesh, checks)\n", target.c_str());
     return 1;
   }
 
