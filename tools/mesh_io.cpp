@@ -23,6 +23,7 @@
 #include <assimp/scene.h>
 
 #include "gltf_check.hpp"
+#include "obj_check.hpp"
 #include "ply_check.hpp"
 #include "scene_import.hpp"
 
@@ -333,6 +334,7 @@ LoadedMesh load_mesh(const std::string& path) {
   return import_isolated(path, [&] {
     check_gltf_file(path);  // (in the child: its time and memory limits hold)
     check_ply_file(path);
+    check_obj_file(path);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(path, kFlags);  // before GetErrorString (argument order is unspecified)
     return flatten_scene(scene, path, importer.GetErrorString());
