@@ -1,14 +1,10 @@
 #include "obj_check.hpp"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cctype>
 #include <string>
 #include <string_view>
 
+#include "mapped_file.hpp"
 #include "mesh_io.hpp"
 #include "printable.hpp"
 
@@ -41,24 +37,11 @@ void check_obj_file(const std::filesystem::path& path) {
   std::string extension = path.extension().string();
   for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (extension != ".obj") return;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return;  // (load_mesh reports what it cannot open)
-  struct stat st{};
-  if (::fstat(fd, &st) != 0 || st.st_size == 0) {
-    ::close(fd);
-    return;
-  }
-  void* const map = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-  ::close(fd);
-  if (map == MAP_FAILED) return;
-  struct Unmap {
-    void* p;
-    std::size_t n;
-    ~Unmap() { ::munmap(p, n); }
-  } unmap{map, std::size_t(st.st_size)};
+  const MappedFile file(path);
+  const auto bytes = file.bytes();
   // assimp joins the OBJ's folder and the name as strings.
   const std::string folder = path.parent_path().empty() ? std::string("./") : path.parent_path().string() + "/";
-  for_each_library(std::string_view(static_cast<const char*>(map), std::size_t(st.st_size)), [&](std::string_view name) {
+  for_each_library(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), [&](std::string_view name) {
     std::error_code ec;
     const auto status = std::filesystem::status(folder + std::string(name), ec);
     if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))

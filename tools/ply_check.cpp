@@ -1,13 +1,9 @@
 #include "ply_check.hpp"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <optional>
 #include <vector>
 
+#include "mapped_file.hpp"
 #include "mesh_io.hpp"
 #include "printable.hpp"
 
@@ -237,25 +233,8 @@ void check_ply_body(std::span<const std::uint8_t> bytes, const std::string& what
 }
 
 void check_ply_file(const std::filesystem::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return;  // (load_mesh reports what it cannot open)
-  struct stat st{};
-  char magic[3] = {};
-  if (::fstat(fd, &st) != 0 || st.st_size < 3 || ::pread(fd, magic, 3, 0) != 3 || std::string_view(magic, 3) != "ply") {
-    ::close(fd);
-    return;
-  }
-  // Mapped, not read: the walk touches each byte once, and assimp reads the
-  // same pages from the cache after it.
-  void* const map = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-  ::close(fd);
-  if (map == MAP_FAILED) return;
-  struct Unmap {
-    void* p;
-    std::size_t n;
-    ~Unmap() { ::munmap(p, n); }
-  } unmap{map, std::size_t(st.st_size)};
-  check_ply_body({static_cast<const std::uint8_t*>(map), std::size_t(st.st_size)}, path.string());
+  const MappedFile file(path);
+  check_ply_body(file.bytes(), path.string());  // (returns at once unless it starts with "ply")
 }
 
 }  // namespace glint::tools

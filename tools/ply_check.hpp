@@ -29,8 +29,8 @@ void check_ply_header(std::string_view head, const std::string& what);
 // once.
 void check_ply_body(std::span<const std::uint8_t> bytes, const std::string& what);
 
-// The same for a file on disk (mapped; in the importer's child, whose time
-// limit holds), only when it starts with "ply".
+// The same for a file on disk (mapped: tools/mapped_file.hpp; in the
+// importer's child, whose time limit holds), only when it starts with "ply".
 void check_ply_file(const std::filesystem::path& path);
 
 }  // namespace glint::tools
