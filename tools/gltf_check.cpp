@@ -5,13 +5,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "mapped_file.hpp"
 #include "mesh_io.hpp"
 #include "printable.hpp"
 
@@ -292,12 +292,12 @@ void check_document(const Source& s, std::string_view text) {
 }
 
 // A GLB: a 12-byte header, then a JSON chunk and an optional BIN chunk,
-// each an 8-byte header and its bytes. `read(offset, n)` gives n bytes of
-// the file at offset (the file may be large: only the JSON is read whole).
-template <class Read>
-void check_glb(Source s, std::uint64_t size, const Read& read) {
+// each an 8-byte header and its bytes. Only the headers and the JSON are
+// read: a file's BIN chunk stays unread in its mapping.
+void check_glb(Source s, std::span<const std::uint8_t> file) {
+  const std::uint64_t size = file.size();
   if (size < 20) throw MeshError(s.what + ": cannot parse: a GLB of " + std::to_string(size) + " bytes (its headers are 20)");
-  const std::vector<std::uint8_t> head = read(0, 20);
+  const std::uint8_t* const head = file.data();
   if (read_u32(&head[4]) != 2) return;  // glTF 1.0's binary form is assimp's alone
   const std::uint64_t stated = read_u32(&head[8]);
   if (stated < 20 || stated > size)
@@ -310,7 +310,7 @@ void check_glb(Source s, std::uint64_t size, const Read& read) {
                     " bytes is past the file's " + std::to_string(stated));
   const std::uint64_t bin_at = 20 + json_length;
   if (bin_at + 8 <= stated) {
-    const std::vector<std::uint8_t> bin = read(bin_at, 8);
+    const std::uint8_t* const bin = file.data() + bin_at;
     if (read_u32(&bin[4]) == kChunkBin) {
       const std::uint64_t bin_length = read_u32(&bin[0]);
       if (bin_length > stated - bin_at - 8)
@@ -319,45 +319,28 @@ void check_glb(Source s, std::uint64_t size, const Read& read) {
       s.glb_bin_length = bin_length;
     }
   }
-  const std::vector<std::uint8_t> text = read(20, json_length);
-  check_document(s, std::string_view(reinterpret_cast<const char*>(text.data()), text.size()));
+  check_document(s, std::string_view(reinterpret_cast<const char*>(file.data() + 20), json_length));
+}
+
+// A glTF (by its extension) or a GLB (by its magic, whatever the extension).
+void check_gltf_bytes(const Source& s, std::span<const std::uint8_t> bytes, std::string_view extension) {
+  const bool glb = bytes.size() >= 4 && read_u32(bytes.data()) == kGlbMagic;
+  if (glb) return check_glb(s, bytes);
+  if (lower(std::string(extension)) == "gltf")
+    check_document(s, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace
 
 void check_gltf_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return;  // (load_mesh reports what it cannot open)
-  std::uint8_t magic[4] = {};
-  in.read(reinterpret_cast<char*>(magic), 4);
-  const bool glb = in.gcount() == 4 && read_u32(magic) == kGlbMagic;
-  if (!glb && lower(path.extension().string()) != ".gltf") return;
-  std::error_code ec;
-  const std::uint64_t size = std::filesystem::file_size(path, ec);
-  if (ec) return;
-  Source s{path.string(), path.parent_path(), std::nullopt};
-  const auto read = [&](std::uint64_t offset, std::uint64_t n) {
-    std::vector<std::uint8_t> bytes(n);
-    in.clear();
-    in.seekg(std::streamoff(offset));
-    in.read(reinterpret_cast<char*>(bytes.data()), std::streamsize(n));
-    if (std::uint64_t(in.gcount()) != n) throw MeshError(s.what + ": cannot read: the file changed while it was read");
-    return bytes;
-  };
-  if (glb) return check_glb(s, size, read);
-  const std::vector<std::uint8_t> text = read(0, size);
-  check_document(s, std::string_view(reinterpret_cast<const char*>(text.data()), text.size()));
+  const MappedFile file(path);  // empty when it cannot be read: load_mesh reports that
+  std::string extension = path.extension().string();
+  if (!extension.empty()) extension.erase(0, 1);
+  check_gltf_bytes(Source{path.string(), path.parent_path(), std::nullopt}, file.bytes(), extension);
 }
 
 void check_gltf_memory(std::span<const std::uint8_t> bytes, const std::string& extension, const std::string& what) {
-  const bool glb = bytes.size() >= 4 && read_u32(bytes.data()) == kGlbMagic;
-  if (!glb && lower(extension) != "gltf") return;
-  const Source s{what, std::nullopt, std::nullopt};
-  if (glb)
-    return check_glb(s, bytes.size(), [&](std::uint64_t offset, std::uint64_t n) {
-      return std::vector<std::uint8_t>(bytes.begin() + std::ptrdiff_t(offset), bytes.begin() + std::ptrdiff_t(offset + n));
-    });
-  check_document(s, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  check_gltf_bytes(Source{what, std::nullopt, std::nullopt}, bytes, extension);
 }
 
 }  // namespace glint::tools

@@ -1,7 +1,8 @@
-// A file's bytes, mapped read-only for the checks that walk a whole file
-// before assimp reads it (tools/ply_check.hpp, tools/obj_check.hpp): the walk
-// touches each byte once, and assimp then reads the same pages from the
-// cache, where a copy would double the importer's memory.
+// A file's bytes, mapped read-only for the checks that read a file before
+// assimp does (tools/gltf_check.hpp, tools/ply_check.hpp,
+// tools/obj_check.hpp): a walk touches each byte once, pages it never reads
+// (a GLB's BIN chunk) are never read, and assimp then reads the same pages
+// from the cache, where a copy would double the importer's memory.
 #pragma once
 
 #include <fcntl.h>
