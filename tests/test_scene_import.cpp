@@ -184,7 +184,7 @@ TEST_CASE("scene graph: the notes on stderr, the counts in JSON and text, info M
   CHECK(rj["materials"].size() == 2);
 }
 
-TEST_CASE("normals: unit to float precision kept bit for bit, others normalized, zero and NaN become (0,0,0)") {
+TEST_CASE("normals: unit to float precision kept bit for bit, others normalized, zero and NaN generated") {
   // Unit float vectors that normalizing in double and rounding would move by
   // an ulp (about 1% of them are such): kept, so a flattened export imports
   // to the same bits.
@@ -204,8 +204,37 @@ TEST_CASE("normals: unit to float precision kept bit for bit, others normalized,
   REQUIRE(m.mesh.normals.size() == 6);
   for (int k = 0; k < 3; ++k) CHECK(m.mesh.normals[k] == kept[k]);
   CHECK(m.mesh.normals[3] == glm::vec3(0, 0, 1));
-  CHECK(m.mesh.normals[4] == glm::vec3(0, 0, 0));
-  CHECK(m.mesh.normals[5] == glm::vec3(0, 0, 0));
+  // The zero and the NaN normal are no normals: smooth ones from the faces
+  // around them (all in z = 0, counter-clockwise from +z).
+  CHECK(m.generated_normals == 2);
+  CHECK(m.normals_generated);
+  CHECK(m.mesh.normals[4] == glm::vec3(0, 0, 1));
+  CHECK(m.mesh.normals[5] == glm::vec3(0, 0, 1));
+}
+
+TEST_CASE("normals: an OBJ object whose faces give vn for some faces only: the others get generated ones") {
+  // assimp fills (0,0,0) for the faces without `vn`; shading those renders
+  // black, and the kernels accept every h for a zero corner. The file's
+  // normal is tilted so that a generated one cannot pass for it.
+  {
+    std::ofstream f(scratch() / "partial_normals.obj");
+    f << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 0 0\nvn 0.6 0 0.8\n"
+         "f 1//1 2//1 3//1\nf 2 4 3\nf 2 5 4\n";
+  }
+  const auto m = glint::tools::load_mesh((scratch() / "partial_normals.obj").string());
+  REQUIRE(m.mesh.indices.size() == 9);
+  CHECK(m.normals_generated);
+  CHECK(m.generated_normals == m.mesh.positions.size() - 3);  // assimp gives each face its own vertices
+  for (std::size_t i = 0; i < m.mesh.indices.size(); ++i) {
+    CAPTURE(i);
+    const glm::vec3 n = m.mesh.normals[m.mesh.indices[i]];
+    CHECK(glm::length(n - (i < 3 ? glm::vec3(0.6f, 0, 0.8f) : glm::vec3(0, 0, 1))) < 1e-6f);
+  }
+  // The CLI says how many, not "has no vertex normals".
+  const Run info = run("info " + (scratch() / "partial_normals.obj").string());
+  CHECK(info.code == 0);
+  CHECK(info.err.find("6 of 9 vertices have no usable normal") != std::string::npos);
+  CHECK(info.err.find("has no vertex normals") == std::string::npos);
 }
 
 TEST_CASE("normals: a scene where one mesh has normals and one has none keeps the file's, smooths the other's") {

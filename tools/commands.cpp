@@ -113,6 +113,7 @@ nlohmann::json common_json(const char* command, const CommonArgs& a, const Prepa
           {"mesh", a.mesh},
           {"triangles", p.tris.size()},
           {"normals_generated", p.loaded.normals_generated},
+          {"generated_normals", p.loaded.generated_normals},
           {"h", {p.h.x, p.h.y, p.h.z}},
           {"isa", std::string(to_string(active_isa()))},
           {"milliseconds", seconds * 1e3},

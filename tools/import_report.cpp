@@ -36,8 +36,13 @@ LoadedMesh load_for_tool(const std::string& path) {
   }
   const std::string shown = printable(path);
   const char* p = shown.c_str();
-  if (loaded.normals_generated)
+  if (loaded.generated_normals == loaded.mesh.positions.size())
     std::fprintf(stderr, "glint: %s has no vertex normals: using area-weighted smooth normals\n", p);
+  else if (loaded.generated_normals)
+    std::fprintf(stderr,
+                 "glint: %s: %zu of %zu vertices have no usable normal (none, zero or not finite): using "
+                 "area-weighted smooth normals for them\n",
+                 p, loaded.generated_normals, loaded.mesh.positions.size());
   for (const DroppedInstance& d : loaded.dropped)
     std::fprintf(stderr,
                  "glint: %s: node '%s' draws mesh '%s' (%s) with a matrix that cannot place them: %s; "

@@ -46,9 +46,8 @@ LoadedMesh finish(Imported in) {
   out.dropped = std::move(in.dropped);
   out.meshes = in.meshes;
   out.unreferenced_meshes = in.unreferenced_meshes;
-  bool any_missing = false;
-  for (auto h : in.has_normal) any_missing |= !h;
-  if (any_missing) {
+  for (auto h : in.has_normal) out.generated_normals += !h;
+  if (out.generated_normals) {
     const auto smooth = smooth_normals(out.mesh.positions, out.mesh.indices);
     for (std::size_t v = 0; v < in.has_normal.size(); ++v)
       if (!in.has_normal[v]) out.mesh.normals[v] = smooth[v];

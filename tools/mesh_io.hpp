@@ -55,7 +55,10 @@ struct LoadedMesh {
   std::vector<DroppedInstance> dropped;
   std::uint32_t meshes = 0;               // distinct meshes that instances draw
   std::uint32_t unreferenced_meshes = 0;  // meshes with triangles that no node draws (not imported)
-  bool normals_generated = false;  // some vertex had no normal in the file: area-weighted smooth ones were computed
+  // Vertices without a usable normal in the file (none, zero or not
+  // finite), which got area-weighted smooth ones; normals_generated when any.
+  std::size_t generated_normals = 0;
+  bool normals_generated = false;
 };
 
 // The scene's triangles in world space (docs/import.md §1): the node tree
@@ -64,7 +67,7 @@ struct LoadedMesh {
 // (the product of its ancestors' matrices and its own): positions by the
 // matrix, normals by the inverse transpose of its 3x3 part, unit length (a
 // normal already unit to float precision is kept as rounded; a zero or
-// non-finite one becomes (0,0,0)); a mirroring matrix (negative determinant)
+// non-finite one counts as missing); a mirroring matrix (negative determinant)
 // reverses each triangle's winding so it stays front-facing; a mesh k nodes
 // reference appears k times. Meshes no node references are not imported
 // (counted in unreferenced_meshes); degenerate matrices drop their instance
@@ -77,8 +80,8 @@ struct LoadedMesh {
 // crash, a hang or the machine's memory taken. Only a regular file is
 // opened (a FIFO would block). The caller must not
 // hold locks another thread needs across the call (fork).
-// Vertex normals come from the file; vertices without one get area-weighted
-// smooth normals computed in world space (smooth_normals()). Throws
+// Vertex normals come from the file; vertices without a usable one get
+// area-weighted smooth normals computed in world space (smooth_normals()). Throws
 // MeshError, also when no triangle is left or instancing expands past
 // GLINT_IMPORT_MAX_TRIANGLES (default 10^8).
 LoadedMesh load_mesh(const std::string& path);

@@ -184,15 +184,21 @@ bool append_instance(Imported& out, const aiMesh* mesh, const WorldTransform& p,
       return false;
     }
     out.positions.push_back(position);
-    if (mesh->mNormals) {
-      const aiVector3D& n = mesh->mNormals[v];
-      const glm::dvec3 turned = double(n.x) * p.normal_columns[0] + double(n.y) * p.normal_columns[1] +
-                                double(n.z) * p.normal_columns[2];
+    // A normal that is zero or not finite is no normal: assimp fills zeros
+    // for the faces of an OBJ that give none when others do, and shading
+    // with (0,0,0) renders the triangle black (docs/import.md §1, "Missing
+    // normals").
+    const aiVector3D* n = mesh->mNormals ? &mesh->mNormals[v] : nullptr;
+    const bool usable = n && std::isfinite(n->x) && std::isfinite(n->y) && std::isfinite(n->z) &&
+                        (n->x != 0 || n->y != 0 || n->z != 0);
+    if (usable) {
+      const glm::dvec3 turned = double(n->x) * p.normal_columns[0] + double(n->y) * p.normal_columns[1] +
+                                double(n->z) * p.normal_columns[2];
       out.normals.push_back(unit_normal(p.mirrored ? -turned : turned));
     } else {
       out.normals.emplace_back(0.0f);
     }
-    out.has_normal.push_back(mesh->mNormals != nullptr);
+    out.has_normal.push_back(usable);
   }
   for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
     const aiFace& face = mesh->mFaces[f];
