@@ -302,13 +302,22 @@ def mesh_section(md, rows, isas, out_png):
     md.append("![index speed-up on real meshes](index_meshes.png)\n")
 
 
+# Prepared `safe` at 8M, per ISA: the share of the streaming-read roofline
+# and the speed over prepared `exact` it must reach (issue 19: 70% and 1.3x
+# on AVX2, 50% and 1.0x on SSE4.1; AVX-512 as AVX2). One table of needs for
+# the Targets table and issue 19's, which until 2026-12-18 judged SSE4.1 by
+# 70% in one and 50% in the other.
+PREPARED_NEEDS = {"sse4_1": (0.5, 1.0), "avx2": (0.7, 1.3), "avx512": (0.7, 1.3)}
+
+
 def frame_targets(md, rows, isas):
     """Issue 19's prepared-frame targets."""
     n8m = 1 << 23
     md.append("### Prepared `safe` frame (issue 19)\n")
     md.append("| target | measured | verdict |")
     md.append("|---|---|---|")
-    for isa, share_need, ratio_need in (("avx2", 0.7, 1.3), ("sse4_1", 0.5, 1.0)):
+    for isa in ("avx2", "sse4_1"):
+        share_need, ratio_need = PREPARED_NEEDS[isa]
         b = rows.get(f"detect/safe/{isa}/prepared_uniform/{n8m}")
         e = rows.get(f"detect/exact/{isa}/prepared_uniform/{n8m}")
         if not b:
@@ -376,7 +385,9 @@ def main():
         r = rate(rows, f"detect/safe/{isa}/fused_uniform/{n64}")
         if r and s_ref:
             md.append(f"| fused `safe`, 64K, {isa} ≥ {need:g}× scalar | {r / s_ref:.1f}× | {verdict(r / s_ref >= need)} |")
-    for isa in [i for i in isas if i != "scalar"]:
+    prepared_missed = False
+    for isa in [i for i in isas if i in PREPARED_NEEDS]:
+        share_need, ratio_need = PREPARED_NEEDS[isa]
         name = f"detect/safe/{isa}/prepared_uniform/{n8m}"
         b = rows.get(name)
         if b:
@@ -384,12 +395,15 @@ def main():
             roof = roofline(rows, bpt, n8m)
             share = b["bytes_per_second"] / roof if roof else None
             if share:
-                md.append(f"| prepared `safe` uniform h, 8M, {isa}: ≥ 70% of the streaming-read roofline for its "
-                          f"{bpt:.0f} B/triangle | {100 * share:.0f}% | {verdict(share >= 0.7)} |")
+                prepared_missed |= share < share_need
+                md.append(f"| prepared `safe` uniform h, 8M, {isa}: ≥ {share_need:.0%} of the streaming-read roofline "
+                          f"for its {bpt:.0f} B/triangle | {100 * share:.0f}% | {verdict(share >= share_need)} |")
         ps = rate(rows, f"detect/safe/{isa}/prepared_uniform/{n8m}")
         pe = rate(rows, f"detect/exact/{isa}/prepared_uniform/{n8m}")
         if ps and pe:
-            md.append(f"| prepared `safe` ≥ 1.3× prepared `exact`, 8M, {isa} | {ps / pe:.2f}× | {verdict(ps / pe >= 1.3)} |")
+            prepared_missed |= ps / pe < ratio_need
+            md.append(f"| prepared `safe` ≥ {ratio_need:g}× prepared `exact`, 8M, {isa} | {ps / pe:.2f}× | "
+                      f"{verdict(ps / pe >= ratio_need)} |")
     naive = rate(rows, f"naive/paper/{n64}")
     if naive:
         worst = []
@@ -403,8 +417,10 @@ def main():
             md.append(f"| fused `paper`, 64K, {isa} ≥ lanes/2 = {need:g}× naive | {ratio:.1f}× | {verdict(ratio >= need)} |")
     md.append("")
     frame_targets(md, rows, isas)
-    md.append("### Why the missed targets are missed\n")
-    md.append("- **Prepared `safe` on SSE4.1 and the other pre-AVX-512 rows.** The frame reads a 16-bit code per "
+    md.append("### What limits the prepared path\n")
+    md.append(("- **Prepared `safe` on SSE4.1 and AVX2 (a target above is missed).** " if prepared_missed else
+               "- **Prepared `safe` on SSE4.1 and AVX2 (their targets are met, with less margin than AVX-512's).** ") +
+              "The frame reads a 16-bit code per "
               "triangle whose fields index two 8-entry tables of h's components (`kernels/prepared_layout.hpp`); "
               "AVX2 and AVX-512 look them up with one permute per operand (vpermps), about 30 vector operations per "
               "block, and are memory-bound. SSE4.1 has no per-lane float lookup, but pshufb is a byte lookup within "

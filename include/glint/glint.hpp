@@ -8,8 +8,9 @@
 // has, with every path producing exactly the bytes of the scalar reference.
 //
 // Conventions shared by every entry point below:
-// - Normals and H need not be unit length: glint normalizes them (with a
-//   pre-scale, so magnitudes from 1e-38 to 1e38 work).
+// - Normals and H need not be unit length: glint normalizes them (dividing
+//   by the largest |component| first, so magnitudes from denormals to 3e38,
+//   both ends tested, normalize like unit vectors).
 // - 1 means "the highlight centre may be on this triangle", 0 means "it
 //   cannot". Boundaries are inclusive.
 // - A triangle or H with a non-finite component (NaN, ±Inf) or a zero-length
@@ -23,10 +24,18 @@
 // - Contract violations (a null pointer with count > 0, `out` shorter than
 //   count, a per-triangle H view whose count differs) throw
 //   std::invalid_argument naming the problem, before anything is written.
+// - Every entry point that runs a kernel (detect, place, prepare,
+//   glint::Mesh, NormalIndex) picks its ISA on first use: while
+//   the GLINT_ISA environment variable names an ISA that is unknown or not
+//   supported here, each throws std::runtime_error saying so (until
+//   force_isa() picks one). supported_isas() never throws.
 // - Results are bit-identical across instruction sets and independent of how
 //   a batch is split. Denormal inputs are honoured unless the caller has set
 //   the FTZ/DAZ bits of MXCSR, which changes every path the same way.
-// - All detect() overloads are safe to call from many threads at once.
+// - Every free function here (detect, place, prepare, halfway_at_centroids,
+//   ...) and every const member function is safe to call from many threads
+//   at once, on the same objects too; a function writing an output span
+//   needs that span to itself.
 #pragma once
 
 #include <cstddef>

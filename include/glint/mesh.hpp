@@ -25,7 +25,9 @@ struct MeshAccess;  // the tests' view of the internals
 
 // A point light at a position, or a directional light: `xyz` is then the
 // direction from the scene towards the light (any length). As in homogeneous
-// coordinates, w = 1 for a point and w = 0 for a direction.
+// coordinates, w = 1 for a point and w = 0 for a direction; any other w
+// makes the Mesh calls that take it throw std::invalid_argument (a w of 0.5
+// is not a light half-way to infinity).
 struct Light {
   glm::vec3 xyz{0.0f};
   float w = 1.0f;
@@ -34,7 +36,7 @@ struct Light {
 };
 
 // The eye at a position (perspective view), or a direction from the scene
-// towards a distant eye (orthographic view).
+// towards a distant eye (orthographic view); w as for Light.
 struct Eye {
   glm::vec3 xyz{0.0f};
   float w = 1.0f;
@@ -118,6 +120,8 @@ class Mesh {
   struct Cluster {
     std::uint32_t first, count;
   };
+  // The spans view the mesh's own storage: valid until the Mesh is
+  // destroyed, moved from or assigned to.
   std::size_t cluster_count() const noexcept;
   std::span<const Cluster> clusters() const noexcept;
   std::span<const std::uint32_t> cluster_order() const noexcept;
@@ -129,8 +133,8 @@ class Mesh {
   // is within the spot for every h(p) (the whole triangle is lit);
   // `inside`/`inside_crossing`: h at the centroid is in the spherical
   // triangle. out.size() must be >= size(); an invalid Spot throws
-  // std::invalid_argument, as does a short `out`, before anything is
-  // written.
+  // std::invalid_argument, as do a short `out` and a light or eye whose w
+  // is neither 0 nor 1, before anything is written.
   void place(const Light& light, const Eye& eye, Spot spot, std::span<Placement> out,
              Threads threads = Threads::calling) const;
 
@@ -140,7 +144,8 @@ class Mesh {
   // lights.size()): a dimmer or farther light may use a larger cutoff and so
   // skip more. Throws std::invalid_argument (before writing) for more than
   // max_lights lights, a spots.size() that is neither 1 nor lights.size(),
-  // an invalid Spot, or out.size() < size().
+  // an invalid Spot, a light or eye whose w is neither 0 nor 1, or
+  // out.size() < size().
   void specular_masks(std::span<const Light> lights, const Eye& eye, Spot spot, std::span<std::uint64_t> out,
                       Threads threads = Threads::calling) const;
   void specular_masks(std::span<const Light> lights, const Eye& eye, std::span<const Spot> spots,

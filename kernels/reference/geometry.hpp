@@ -36,8 +36,8 @@ struct Unit {
 };
 
 // v / |v|, computed as (v / m) / |v / m| with m the largest |component|: the
-// pre-scale keeps the squared length in [1, 3], so vectors from denormal to
-// 1e38 normalize without underflow or overflow. Error: at most 4.5u per
+// pre-scale keeps the squared length in [1, 3], so vectors from denormals to
+// FLT_MAX normalize without overflow or harmful underflow. Error: at most 4.5u per
 // component of the result (margins.hpp).
 inline Unit normalize(const vec3& v) {
   const float m = larger(larger(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
