@@ -27,6 +27,7 @@
 #include "kernels/reference/geometry.hpp"
 #include "parallel_ranges.hpp"
 #include "prepared_frames.hpp"
+#include "record_caps.hpp"
 #include "scan_blocks.hpp"
 #include "spot_limits.hpp"
 
@@ -223,6 +224,7 @@ struct NormalIndex::Data {
   // level l (one more offset closes the last cell).
   AlignedArray<float> records;            // 9 floats per record
   AlignedArray<std::uint32_t> ids;        // record -> triangle index
+  AlignedArray<detail::RecordCap> record_caps;  // record -> its cap, tested by query() first
   std::vector<std::uint32_t> cell_begin;  // total cells + 1 offsets into records
   AlignedFloats overflow_normals;         // SoA, scanned by every query_spot
   Prepared overflow_prepared;             // the same triangles prepared: query's scan
@@ -250,8 +252,12 @@ namespace {
 template <class Run, class Keep>
 class Stager {
  public:
-  Stager(const NormalIndex::Data& d, Run& run, Keep& keep, std::vector<std::uint32_t>& hits)
-      : d_(d), run_(run), keep_(keep), hits_(hits) {}
+  // With unit_h, a record reaches the kernel only when h passes its cap's
+  // chord test (query(); src/record_caps.hpp); without, every record does
+  // (query_spot(), whose reach is wider than the caps).
+  Stager(const NormalIndex::Data& d, Run& run, Keep& keep, std::vector<std::uint32_t>& hits,
+         const float* unit_h = nullptr)
+      : d_(d), run_(run), keep_(keep), hits_(hits), unit_h_(unit_h) {}
   ~Stager() { flush(); }
   // The cells come as runs of consecutive cells (a box's rows), whose
   // records are consecutive too: one range each (a run rather than a cell
@@ -274,26 +280,72 @@ class Stager {
       begin[c] = d_.cell_begin[cell_[c]];
       end[c] = d_.cell_begin[cell_end_[c]];
     }
+    if (unit_h_) {
+      // The runs' caps first (8 bytes a record): only the records whose cap
+      // holds h are read further, their normals and ids prefetched as they
+      // pass (docs/index.md §1, "A record's cap").
+      for (std::size_t c = 0; c < cells_; ++c)
+        prefetch_lines(d_.record_caps.data(), begin[c] * sizeof(detail::RecordCap),
+                       std::min<std::size_t>(end[c], begin[c] + kPrefetchCaps) * sizeof(detail::RecordCap));
+      for (std::size_t c = 0; c < cells_; ++c)
+        for (std::uint32_t r = begin[c]; r < end[c]; ++r) {
+          const detail::RecordCap& q = d_.record_caps[r];
+          cap_[0][capped_] = detail::decode_component(q.x);
+          cap_[1][capped_] = detail::decode_component(q.y);
+          cap_[2][capped_] = detail::decode_component(q.z);
+          cap_[3][capped_] = detail::decode_limit2(q.limit2);
+          capped_record_[capped_++] = r;
+          if (capped_ == kStage) test_caps();
+        }
+      cells_ = 0;
+      return;
+    }
     for (std::size_t c = 0; c < cells_; ++c) {
       const std::size_t first = begin[c], last = std::min<std::size_t>(end[c], first + kPrefetchRecords);
       prefetch_lines(d_.records.data(), first * 9 * sizeof(float), last * 9 * sizeof(float));
       prefetch_lines(d_.ids.data(), first * sizeof(std::uint32_t), last * sizeof(std::uint32_t));
     }
     for (std::size_t c = 0; c < cells_; ++c)
-      for (std::uint32_t r = begin[c]; r < end[c]; ++r) {
-        const float* p = d_.records.data() + std::size_t(r) * 9;
-        for (int k = 0; k < 9; ++k) stage_[k][staged_] = p[k];
-        where_[staged_++] = r;
-        if (staged_ == kStage) run_stage();
-      }
+      for (std::uint32_t r = begin[c]; r < end[c]; ++r) stage(r);
     cells_ = 0;
   }
   void flush() {
     if (cells_) stage_cells();
+    test_caps();
+    stage_passed();
     run_stage();
   }
 
  private:
+  void stage(std::uint32_t r) {
+    const float* p = d_.records.data() + std::size_t(r) * 9;
+    for (int k = 0; k < 9; ++k) stage_[k][staged_] = p[k];
+    where_[staged_++] = r;
+    if (staged_ == kStage) run_stage();
+  }
+  // The chord test of the caps decoded so far; the records that pass wait
+  // in passed_ (their lines on the way) until it is full or the query ends.
+  void test_caps() {
+    if (!capped_) return;
+    std::uint64_t bits[kStage / 64];
+    dispatch::active_kernels().chord_tests(cap_[0], cap_[1], cap_[2], cap_[3], capped_, unit_h_, bits);
+    for (std::size_t w = 0; 64 * w < capped_; ++w)
+      for (std::uint64_t word = bits[w]; word; word &= word - 1) {
+        const std::uint32_t r = capped_record_[64 * w + std::size_t(__builtin_ctzll(word))];
+        const char* p = reinterpret_cast<const char*>(d_.records.data() + std::size_t(r) * 9);
+        __builtin_prefetch(p);
+        __builtin_prefetch(p + 9 * sizeof(float) - 1);
+        __builtin_prefetch(d_.ids.data() + r);
+        passed_[passed_count_++] = r;
+        if (passed_count_ == kStage) stage_passed();
+      }
+    capped_ = 0;
+  }
+  void stage_passed() {
+    for (std::size_t i = 0; i < passed_count_; ++i) stage(passed_[i]);
+    passed_count_ = 0;
+  }
+
   void run_stage() {
     if (!staged_) return;
     const TriangleNormalsView v{stage_[0], stage_[1], stage_[2], stage_[3], stage_[4],
@@ -308,6 +360,13 @@ class Stager {
   Run& run_;
   Keep& keep_;
   std::vector<std::uint32_t>& hits_;
+  const float* unit_h_;
+  alignas(64) float cap_[4][kStage];  // decoded caps: centre x, y, z, limit2
+  std::uint32_t capped_record_[kStage];
+  std::size_t capped_ = 0;
+  std::uint32_t passed_[kStage];
+  std::size_t passed_count_ = 0;
+  static constexpr std::size_t kPrefetchCaps = 256;  // 32 lines of caps
   alignas(64) float stage_[9][kStage];
   std::uint32_t where_[kStage];
   std::uint8_t out_[kStage];
@@ -567,19 +626,21 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   std::copy(d.cell_begin.begin(), d.cell_begin.end() - 1, count.begin());  // next free record per cell
   d.records = AlignedArray<float>(records * 9);
   d.ids = AlignedArray<std::uint32_t>(records);
+  d.record_caps = AlignedArray<detail::RecordCap>(records);
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
-  const auto put = [&](std::uint32_t s, std::size_t t) {
+  const auto put = [&](std::uint32_t s, std::size_t t, const detail::StoredCap& cap) {
     const std::uint32_t r = count[s]++;
     float* out = d.records.data() + std::size_t(r) * 9;
     for (int c = 0; c < 9; ++c) out[c] = src[c][t];
     d.ids[r] = std::uint32_t(t);
+    d.record_caps[r] = detail::record_cap(cap.widened());
   };
   std::size_t next_second = 0;
   for (std::size_t t = 0; t < n; ++t) {
     const bool has_second = next_second < filings.second.size() && filings.second[next_second].first == t;
     if (slot[t] != none) {
-      put(slot[t], t);
-      if (has_second) put(second_slot[next_second], t);
+      put(slot[t], t, caps[t]);
+      if (has_second) put(second_slot[next_second], t, filings.second[next_second].second);
     }
     next_second += has_second;
   }
@@ -611,7 +672,7 @@ std::size_t NormalIndex::query(const glm::vec3& h, std::vector<std::uint32_t>& h
   auto run = [&](const TriangleNormalsView& v, std::uint8_t* out) { k.detect_uniform(d.method, v, unit_h, out); };
   auto accepted = [](std::uint8_t b) { return b != 0; };
   {
-    Stager stage(d, run, accepted, hits);
+    Stager stage(d, run, accepted, hits, unit_h);
     // A triangle accepting h has its cap's centre within its radius (at most
     // the level's cap_limit) of dir(h): in a cell of that cap around dir(h).
     const glm::dvec3 c = glm::normalize(glm::dvec3(unit.n.x, unit.n.y, unit.n.z));
@@ -694,7 +755,7 @@ std::size_t NormalIndex::memory_bytes() const noexcept {
   std::size_t tables = 0;
   for (const Level& level : d.levels) tables += level.map.table_bytes();
   return sizeof(Data) + d.levels.size() * sizeof(Level) + tables + d.records.size() * sizeof(float) +
-         words * sizeof(std::uint32_t) + d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() +
+         d.record_caps.size() * sizeof(detail::RecordCap) + words * sizeof(std::uint32_t) + d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() +
          d.spot_normals.bytes() + d.scan.bytes() + d.always_ids.bytes();
 }
 

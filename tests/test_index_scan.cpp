@@ -22,6 +22,7 @@
 #include "kernels/reference/geometry.hpp"
 #include "kernels/reference/reference.hpp"
 #include "src/cube_map.hpp"
+#include "src/record_caps.hpp"
 #include "src/scan_blocks.hpp"
 #include "support/generators.hpp"
 #include "support/index_soup.hpp"
@@ -225,32 +226,27 @@ TEST_CASE("index scan: the culled scan's blocks hold every member's corners, eve
   }
 }
 
-// The block test's pad (src/scan_blocks.cpp, block_limit2; docs/index.md §2,
-// "Why skipping a block is exact"), alone: the members' caps are widened
-// more than it, so a query cannot see it. Float vectors near the edge of a
-// cap of radius R around a double centre C (a direction R from C, each
-// component of a scaled copy rounded either way; scales across the float
-// range, subnormal to huge), normalized as query() does, must pass the
-// float chord test against float(C) with the limit of the cap whose edge
-// each unit h's direction lies on exactly (its angle from C, in double). And the probes
-// must spend over 0.28 of the pad somewhere (they spend 0.32), so that a
-// quarter of it fails this case.
-TEST_CASE("index scan: a block's chord test passes every direction on its cap's edge, and the pad is tight") {
-  std::mt19937_64 rng(2027);
+// Float unit vectors near the edge of caps of radius R from 0 to 3.14 rad
+// around random double centres C (a direction R from C, each component of
+// a scaled copy rounded either way; scales across the float range,
+// subnormal to huge), normalized as query() does: probe(C, uh, edge) with
+// edge the exact angle of uh's direction from C. `tangent(C, rng)` picks
+// the direction from C towards the probe.
+template <class Tangent, class Probe>
+std::size_t edge_probes(std::uint64_t seed, Tangent&& tangent, Probe&& probe) {
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const char* small = std::getenv("GLINT_TEST_SMALL");  // the emulated AArch64 run
   const int samples = small && *small && *small != '0' ? 10000 : 100000;
-  double most_used = 0;  // the largest share of the pad a probe needed
   std::size_t probes = 0;
   for (const double R : {0.0, 1e-7, 5e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.5, 1.0, 2.0, 3.0, 3.14}) {
     for (int i = 0; i < samples; ++i) {
       const glm::dvec3 C = glm::normalize(glm::dvec3(normal(rng), normal(rng), normal(rng)));
-      const glm::dvec3 q = glm::normalize(glm::cross(C, glm::dvec3(normal(rng), normal(rng), normal(rng))));
+      const glm::dvec3 q = tangent(C, rng);
       const glm::dvec3 d = std::cos(R) * C + std::sin(R) * q;
       const int binade = i % 16 == 0 ? int(rng() % 267) - 140 : int(rng() % 41) - 20;  // 2^-140 .. 2^126
       const double scale = std::ldexp(1.0 + unit(rng), binade);
-      const float centre[3] = {float(C.x), float(C.y), float(C.z)};
       for (int way = 0; way < 8; ++way) {
         float h[3];
         for (int c = 0; c < 3; ++c) {
@@ -264,30 +260,82 @@ TEST_CASE("index scan: a block's chord test passes every direction on its cap's 
         // hold it: docs/index.md §2, notation), in double.
         const glm::dvec3 exact(uh[0], uh[1], uh[2]);
         if (!(glm::length(exact) > 0)) continue;  // (a subnormal copy can round to zero)
-        const double edge = std::atan2(glm::length(glm::cross(C, exact)), glm::dot(C, exact));
-        const float limit2 = glint::detail::block_limit2(edge);
-        const double k = 2 * std::sin(edge / 2), pad = std::sqrt(double(limit2)) - k;
-        std::uint64_t bit = 0;
-        glint::reference::chord_tests(&centre[0], &centre[1], &centre[2], &limit2, 1, uh, &bit);
-        if (!u.ok || bit != 1 || !(pad > 0)) {  // (one REQUIRE per probe costs more than the probe)
-          CAPTURE(R);
-          CAPTURE(i);
-          CAPTURE(way);
-          CAPTURE(edge);
-          REQUIRE(u.ok);
-          REQUIRE(pad > 0);
-          REQUIRE(bit == 1);
-        }
-        if (std::isfinite(limit2)) {
-          const float dx = centre[0] - uh[0], dy = centre[1] - uh[1], dz = centre[2] - uh[2];
-          most_used = std::max(most_used, (std::sqrt(double((dx * dx + dy * dy) + dz * dz)) - k) / pad);
-        }
+        REQUIRE(u.ok);
+        probe(C, uh, std::atan2(glm::length(glm::cross(C, exact)), glm::dot(C, exact)));
         ++probes;
       }
     }
   }
+  return probes;
+}
+
+glm::dvec3 random_tangent(const glm::dvec3& C, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  return glm::normalize(glm::cross(C, glm::dvec3(normal(rng), normal(rng), normal(rng))));
+}
+
+// One probe's float chord test against a decoded centre and limit: it must
+// pass; returns the share of the pad (the limit's chord over `bound`, the
+// exact chord bound the pad is added to) the probe's computed chord used.
+double chord_probe(const float centre[3], float limit2, const float uh[3], double bound, double edge) {
+  const double pad = std::sqrt(double(limit2)) - bound;
+  std::uint64_t bit = 0;
+  glint::reference::chord_tests(&centre[0], &centre[1], &centre[2], &limit2, 1, uh, &bit);
+  if (bit != 1 || !(pad > 0)) {  // (one REQUIRE per probe costs more than the probe)
+    CAPTURE(edge);
+    REQUIRE(pad > 0);
+    REQUIRE(bit == 1);
+  }
+  if (!std::isfinite(limit2)) return 0;
+  const float dx = centre[0] - uh[0], dy = centre[1] - uh[1], dz = centre[2] - uh[2];
+  return (std::sqrt(double((dx * dx + dy * dy) + dz * dz)) - bound) / pad;
+}
+
+// The block test's pad (src/scan_blocks.cpp, block_limit2; docs/index.md §2,
+// "Why skipping a block is exact"), alone: the members' caps are widened
+// more than it, so a query cannot see it. Probes on caps' edges must pass
+// the float chord test against float(C) with the limit of the cap whose
+// edge each unit h's direction lies on exactly. And the probes must spend
+// over 0.28 of the pad somewhere (they spend 0.32), so that a quarter of it
+// fails this case.
+TEST_CASE("index scan: a block's chord test passes every direction on its cap's edge, and the pad is tight") {
+  double most_used = 0;  // the largest share of the pad a probe needed
+  const std::size_t probes = edge_probes(2027, random_tangent, [&](const glm::dvec3& C, const float uh[3], double edge) {
+    const float centre[3] = {float(C.x), float(C.y), float(C.z)};
+    most_used = std::max(most_used, chord_probe(centre, glint::detail::block_limit2(edge), uh, 2 * std::sin(edge / 2), edge));
+  });
   MESSAGE("probes " << probes << ", the largest share of the pad used " << most_used);
   CHECK(most_used > 0.28);
+}
+
+// A record's cap (src/record_caps.hpp; docs/index.md §2, "Why skipping a
+// record is exact"), alone, as the block test's above: the record caps of
+// caps whose edge each probe lies on, decoded, must pass the float chord
+// test. Half the probes lie on the side of C away from the decoded centre,
+// where the chord bound (radius + the centre's offset) is tight, and they
+// must spend over a quarter of the pad, so that a quarter of it (or of its
+// slope on the widest caps) fails this case. The offset itself and the
+// radius are bitten on by the query tests (tests/test_index.cpp).
+TEST_CASE("index: a record's cap test passes every direction on its cap's edge, and the pad is tight") {
+  double most_used = 0;
+  int side = 0;
+  const auto away_from_decoded = [&](const glm::dvec3& C, std::mt19937_64& rng) {
+    if (++side % 2) return random_tangent(C, rng);
+    const glint::detail::RecordCap r = glint::detail::record_cap({{C.x, C.y, C.z}, 0.0});
+    const glm::dvec3 q(glint::detail::decode_component(r.x), glint::detail::decode_component(r.y),
+                       glint::detail::decode_component(r.z));
+    const glm::dvec3 away = (C - q) - glm::dot(C - q, C) * C;
+    return glm::length(away) > 0 ? glm::normalize(away) : random_tangent(C, rng);
+  };
+  const std::size_t probes = edge_probes(2028, away_from_decoded, [&](const glm::dvec3& C, const float uh[3], double edge) {
+    const glint::detail::RecordCap r = glint::detail::record_cap({{C.x, C.y, C.z}, edge});
+    const float centre[3] = {glint::detail::decode_component(r.x), glint::detail::decode_component(r.y),
+                             glint::detail::decode_component(r.z)};
+    const glm::dvec3 q(centre[0], centre[1], centre[2]);
+    most_used = std::max(most_used, chord_probe(centre, glint::detail::decode_limit2(r.limit2), uh, edge + glm::length(q - C), edge));
+  });
+  MESSAGE("probes " << probes << ", the largest share of the pad used " << most_used);
+  CHECK(most_used > 0.25);
 }
 
 // A stored cap (src/index_filing.hpp): its float centre is within 2^-24 rad
