@@ -197,14 +197,16 @@ def index_targets(md, rows, isas, best):
               "to uninitialised memory, but the build still runs the three prepare kernels (about 34 scans at their "
               "in-cache rates), proves the caps in double precision (now 8 triangles at a time on AVX-512, 4 on "
               "AVX2: `kernels/simd/filing.hpp`; about a third of the time), finds each cap's cell (about a seventh by perf), and "
-              "first-touches 40 fresh bytes per triangle while scattering them into cells (tens of scans on this "
-              "VM). Ten scans (4 ns a triangle at 1M) is less than writing the index's 41.5 bytes per triangle "
+              "first-touches 48 fresh bytes per triangle while scattering them into cells (tens of scans on this "
+              "VM). Ten scans (4 ns a triangle at 1M) is less than writing the index's 49.5 bytes per triangle "
               "to fresh memory costs here; threads (`IndexOptions::threads`; the `index/<method>/build_threads:2` "
               "benchmarks, in the JSON) and a build from the caller's `Prepared` would narrow the gap, not close "
               "it.")
     md.append("- **Memory ≤ 1.5× for `safe`.** Each filed triangle is one 36-byte record of its normals (`query_spot` "
-              "needs them: the index copies what it needs) and a 4-byte id: 40 bytes against prepared `safe`'s 26, "
-              "1.54× before the cell offsets. No guest entries remain.")
+              "needs them: the index copies what it needs), a 4-byte id and its cap in 8 bytes, which the query "
+              "tests before it reads the normals (docs/index.md §1, \"A record's cap\"): 48 bytes against prepared "
+              "`safe`'s 27, 1.78× before the cell offsets. The caps trade memory for query time (a quarter to a "
+              "third of it); without them the records alone were 1.48× and the index 1.60×. No guest entries remain.")
     md.append("- **Real meshes.** Where cells cannot pay off (scans: many thin or noisy triangles with wide caps "
               "force the cells coarse; CAD parts: a few wide smooth facets), `build` keeps the culled scan "
               "(docs/index.md §1, \"The scan's blocks\"): blocks of up to 64 triangles of similar caps, skipped when their "
