@@ -52,15 +52,20 @@ inline RecordCap record_cap(const Cap& cap) {
   // (Any rounding of the centre will do: the limit is sized for the decoded
   // centre. Truncation of x + 1/2 toward zero, not lround, a libm call that
   // cost the build a tenth of its time.)
-  const auto quantize = [](double c) {
-    return std::int16_t(c * 32767.0 + (c < 0 ? -0.5 : 0.5));
+  // A unit centre's components lie in [-1, 1], so c * 32767 + 1/2 stays
+  // below 32768; anything else (no filed cap has it) is clamped to 0 and
+  // stores +inf, which passes every h.
+  const auto usable = [](double c) { return c >= -1.0 && c <= 1.0; };
+  const bool centred = usable(cap.centre[0]) && usable(cap.centre[1]) && usable(cap.centre[2]);
+  const auto quantize = [&](double c) {
+    return centred ? std::int16_t(c * 32767.0 + (c < 0 ? -0.5 : 0.5)) : std::int16_t(0);
   };
   RecordCap r;
   r.x = quantize(cap.centre[0]);
   r.y = quantize(cap.centre[1]);
   r.z = quantize(cap.centre[2]);
   constexpr double kPi = 3.14159265358979323846;
-  if (!(cap.radius < kPi - 1e-6)) {
+  if (!centred || !(cap.radius < kPi - 1e-6)) {
     r.limit2 = 0x7f80;  // +inf: every h passes
     return r;
   }

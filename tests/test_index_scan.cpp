@@ -338,6 +338,27 @@ TEST_CASE("index: a record's cap test passes every direction on its cap's edge, 
   CHECK(most_used > 0.25);
 }
 
+TEST_CASE("index: a record's cap at its edges: axis centres, caps wide enough for every h, a centre that is not unit") {
+  using glint::detail::decode_component;
+  using glint::detail::decode_limit2;
+  using glint::detail::record_cap;
+  const glint::detail::RecordCap axis = record_cap({{1.0, 0.0, -1.0 * 0.0}, 0.01});
+  CHECK(axis.x == 32767);
+  CHECK(axis.y == 0);
+  CHECK(decode_component(axis.x) == 1.0f);
+  const double k = 0.01 + 3.6e-7 + 2e-7 * 0.01;  // the bound for a centre decoded exactly
+  CHECK(double(decode_limit2(axis.limit2)) >= k * k);
+  CHECK(double(decode_limit2(axis.limit2)) <= k * k * (1 + 1.0 / 128));  // one bfloat16 step up at most
+  const glint::detail::RecordCap minus = record_cap({{0.0, -1.0, 0.0}, 0.5});
+  CHECK(minus.y == -32767);
+  CHECK(std::isinf(decode_limit2(record_cap({{0.0, 0.0, 1.0}, 3.14159265358979323846 - 1e-6}).limit2)));
+  CHECK(std::isfinite(decode_limit2(record_cap({{0.0, 0.0, 1.0}, 3.14159265358979323846 - 2e-6}).limit2)));
+  const glint::detail::RecordCap nan = record_cap({{NAN, 0.0, 1.0}, 0.1});
+  CHECK(nan.x == 0);
+  CHECK(std::isinf(decode_limit2(nan.limit2)));
+  CHECK(std::isinf(decode_limit2(record_cap({{1.5, 0.0, 0.0}, 0.1}).limit2)));
+}
+
 // A stored cap (src/index_filing.hpp): its float centre is within 2^-24 rad
 // of the double centre it rounds, so widened() (+ kStoredCapWidening) holds
 // the double cap. Every query and the culled scan's blocks rest on it, but
