@@ -264,7 +264,8 @@ class Stager {
   // at a time measured 2-10% faster at 983K and 3.9M, best of alternated
   // processes). The runs' record ranges are read first (their offsets load
   // in parallel) and every cache line of their records prefetched (of up to
-  // kPrefetchRecords a run), and of their ids, then staged: a query's cost is
+  // kPrefetchRecords a run), and of their ids, then staged (query(): their
+  // caps instead, and the records that pass): a query's cost is
   // mostly the memory latency of its few dozen cells. Only a cell's first
   // line, as before, left the others to miss one after another (~10% of a
   // query at 1M); the ids, read only for the hits, missed after the kernel
@@ -755,8 +756,9 @@ std::size_t NormalIndex::memory_bytes() const noexcept {
   std::size_t tables = 0;
   for (const Level& level : d.levels) tables += level.map.table_bytes();
   return sizeof(Data) + d.levels.size() * sizeof(Level) + tables + d.records.size() * sizeof(float) +
-         d.record_caps.size() * sizeof(detail::RecordCap) + words * sizeof(std::uint32_t) + d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() +
-         d.spot_normals.bytes() + d.scan.bytes() + d.always_ids.bytes();
+         d.record_caps.size() * sizeof(detail::RecordCap) + words * sizeof(std::uint32_t) +
+         d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() + d.spot_normals.bytes() + d.scan.bytes() +
+         d.always_ids.bytes();
 }
 
 Method NormalIndex::method() const noexcept { return data_ ? data_->method : Method::safe; }

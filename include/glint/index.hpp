@@ -146,7 +146,9 @@ class NormalIndex {
   // std::invalid_argument (before lit is touched), as place() does.
   std::size_t query_spot(const glm::vec3& h, Spot spot, std::vector<std::uint32_t>& lit) const;
 
-  // All bytes the index holds (records, indices, offsets, overflow; for
+  // All bytes the index holds (IndexStrategy::cells: records of normals,
+  // their caps and indices, offsets, overflow, about 1.9x the prepared data
+  // for safe and 1.0x for exact on smooth meshes; for
   // IndexStrategy::scan the prepared data, a copy of the normals, the scan
   // order and the blocks: about 2.5x the prepared data for safe, 1.9x for
   // exact).
