@@ -170,12 +170,23 @@ def index_targets(md, rows, isas, best):
         if b:
             md.append(f"| `safe` index memory ≤ 1.5× the prepared data, {n:,} | {b['memory_ratio']:.2f}× | "
                       f"{verdict_cell(b['memory_ratio'] <= 1.5)} |")
+    memory_missed = False
+    for n in INDEX_SIZES:
+        b = rows.get(f"index/safe/build/{n}")
+        memory_missed |= bool(b) and b["memory_ratio"] > 1.5
     for m in ("safe", "exact"):
         for n in INDEX_SIZES:
             b = rows.get(f"index/{m}/build/{n}")
             if b:
                 md.append(f"| `{m}` index memory ≤ 2× the prepared data, {n:,} | {b['memory_ratio']:.2f}× | "
                           f"{verdict_cell(b['memory_ratio'] <= 2)} |")
+                memory_missed |= b["memory_ratio"] > 2
+        # Issue 23's bound holds for every mesh, the real ones too.
+        for name, _, _, b in mesh_rows(rows, m, best):
+            if b and b.get("memory_ratio"):
+                md.append(f"| `{m}` index memory ≤ 2× the prepared data: {name} | {b['memory_ratio']:.2f}× | "
+                          f"{verdict_cell(b['memory_ratio'] <= 2)} |")
+                memory_missed |= b["memory_ratio"] > 2
     for (m, n), want in TODAY.items():
         q, sc = rows.get(f"index/{m}/{best}/query/{n}"), rows.get(f"index/{m}/{best}/scan/{n}")
         if q and sc:
@@ -196,17 +207,21 @@ def index_targets(md, rows, isas, best):
               "upper bound of asin, cells from border tangents: docs/index.md §2), and the records are written once "
               "to uninitialised memory, but the build still runs the three prepare kernels (about 34 scans at their "
               "in-cache rates), proves the caps in double precision (now 8 triangles at a time on AVX-512, 4 on "
-              "AVX2: `kernels/simd/filing.hpp`; about a third of the time), finds each cap's cell (about a seventh by perf), and "
-              "first-touches 48 fresh bytes per triangle while scattering them into cells (tens of scans on this "
-              "VM). Ten scans (4 ns a triangle at 1M) is less than writing the index's 49.5 bytes per triangle "
-              "to fresh memory costs here; threads (`IndexOptions::threads`; the `index/<method>/build_threads:2` "
+              "AVX2: `kernels/simd/filing.hpp`; about a third of the time), finds each cap's cell (about a seventh by perf), "
+              "first-touches 48 fresh bytes per triangle while scattering them into cells (its id, its cap and a "
+              "row of its nine normals; tens of scans on this VM), and shares the rows' corners (docs/index.md §1, "
+              "\"Shared corners\": three hash-table lookups a record, about an eighth of the build). Ten scans (4 ns "
+              "a triangle at 1M) is less than writing 48 bytes per triangle to fresh memory costs here; threads (`IndexOptions::threads`; the `index/<method>/build_threads:2` "
               "benchmarks, in the JSON) and a build from the caller's `Prepared` would narrow the gap, not close "
               "it.")
-    md.append("- **Memory ≤ 1.5× for `safe`.** Each filed triangle is one 36-byte record of its normals (`query_spot` "
-              "needs them: the index copies what it needs), a 4-byte id and its cap in 8 bytes, which the query "
-              "tests before it reads the normals (docs/index.md §1, \"A record's cap\"): 48 bytes against prepared "
-              "`safe`'s 27, 1.78× before the cell offsets. The caps trade memory for query time (a quarter to a "
-              "third of it); without them the records alone were 1.48× and the index 1.60×. No guest entries remain.")
+    if memory_missed:
+        md.append("- **Memory.** Each filed triangle is a 24-byte record (a 4-byte id, its cap in 8 bytes, which the "
+                  "query tests before it reads the normals, and three 4-byte indices of its corners) and its share "
+                  "of the table of distinct corner normals, 12 bytes each (docs/index.md §1, \"Shared corners\"): "
+                  "about 6 bytes a triangle on a welded mesh, but a soup of unrelated normals keeps nine floats a "
+                  "record (the table is flat: 48 bytes against prepared `safe`'s 27). The culled and plain scans "
+                  "keep the prepared data, the scan order and every triangle's corners for `query_spot` the same "
+                  "way.")
     md.append("- **Real meshes.** Where cells cannot pay off (scans: many thin or noisy triangles with wide caps "
               "force the cells coarse; CAD parts: a few wide smooth facets), `build` keeps the culled scan "
               "(docs/index.md §1, \"The scan's blocks\"): blocks of up to 64 triangles of similar caps, skipped when their "
@@ -216,8 +231,8 @@ def index_targets(md, rows, isas, best):
               "(short runs far apart), about 100 ns per run of blocks, sorting its hits (about 4 ns a hit) and "
               "merging in the triangles every h hits (a corner normal zero or not finite, about 1 ns each: 924 of "
               "the 202K dragon's 1,115 hits a query, 432 of the 48K dragon's 550; they are never scanned). The "
-              "culled scan keeps the prepared data and a copy of the normals: about 2.5× the prepared data for "
-              "`safe`, 1.9× for `exact`. Most of what the blocks scan on the 202K dragon is the caps themselves: "
+              "culled scan keeps the prepared data, the scan order and every triangle's corners (each vertex normal "
+              "once): about 1.7× the prepared data for `safe` on a welded mesh. Most of what the blocks scan on the 202K dragon is the caps themselves: "
               "a random h lies in 2,583 `safe` caps of blocked triangles and only 159 of them accept it "
               "(their regions are long and thin, 1/10 to 1/200 of their cap's area); cutting the regions into "
               "pieces was measured and dropped (docs/index.md §1, \"The scan's blocks\").")

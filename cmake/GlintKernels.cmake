@@ -28,6 +28,7 @@ add_library(glint STATIC
   src/cube_map.cpp
   src/region_caps.cpp
   src/normal_index.cpp
+  src/corner_table.cpp
   src/index_filing.cpp
   src/ranked_ids.cpp
   src/scan_blocks.cpp

@@ -18,6 +18,7 @@
 
 #include "aligned_floats.hpp"
 #include "checks.hpp"
+#include "corner_table.hpp"
 #include "cube_map.hpp"
 #include "dispatch/kernels.hpp"
 #include "glint/index.hpp"
@@ -218,15 +219,16 @@ struct NormalIndex::Data {
   IndexStrategy strategy = IndexStrategy::cells;
   std::size_t count = 0;
   std::vector<Level> levels;  // coarsest first
-  // Every filed cap is stored as a record of its triangle's nine normal
-  // components, level by level, cell by cell, ascending triangle index
-  // within a cell. cell_begin[levels[l].first + c] .. [+ 1] is cell c of
-  // level l (one more offset closes the last cell).
-  AlignedArray<float> records;            // 9 floats per record
+  // Every filed cap is stored as a record of its triangle's three corner
+  // normals (shared with the records filed before it: src/corner_table.hpp),
+  // level by level, cell by cell, ascending triangle index within a cell.
+  // cell_begin[levels[l].first + c] .. [+ 1] is cell c of level l (one more
+  // offset closes the last cell).
+  detail::CornerTable records;            // record -> its corners' normals
   AlignedArray<std::uint32_t> ids;        // record -> triangle index
   AlignedArray<detail::RecordCap> record_caps;  // record -> its cap, tested by query() first
   std::vector<std::uint32_t> cell_begin;  // total cells + 1 offsets into records
-  AlignedFloats overflow_normals;         // SoA, scanned by every query_spot
+  AlignedFloats overflow_normals;         // cells: SoA, scanned by every query_spot
   Prepared overflow_prepared;             // the same triangles prepared: query's scan
   std::vector<std::uint32_t> overflow_ids;  // ascending
   AlignedFloats spot_normals;               // filed, but scanned by every query_spot too
@@ -235,10 +237,11 @@ struct NormalIndex::Data {
   // not scanned: merged into every query's and query_spot's answer.
   detail::RankedIds always_ids;
   std::size_t largest_cell = 0;
-  // IndexStrategy::scan: overflow_normals / overflow_ids hold every triangle
-  // in order (query_spot's scan), overflow_prepared holds them in the order
-  // of scan.order (all but scan.always), and query runs scan_blocks
+  // IndexStrategy::scan: scan_normals holds every triangle's corners in
+  // order (query_spot's scan), overflow_prepared holds them prepared in the
+  // order of scan.order (all but scan.always), and query runs scan_blocks
   // (src/scan_blocks.hpp).
+  detail::CornerTable scan_normals;
   detail::ScanBlocks scan;
 
   TriangleNormalsView overflow_view() const { return view_of(overflow_normals, overflow_ids.size()); }
@@ -303,7 +306,8 @@ class Stager {
     }
     for (std::size_t c = 0; c < cells_; ++c) {
       const std::size_t first = begin[c], last = std::min<std::size_t>(end[c], first + kPrefetchRecords);
-      prefetch_lines(d_.records.data(), first * 9 * sizeof(float), last * 9 * sizeof(float));
+      std::size_t bytes = 0;
+      prefetch_lines(d_.records.item_lines(first, last, bytes), 0, bytes);
       prefetch_lines(d_.ids.data(), first * sizeof(std::uint32_t), last * sizeof(std::uint32_t));
     }
     for (std::size_t c = 0; c < cells_; ++c)
@@ -319,8 +323,12 @@ class Stager {
 
  private:
   void stage(std::uint32_t r) {
-    const float* p = d_.records.data() + std::size_t(r) * 9;
-    for (int k = 0; k < 9; ++k) stage_[k][staged_] = p[k];
+    for (int k = 0; k < 3; ++k) {
+      const float* p = d_.records.corner(r, k);
+      stage_[3 * k][staged_] = p[0];
+      stage_[3 * k + 1][staged_] = p[1];
+      stage_[3 * k + 2][staged_] = p[2];
+    }
     where_[staged_++] = r;
     if (staged_ == kStage) run_stage();
   }
@@ -333,16 +341,17 @@ class Stager {
     for (std::size_t w = 0; 64 * w < capped_; ++w)
       for (std::uint64_t word = bits[w]; word; word &= word - 1) {
         const std::uint32_t r = capped_record_[64 * w + std::size_t(__builtin_ctzll(word))];
-        const char* p = reinterpret_cast<const char*>(d_.records.data() + std::size_t(r) * 9);
-        __builtin_prefetch(p);
-        __builtin_prefetch(p + 9 * sizeof(float) - 1);
+        d_.records.prefetch_item(r);
         __builtin_prefetch(d_.ids.data() + r);
         passed_[passed_count_++] = r;
         if (passed_count_ == kStage) stage_passed();
       }
     capped_ = 0;
   }
+  // The passed records' normals are asked for first (their corner indices
+  // arrived while the caps were tested), then staged.
   void stage_passed() {
+    for (std::size_t i = 0; i < passed_count_; ++i) d_.records.prefetch_normals(passed_[i]);
     for (std::size_t i = 0; i < passed_count_; ++i) stage(passed_[i]);
     passed_count_ = 0;
   }
@@ -404,6 +413,23 @@ void scan(const TriangleNormalsView& v, const std::uint32_t* ids, Run&& run, Kee
   }
 }
 
+// scan() over every item of a CornerTable (triangle i is item i), gathered
+// into SoA a chunk at a time.
+template <class Run, class Keep>
+void scan_corners(const detail::CornerTable& table, Run&& run, Keep&& keep, std::vector<std::uint32_t>& hits) {
+  constexpr std::size_t chunk = 512;
+  alignas(64) float soa[9][chunk];
+  float* const out[9] = {soa[0], soa[1], soa[2], soa[3], soa[4], soa[5], soa[6], soa[7], soa[8]};
+  std::uint8_t classes[chunk];
+  for (std::size_t first = 0; first < table.size(); first += chunk) {
+    const std::size_t m = std::min(chunk, table.size() - first);
+    table.gather(first, m, out);
+    run(TriangleNormalsView{out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8], m}, classes);
+    for (std::size_t i = 0; i < m; ++i)
+      if (keep(classes[i])) hits.push_back(std::uint32_t(first + i));
+  }
+}
+
 // The prepared scan of the cells' overflow list (IndexStrategy::scan runs
 // scan_blocks instead), kScanBlock triangles at a time: the frame writes a
 // block's verdicts as bits, which become indices while they are in L1 (one
@@ -444,13 +470,10 @@ void keep_for_scans(NormalIndex::Data& d, Method method, const TriangleNormalsVi
 // prepared in the scan order of `scan` (all but its always-hit triangles).
 void keep_for_scan_strategy(NormalIndex::Data& d, Method method, const TriangleNormalsView& tris,
                             detail::ScanBlocks scan) {
-  const std::size_t n = tris.count;
-  d.overflow_normals = AlignedFloats(9, n);
+  d.scan_normals = detail::CornerTable::build(tris, nullptr, tris.count);
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
-  for (int c = 0; c < 9; ++c) std::copy(src[c], src[c] + n, d.overflow_normals[c]);
-  every_index(n, d.overflow_ids);
   if (scan.in_order()) {  // the plain scan: triangle order
-    d.overflow_prepared = prepare(method, d.overflow_view());
+    d.overflow_prepared = prepare(method, tris);
   } else {
     const std::size_t scanned = scan.order.size();  // (scan.always is not)
     AlignedFloats ordered(9, scanned);
@@ -625,13 +648,13 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     d.largest_cell = std::max<std::size_t>(d.largest_cell, count[c]);
   }
   std::copy(d.cell_begin.begin(), d.cell_begin.end() - 1, count.begin());  // next free record per cell
-  d.records = AlignedArray<float>(records * 9);
+  AlignedArray<float> rows(records * 9);  // the records' normals, shared below
   d.ids = AlignedArray<std::uint32_t>(records);
   d.record_caps = AlignedArray<detail::RecordCap>(records);
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
   const auto put = [&](std::uint32_t s, std::size_t t, const detail::StoredCap& cap) {
     const std::uint32_t r = count[s]++;
-    float* out = d.records.data() + std::size_t(r) * 9;
+    float* out = rows.data() + std::size_t(r) * 9;
     for (int c = 0; c < 9; ++c) out[c] = src[c][t];
     d.ids[r] = std::uint32_t(t);
     d.record_caps[r] = detail::record_cap(cap.widened());
@@ -645,6 +668,12 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     }
     next_second += has_second;
   }
+  // The records' normals shared in record order: a cell's triangles are
+  // neighbours in normal space, mostly the same few vertices. (Written as
+  // rows in triangle order first: the table's pass then reads them in a
+  // row, where reading the caller's nine arrays in record order missed nine
+  // lines a record and made the build 15-35% slower.)
+  d.records = detail::CornerTable::from_rows(std::move(rows), records);
   d.spot_normals = AlignedFloats(9, spot_only.size());
   for (int c = 0; c < 9; ++c)
     for (std::size_t e = 0; e < spot_only.size(); ++e) d.spot_normals[c][e] = src[c][spot_only[e]];
@@ -709,7 +738,7 @@ std::size_t NormalIndex::query_spot(const glm::vec3& h, Spot spot, std::vector<s
   auto run = [&](const TriangleNormalsView& v, std::uint8_t* out) { k.place_uniform(v, unit_h, limits, out); };
   auto lit_class = [](std::uint8_t c) { return c != std::uint8_t(Placement::outside); };
   if (d.strategy == IndexStrategy::scan) {
-    scan(d.overflow_view(), d.overflow_ids.data(), run, lit_class, lit);
+    scan_corners(d.scan_normals, run, lit_class, lit);
     return lit.size();
   }
   {
@@ -755,7 +784,7 @@ std::size_t NormalIndex::memory_bytes() const noexcept {
       d.ids.size() + d.cell_begin.size() + d.overflow_ids.size() + d.spot_ids.size();
   std::size_t tables = 0;
   for (const Level& level : d.levels) tables += level.map.table_bytes();
-  return sizeof(Data) + d.levels.size() * sizeof(Level) + tables + d.records.size() * sizeof(float) +
+  return sizeof(Data) + d.levels.size() * sizeof(Level) + tables + d.records.bytes() + d.scan_normals.bytes() +
          d.record_caps.size() * sizeof(detail::RecordCap) + words * sizeof(std::uint32_t) +
          d.overflow_normals.bytes() + d.overflow_prepared.memory_bytes() + d.spot_normals.bytes() + d.scan.bytes() +
          d.always_ids.bytes();

@@ -6,7 +6,7 @@ set(GLINT_TEST_FILES
   test_formulas test_methods test_contract test_dispatch test_oracle test_guarantees test_bunny
   test_prepared test_placement test_index test_index_scan test_margins test_mesh test_mesh_contract test_mesh_bounds
   test_mesh_threads test_margin_enclosures test_safe_enclosure test_cone_enclosure
-  test_spot_enclosure test_beyond_enclosure test_rim_region test_cube_map test_scan_blocks test_spot_reach)
+  test_spot_enclosure test_beyond_enclosure test_rim_region test_cube_map test_scan_blocks test_spot_reach test_corner_table)
 add_executable(glint_tests main.cpp)
 foreach(t IN LISTS GLINT_TEST_FILES)
   target_sources(glint_tests PRIVATE ${t}.cpp)

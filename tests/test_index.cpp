@@ -415,8 +415,8 @@ TEST_CASE("index: query_spot equals the place scan for shininess 8, 64 and 512, 
   check_spots(random_soup(4), Method::safe, 150, 16);
 }
 
-TEST_CASE("index: a query touches a small part of the mesh, within twice the prepared memory") {
-  const Soup s = tiled_sphere();
+TEST_CASE("index: a query touches a small part of the mesh; the records share their corners") {
+  const Soup s = tiled_sphere();  // welded: 10,242 vertices for 20,480 triangles
   for (Method m : {Method::safe, Method::exact}) {
     const NormalIndex index = NormalIndex::build(m, s.view(), {0, glint::IndexPlan::cells});
     const glint::Prepared prepared = glint::prepare(m, s.view());
@@ -424,7 +424,13 @@ TEST_CASE("index: a query touches a small part of the mesh, within twice the pre
     CHECK(index.overflow_count() * 200 < s.size());
     CHECK(index.largest_cell() * 20 < s.size());
     CHECK(index.filed_entries() < s.size() * 3);
-    CHECK(index.memory_bytes() <= 2 * prepared.memory_bytes());
+    // A record is an id, a cap and three corner indices (24 bytes), and each
+    // vertex normal is stored about once (12 bytes): records of nine floats
+    // (48 bytes) would be past the bound.
+    const std::size_t n = s.size(), records = index.filed_entries(), vertices = n / 2 + 2;
+    CHECK(index.memory_bytes() > records * 24 + vertices * 12);
+    CHECK(index.memory_bytes() < records * 24 + vertices * 12 * 11 / 10 + n * 6);
+    CHECK(index.memory_bytes() < (m == Method::safe ? 3 : 2) * prepared.memory_bytes() / 2);
   }
 }
 
@@ -748,10 +754,13 @@ TEST_CASE("index: plans and the automatic rule") {
     CHECK(single.query(glm::vec3(0.02f, 0.02f, 1), hits) == 1);
     CHECK(single.query(glm::vec3(0, 0, -1), hits) == 0);
     CHECK(single.query(glm::vec3(0.0f), hits) == 1);  // a hostile h rules nothing out
-    // Memory: the prepared data, the normals and the scan order.
+    // Memory: the prepared data, the scan order (4 bytes a triangle) and
+    // query_spot's corners, each vertex's normal once (12 bytes of indices
+    // a triangle and 12 a vertex: src/corner_table.hpp), the blocks.
     const glint::Prepared p = glint::prepare(m, noisy.view());
-    CHECK(automatic.memory_bytes() > p.memory_bytes() + noisy.size() * 40);
-    CHECK(automatic.memory_bytes() < p.memory_bytes() + noisy.size() * 45);
+    const std::size_t n = noisy.size(), vertices = n / 2 + 2, floor = p.memory_bytes() + n * 16 + vertices * 12;
+    CHECK(automatic.memory_bytes() > floor);
+    CHECK(automatic.memory_bytes() < floor + n * 2);
   }
 }
 

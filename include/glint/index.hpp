@@ -146,12 +146,15 @@ class NormalIndex {
   // std::invalid_argument (before lit is touched), as place() does.
   std::size_t query_spot(const glm::vec3& h, Spot spot, std::vector<std::uint32_t>& lit) const;
 
-  // All bytes the index holds (IndexStrategy::cells: records of normals,
-  // their caps and indices, offsets, overflow, about 1.9x the prepared data
-  // for safe and 1.0x for exact on smooth meshes; for
-  // IndexStrategy::scan the prepared data, a copy of the normals, the scan
-  // order and the blocks: about 2.5x the prepared data for safe, 1.9x for
-  // exact).
+  // All bytes the index holds. IndexStrategy::cells: records (triangle id,
+  // cap, three corner indices), the corner normals (each distinct normal
+  // once: docs/index.md §1, "Shared corners"), offsets, overflow; about
+  // 1.1x the prepared data for safe and 0.6x for exact on a smooth welded
+  // mesh. IndexStrategy::scan: the prepared data, the scan order, the blocks
+  // and every triangle's corners the same way; 1.7-1.9x for safe and
+  // 1.3-1.5x for exact on welded meshes. A soup of unrelated corner normals
+  // keeps nine floats a triangle instead (flat): about 0.7x the prepared
+  // safe data more.
   std::size_t memory_bytes() const noexcept;
   Method method() const noexcept;
   std::size_t size() const noexcept;              // triangles indexed

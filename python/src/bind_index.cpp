@@ -71,7 +71,7 @@ culled scan), or not at all (the plain scan); `strategy` and `scan_blocks`
 say which. Every query answers exactly like the scans:
   index.query(h)                 == numpy.flatnonzero(glint.detect(method, normals, h))
   index.query_spot(h, n, cutoff) == numpy.flatnonzero(glint.place(normals, h, n, cutoff) != 0)
-on every ISA. It holds its own copy of the normals. Safe to query from many
+on every ISA. It holds its own copy of the normals (each distinct one once). Safe to query from many
 threads at once.)")
       .def(py::init<>(), "An empty index: every query returns no triangles.")
       .def_static("build", &build_index, py::arg("method"), py::arg("normals"), py::arg("resolution") = 0,
@@ -93,8 +93,8 @@ triangles.)")
       .def("__len__", &NormalIndex::size)
       .def_property_readonly("method", [](const NormalIndex& i) { return method_object(i.method()); })
       .def_property_readonly("memory_bytes", &NormalIndex::memory_bytes,
-                             "All bytes the index holds (cell copies, indices, offsets, overflow; for the scans "
-                             "the prepared data, a copy of the normals and the scan order).")
+                             "All bytes the index holds (records, each distinct corner normal once, offsets, "
+                             "overflow; for the scans the prepared data, the scan order and the corners).")
       .def_property_readonly("strategy",
                              [](const NormalIndex& i) { return i.strategy() == IndexStrategy::cells ? "cells" : "scan"; },
                              "\"cells\" or \"scan\" (the culled or the plain scan; \"scan\" when empty).")
