@@ -215,13 +215,28 @@ def index_targets(md, rows, isas, best):
               "benchmarks, in the JSON) and a build from the caller's `Prepared` would narrow the gap, not close "
               "it.")
     if memory_missed:
-        md.append("- **Memory.** Each filed triangle is a 24-byte record (a 4-byte id, its cap in 8 bytes, which the "
-                  "query tests before it reads the normals, and three 4-byte indices of its corners) and its share "
-                  "of the table of distinct corner normals, 12 bytes each (docs/index.md §1, \"Shared corners\"): "
-                  "about 6 bytes a triangle on a welded mesh, but a soup of unrelated normals keeps nine floats a "
-                  "record (the table is flat: 48 bytes against prepared `safe`'s 27). The culled and plain scans "
-                  "keep the prepared data, the scan order and every triangle's corners for `query_spot` the same "
-                  "way.")
+        md.append("- **Memory.** With cells, each filed triangle is a 24-byte record (a 4-byte id, its cap in 8 "
+                  "bytes, which the query tests before it reads the normals, and three 4-byte indices of its "
+                  "corners) and its share of the table of distinct corner normals, 12 bytes each "
+                  "(docs/index.md §1, \"Shared corners\"): about 6 bytes a triangle on a welded mesh; a soup of unrelated normals "
+                  "keeps nine floats a record instead (the table is flat: 48 bytes against prepared `safe`'s 27). "
+                  "The culled and plain scans (the 61K row and the real meshes) keep the whole prepared data, "
+                  "which cells do not, plus the scan order (4 bytes a triangle) and every triangle's corners for "
+                  "`query_spot` the same way (about 18): about 49 bytes a triangle against prepared `safe`'s 27, "
+                  "1.7–1.9×; below 1.5× would take query_spot's corners away from the scans.")
+    slow = [(m, n, want) for (m, n), want in TODAY.items()
+            if rows.get(f"index/{m}/{best}/query/{n}") and rows.get(f"index/{m}/{best}/scan/{n}")
+            and real_us(rows[f"index/{m}/{best}/scan/{n}"]) / real_us(rows[f"index/{m}/{best}/query/{n}"]) < want]
+    if slow:
+        md.append("- **The default scene against the previous index's ratios** (" +
+                  ", ".join(f"`{m}` {n:,}: {real_us(rows[f'index/{m}/{best}/query/{n}']):.1f} µs against a "
+                            f"{real_us(rows[f'index/{m}/{best}/scan/{n}']):.0f} µs scan, the target {want}×"
+                            for m, n, want in slow) +
+                  "). The query is a few dozen cells' memory latency and the scan a stream of the prepared "
+                  "data, and the two move apart with the machine's state: the same query and scan measured "
+                  "2.0–2.3 µs and 483–645 µs at 983K `safe` in this machine's last two report runs, and the "
+                  "query 1.70–1.87 µs in alternated runs of its rows alone. Alternated A/B runs of the query rows "
+                  "against the commit before each layout change are in docs/index.md §1.")
     md.append("- **Real meshes.** Where cells cannot pay off (scans: many thin or noisy triangles with wide caps "
               "force the cells coarse; CAD parts: a few wide smooth facets), `build` keeps the culled scan "
               "(docs/index.md §1, \"The scan's blocks\"): blocks of up to 64 triangles of similar caps, skipped when their "

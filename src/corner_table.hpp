@@ -13,10 +13,11 @@
 // three floats are the same bit patterns, so the kernels read exactly the
 // floats they would have read from the caller's arrays (-0 and +0 stay
 // apart; a NaN is shared only with the same NaN). The search for an earlier
-// equal corner looks in a hash table of the most recent distinct normals
-// (kRecentSlots of them, 256 KB: it stays in L2), not in all of them: a
-// corner whose equal was pushed out is stored again. That costs memory, never
-// an answer, and keeps build() to a few nanoseconds a corner; items that
+// equal corner looks in one slot of a hash table of 2^16 (each the latest
+// distinct normal that hashed there; 256 KB, so it stays in L2), not in all
+// of them: a corner whose equal was pushed out is stored again. That costs
+// memory, never an answer, and keeps build() to a few nanoseconds a corner
+// (the index's build: docs/index.md §1, "Shared corners"); items that
 // come in mesh order or in the index's cell order (neighbours in normal
 // space, whose corners are mostly the same few vertices) find nearly all
 // of their equals. Where sharing would not save memory (at least two
