@@ -16,6 +16,7 @@
 #include <memory>
 #include <new>
 #include <stdexcept>
+#include <utility>
 
 namespace glint::detail {
 
@@ -73,6 +74,13 @@ class AlignedArray {
   explicit AlignedArray(std::size_t count) : count_(count) {
     if (count > std::numeric_limits<std::size_t>::max() / sizeof(T)) throw std::length_error("glint: too many triangles");
     if (count) data_.reset(static_cast<T*>(allocate_aligned(count * sizeof(T))));
+  }
+  // A moved-from array is empty (size() 0), not a count over a null pointer.
+  AlignedArray(AlignedArray&& o) noexcept : data_(std::move(o.data_)), count_(std::exchange(o.count_, 0)) {}
+  AlignedArray& operator=(AlignedArray&& o) noexcept {
+    data_ = std::move(o.data_);
+    count_ = std::exchange(o.count_, 0);
+    return *this;
   }
   T* data() const noexcept { return data_.get(); }
   T& operator[](std::size_t i) const noexcept { return data_.get()[i]; }

@@ -43,7 +43,11 @@ CornerTable CornerTable::share(std::size_t count, Corner&& corner, Flat&& flat) 
     normals.reserve(3 * count);  // a welded mesh's ~count / 2 distinct normals, with room
     AlignedArray<std::uint32_t> corners(3 * count);
     std::vector<std::uint32_t> recent(std::size_t{1} << kRecentBits, 0);  // distinct index + 1; 0: empty
-    for (std::size_t i = 0; i < count; ++i)
+    // Flat is certain once 2 x count normals are distinct: stop there (the
+    // rest of the pass would be wasted, and `normals` would grow past 24
+    // bytes an item).
+    const std::size_t flat_at = 6 * count;  // floats
+    for (std::size_t i = 0; i < count && normals.size() < flat_at; ++i)
       for (int k = 0; k < 3; ++k) {
         float f[3];
         corner(i, k, f);
@@ -57,7 +61,7 @@ CornerTable CornerTable::share(std::size_t count, Corner&& corner, Flat&& flat) 
         corners[3 * i + std::size_t(k)] = e - 1;
       }
     const std::size_t distinct = normals.size() / 3;
-    if (distinct < 2 * count) {
+    if (normals.size() < flat_at) {
       t.normals_ = AlignedArray<float>(normals.size());
       std::memcpy(t.normals_.data(), normals.data(), normals.size() * sizeof(float));
       t.corners_ = std::move(corners);

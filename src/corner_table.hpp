@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "aligned_floats.hpp"
 #include "glint/glint.hpp"
@@ -36,6 +37,16 @@ namespace glint::detail {
 class CornerTable {
  public:
   CornerTable() = default;
+  CornerTable(CornerTable&& o) noexcept
+      : normals_(std::move(o.normals_)), corners_(std::move(o.corners_)),
+        count_(std::exchange(o.count_, 0)), distinct_(std::exchange(o.distinct_, 0)) {}
+  CornerTable& operator=(CornerTable&& o) noexcept {
+    normals_ = std::move(o.normals_);
+    corners_ = std::move(o.corners_);
+    count_ = std::exchange(o.count_, 0);
+    distinct_ = std::exchange(o.distinct_, 0);
+    return *this;
+  }
   // Item i is triangle order[i] of tris (triangle i when order is null),
   // for i < count.
   static CornerTable build(const TriangleNormalsView& tris, const std::uint32_t* order, std::size_t count);

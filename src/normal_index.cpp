@@ -304,14 +304,20 @@ class Stager {
       cells_ = 0;
       return;
     }
+    // query_spot: every record of the runs, through passed_ as well (its
+    // normals asked for before it is staged).
+    const std::size_t ahead = d_.records.shared() ? 3 * kPrefetchRecords : kPrefetchRecords;
     for (std::size_t c = 0; c < cells_; ++c) {
-      const std::size_t first = begin[c], last = std::min<std::size_t>(end[c], first + kPrefetchRecords);
+      const std::size_t first = begin[c], last = std::min<std::size_t>(end[c], first + ahead);
       std::size_t bytes = 0;
       prefetch_lines(d_.records.item_lines(first, last, bytes), 0, bytes);
       prefetch_lines(d_.ids.data(), first * sizeof(std::uint32_t), last * sizeof(std::uint32_t));
     }
     for (std::size_t c = 0; c < cells_; ++c)
-      for (std::uint32_t r = begin[c]; r < end[c]; ++r) stage(r);
+      for (std::uint32_t r = begin[c]; r < end[c]; ++r) {
+        passed_[passed_count_++] = r;
+        if (passed_count_ == kStage) stage_passed();
+      }
     cells_ = 0;
   }
   void flush() {
@@ -382,7 +388,9 @@ class Stager {
   std::uint8_t out_[kStage];
   std::size_t staged_ = 0;
   static constexpr std::size_t kCells = 64;
-  static constexpr std::size_t kPrefetchRecords = 56;  // 32 lines of records
+  // 32 lines of a run's records: 56 flat ones (36 bytes), three times as
+  // many shared (12 bytes of corner indices).
+  static constexpr std::size_t kPrefetchRecords = 56;
   // The lines of bytes [from, to) of an array, a line (64 bytes) apart from
   // `from`; none when from == to. A range that straddles one line more than
   // its length needs leaves its last line to the next cell's range, often

@@ -147,6 +147,7 @@ TEST_CASE("corner table: from rows (the index's records) equals the table built 
     CHECK(b.shared() == a.shared());
     CHECK(b.distinct() == a.distinct());
     CHECK(b.bytes() == a.bytes());
+    check_round_trip(a, src, &order);
     check_round_trip(b, src, &order);
   }
 }
@@ -164,6 +165,25 @@ TEST_CASE("corner table: signed zeros, NaN payloads and infinities are kept apar
   CHECK(t.shared());
   CHECK(t.distinct() == 8);  // (0,0,1) (-0,0,1) (0,-0,1) (nan1..) (nan2..) (inf..) (-inf..) (0,0,-0)
   check_round_trip(t, s, nullptr);
+  // Twins that differ only in a zero's sign, or a NaN's payload, meet in the
+  // same slot of the recent table only now and then (a hash collision):
+  // there only the comparison keeps them apart. 2^20 pairs of each kind
+  // meet there a few dozen times; items (A, B, A) and (A, A, A) keep the
+  // table shared (one distinct normal an item).
+  Soup twins;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int j = 0; j < (1 << 20); ++j) {
+    const float x = u(rng), z = u(rng);
+    const glm::vec3 a = j % 2 ? glm::vec3{x, 0.0f, z} : glm::vec3{nan1, x, z};
+    const glm::vec3 b = j % 2 ? glm::vec3{x, -0.0f, z} : glm::vec3{nan2, x, z};
+    twins.push(a, b, a);
+    twins.push(a, a, a);
+  }
+  const CornerTable tw = CornerTable::build(twins.view(), nullptr, twins.size());
+  CHECK(tw.shared());
+  CHECK(tw.distinct() >= twins.size());  // both of every pair
+  check_round_trip(tw, twins, nullptr);
 }
 
 TEST_CASE("corner table: a soup of unrelated normals is flat, nine floats an item") {
