@@ -9,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -25,6 +26,13 @@ using glint::detail::CornerTable;
 using glint::test::Soup;
 
 namespace {
+
+// GLINT_TEST_SMALL=1 (emulated and sanitized runs): a level-7 sphere for
+// the level-8 one and a quarter of the twins.
+bool small() {
+  const char* e = std::getenv("GLINT_TEST_SMALL");
+  return e && *e && *e != '0';
+}
 
 std::uint32_t bits(float f) {
   std::uint32_t b;
@@ -95,10 +103,10 @@ TEST_CASE("corner table: a welded mesh shares its vertices' normals, and reads b
 
 TEST_CASE("corner table: items in another order, and more distinct normals than the recent table holds") {
   // 1.3M triangles of a level-8 sphere (655K vertices, ten times the recent
-  // table) in a shuffled order: equal corners far apart are stored twice,
+  // table; small: 328K of level 7) in a shuffled order: equal corners far apart are stored twice,
   // never read back wrong; in cell-like order (sorted by the first corner's
   // direction) most are found.
-  const Soup s = welded_sphere(8);
+  const Soup s = welded_sphere(small() ? 7 : 8);
   std::vector<std::uint32_t> order(s.size());
   std::iota(order.begin(), order.end(), 0u);
   std::mt19937_64 rng(7);
@@ -173,7 +181,7 @@ TEST_CASE("corner table: signed zeros, NaN payloads and infinities are kept apar
   Soup twins;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<float> u(-1, 1);
-  for (int j = 0; j < (1 << 20); ++j) {
+  for (int j = 0; j < (small() ? 1 << 18 : 1 << 20); ++j) {
     const float x = u(rng), z = u(rng);
     const glm::vec3 a = j % 2 ? glm::vec3{x, 0.0f, z} : glm::vec3{nan1, x, z};
     const glm::vec3 b = j % 2 ? glm::vec3{x, -0.0f, z} : glm::vec3{nan2, x, z};
