@@ -175,9 +175,10 @@ TEST_CASE("corner table: signed zeros, NaN payloads and infinities are kept apar
   check_round_trip(t, s, nullptr);
   // Twins that differ only in a zero's sign, or a NaN's payload, meet in the
   // same slot of the recent table only now and then (a hash collision):
-  // there only the comparison keeps them apart. 2^20 pairs of each kind
-  // meet there a few dozen times; items (A, B, A) and (A, A, A) keep the
-  // table shared (one distinct normal an item).
+  // there only the comparison keeps them apart. Of these 2^20 pairs (half
+  // of each kind) 21 meet there (13 zero twins, 8 NaN twins; the small run's
+  // 2^18, 5); items (A, B, A) and (A, A, A) keep the table shared (one
+  // distinct normal an item).
   Soup twins;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<float> u(-1, 1);
