@@ -678,9 +678,8 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   }
   // The records' normals shared in record order: a cell's triangles are
   // neighbours in normal space, mostly the same few vertices. (Written as
-  // rows in triangle order first: the table's pass then reads them in a
-  // row, where reading the caller's nine arrays in record order missed nine
-  // lines a record and made the build 15-35% slower.)
+  // rows in triangle order first, as the records were: the table's pass
+  // reads them in a row, and a flat table keeps them as they are.)
   d.records = detail::CornerTable::from_rows(std::move(rows), records);
   d.spot_normals = AlignedFloats(9, spot_only.size());
   for (int c = 0; c < 9; ++c)
