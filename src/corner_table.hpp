@@ -7,7 +7,8 @@
 // scans, in a copy for query_spot. Stored per corner they are 36 bytes a
 // triangle, more than prepared `safe`'s 27. Stored as three 4-byte indices
 // into a table of distinct normals, in the order the items first use them,
-// they are 12 bytes plus about 6 for the table on a welded mesh.
+// they are 12 bytes plus about 6 for the table on a welded mesh (6 bytes
+// of 2-byte indices when the table has at most 2^16 normals).
 //
 // Distinct means distinct bits: two corners share an entry only when their
 // three floats are the same bit patterns, so the kernels read exactly the
@@ -15,8 +16,11 @@
 // apart; a NaN is shared only with the same NaN). The search for an earlier
 // equal corner looks in one slot of a hash table of 2^16 (each the latest
 // distinct normal that hashed there; 256 KB, so it stays in L2), not in all
-// of them: a corner whose equal was pushed out is stored again. That costs
-// memory, never an answer, and keeps build() to a few nanoseconds a corner
+// of them: a corner whose equal was pushed out is stored again. The pass
+// runs in segments of 2^18 items, each starting with an empty table, so
+// that Threads::all can run them on oneTBB's workers and the table is the
+// same whoever runs it. That costs memory, never an answer, and keeps
+// build() to a few nanoseconds a corner
 // (the index's build: docs/index.md §1, "Shared corners"); items that
 // come in mesh order or in the index's cell order (neighbours in normal
 // space, whose corners are mostly the same few vertices) find nearly all
@@ -31,6 +35,7 @@
 
 #include "aligned_floats.hpp"
 #include "glint/glint.hpp"
+#include "glint/mesh.hpp"  // Threads
 
 namespace glint::detail {
 
@@ -38,39 +43,45 @@ class CornerTable {
  public:
   CornerTable() = default;
   CornerTable(CornerTable&& o) noexcept
-      : normals_(std::move(o.normals_)), corners_(std::move(o.corners_)),
-        count_(std::exchange(o.count_, 0)), distinct_(std::exchange(o.distinct_, 0)) {}
+      : normals_(std::move(o.normals_)), wide_(std::move(o.wide_)), narrow_(std::move(o.narrow_)),
+        count_(std::exchange(o.count_, 0)), distinct_(std::exchange(o.distinct_, 0)),
+        index_bytes_(std::exchange(o.index_bytes_, 0)) {}
   CornerTable& operator=(CornerTable&& o) noexcept {
     normals_ = std::move(o.normals_);
-    corners_ = std::move(o.corners_);
+    wide_ = std::move(o.wide_);
+    narrow_ = std::move(o.narrow_);
     count_ = std::exchange(o.count_, 0);
     distinct_ = std::exchange(o.distinct_, 0);
+    index_bytes_ = std::exchange(o.index_bytes_, 0);
     return *this;
   }
   // Item i is triangle order[i] of tris (triangle i when order is null),
   // for i < count.
-  static CornerTable build(const TriangleNormalsView& tris, const std::uint32_t* order, std::size_t count);
+  static CornerTable build(const TriangleNormalsView& tris, const std::uint32_t* order, std::size_t count,
+                           Threads threads = Threads{});
   // Item i's nine floats are rows[9 i .. 9 i + 8] (ax, ay, ..., cz), for
   // i < count; a flat table keeps `rows` itself.
-  static CornerTable from_rows(AlignedArray<float> rows, std::size_t count);
+  static CornerTable from_rows(AlignedArray<float> rows, std::size_t count, Threads threads = Threads{});
 
   std::size_t size() const noexcept { return count_; }
-  bool shared() const noexcept { return !corners_.empty(); }
+  bool shared() const noexcept { return index_bytes_ != 0; }
+  // Bytes per corner index: 2 when the table has at most 2^16 normals (most
+  // meshes of under ~100K triangles, as 16-bit index buffers), else 4; 0
+  // when flat.
+  std::size_t index_bytes() const noexcept { return index_bytes_; }
   std::size_t distinct() const noexcept { return distinct_; }  // normals in the table
-  std::size_t bytes() const noexcept { return normals_.size() * sizeof(float) + corners_.size() * sizeof(std::uint32_t); }
-
-  // The three floats of corner k (0, 1, 2: a, b, c) of item i.
-  const float* corner(std::size_t i, int k) const noexcept {
-    return normals_.data() + 3 * (shared() ? std::size_t(corners_[3 * i + std::size_t(k)]) : 3 * i + std::size_t(k));
+  std::size_t bytes() const noexcept {
+    return normals_.size() * sizeof(float) + wide_.size() * sizeof(std::uint32_t) + narrow_.size() * sizeof(std::uint16_t);
   }
+  // The three floats of corner k (0, 1, 2: a, b, c) of item i.
+  const float* corner(std::size_t i, int k) const noexcept { return normals_.data() + 3 * normal_of(3 * i + std::size_t(k)); }
   // Asks for the lines that say where item i's normals are (shared: its
   // three indices; flat: the normals themselves).
   void prefetch_item(std::size_t i) const noexcept {
-    const char* p = shared() ? reinterpret_cast<const char*>(corners_.data() + 3 * i)
-                             : reinterpret_cast<const char*>(normals_.data() + 9 * i);
-    const std::size_t last = shared() ? 3 * sizeof(std::uint32_t) - 1 : 9 * sizeof(float) - 1;
+    const std::size_t per = item_bytes();
+    const char* p = static_cast<const char*>(item_base()) + per * i;
     __builtin_prefetch(p);
-    __builtin_prefetch(p + last);
+    __builtin_prefetch(p + per - 1);
   }
   // Asks for item i's three normals (shared: reads its indices, so after
   // prefetch_item has had time to bring them).
@@ -84,22 +95,34 @@ class CornerTable {
   }
   // The byte range of the lines prefetch_item asks for, for items [first, last).
   const void* item_lines(std::size_t first, std::size_t last, std::size_t& bytes) const noexcept {
-    const std::size_t per = shared() ? 3 * sizeof(std::uint32_t) : 9 * sizeof(float);
-    bytes = (last - first) * per;
-    return shared() ? static_cast<const void*>(corners_.data() + 3 * first)
-                    : static_cast<const void*>(normals_.data() + 9 * first);
+    bytes = (last - first) * item_bytes();
+    return static_cast<const char*>(item_base()) + first * item_bytes();
   }
   // Items [first, first + m) as nine SoA arrays (ax, ay, ..., cz).
   void gather(std::size_t first, std::size_t m, float* const out[9]) const noexcept;
 
  private:
   template <class Corner, class Flat>
-  static CornerTable share(std::size_t count, Corner&& corner, Flat&& flat);
+  static CornerTable share(std::size_t count, Threads threads, Corner&& corner, Flat&& flat);
+  // Corner j = 3 i + k's normal: its index, or j itself when flat.
+  std::size_t normal_of(std::size_t j) const noexcept {
+    if (index_bytes_ == 2) return narrow_[j];
+    if (index_bytes_ == 4) return wide_[j];
+    return j;
+  }
+  std::size_t item_bytes() const noexcept { return shared() ? 3 * index_bytes_ : 9 * sizeof(float); }
+  const void* item_base() const noexcept {
+    if (index_bytes_ == 2) return narrow_.data();
+    if (index_bytes_ == 4) return wide_.data();
+    return normals_.data();
+  }
 
   AlignedArray<float> normals_;          // 3 floats per distinct normal (flat: 9 per item)
-  AlignedArray<std::uint32_t> corners_;  // 3 indices into normals_ per item; empty: flat
+  AlignedArray<std::uint32_t> wide_;     // 3 indices into normals_ per item (index_bytes_ 4)
+  AlignedArray<std::uint16_t> narrow_;   // the same in 16 bits (index_bytes_ 2)
   std::size_t count_ = 0;
   std::size_t distinct_ = 0;
+  std::uint8_t index_bytes_ = 0;         // 0: flat
 };
 
 }  // namespace glint::detail

@@ -129,6 +129,10 @@ constexpr std::size_t kOverflowShare = 256;
 // sides around h spans 1 + 2 kCapPerCell cells each way.
 constexpr double kCellsPerQuery = (1 + 2 * kCapPerCell) * (1 + 2 * kCapPerCell);
 constexpr std::size_t kStage = 256;  // triangles per kernel call of a query
+// Threads::all writes the records in at most this many pieces of at least
+// kPutPiece triangles each (build(), step 4).
+constexpr std::size_t kMaxPutPieces = 8;
+constexpr std::size_t kPutPiece = std::size_t{1} << 16;
 
 double cap_limit(std::uint32_t r) { return kCapPerCell * (kPi / 2) / double(r); }
 
@@ -306,7 +310,8 @@ class Stager {
     }
     // query_spot: every record of the runs, through passed_ as well (its
     // normals asked for before it is staged).
-    const std::size_t ahead = d_.records.shared() ? 3 * kPrefetchRecords : kPrefetchRecords;
+    const std::size_t ahead =
+        d_.records.shared() ? kPrefetchRecords * 36 / (3 * d_.records.index_bytes()) : kPrefetchRecords;
     for (std::size_t c = 0; c < cells_; ++c) {
       const std::size_t first = begin[c], last = std::min<std::size_t>(end[c], first + ahead);
       std::size_t bytes = 0;
@@ -388,8 +393,8 @@ class Stager {
   std::uint8_t out_[kStage];
   std::size_t staged_ = 0;
   static constexpr std::size_t kCells = 64;
-  // 32 lines of a run's records: 56 flat ones (36 bytes), three times as
-  // many shared (12 bytes of corner indices).
+  // 32 lines of a run's records: 56 flat ones (36 bytes), three or six
+  // times as many shared (12 or 6 bytes of corner indices).
   static constexpr std::size_t kPrefetchRecords = 56;
   // The lines of bytes [from, to) of an array, a line (64 bytes) apart from
   // `from`; none when from == to. A range that straddles one line more than
@@ -477,8 +482,8 @@ void keep_for_scans(NormalIndex::Data& d, Method method, const TriangleNormalsVi
 // IndexStrategy::scan: every triangle's normals in order (query_spot), and
 // prepared in the scan order of `scan` (all but its always-hit triangles).
 void keep_for_scan_strategy(NormalIndex::Data& d, Method method, const TriangleNormalsView& tris,
-                            detail::ScanBlocks scan) {
-  d.scan_normals = detail::CornerTable::build(tris, nullptr, tris.count);
+                            detail::ScanBlocks scan, Threads threads) {
+  d.scan_normals = detail::CornerTable::build(tris, nullptr, tris.count, threads);
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
   if (scan.in_order()) {  // the plain scan: triangle order
     d.overflow_prepared = prepare(method, tris);
@@ -490,6 +495,7 @@ void keep_for_scan_strategy(NormalIndex::Data& d, Method method, const TriangleN
     d.overflow_prepared = prepare(method, view_of(ordered, scanned));
   }
   scan.bind(d.overflow_prepared);
+  scan.narrow();
   d.scan = std::move(scan);
 }
 
@@ -588,12 +594,14 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     while (l + 1 < d.levels.size() && s >= d.levels[l + 1].first) ++l;
     return l;
   };
+  const bool any_folded = std::find(folded.begin(), folded.end(), true) != folded.end();
   std::vector<std::uint32_t> overflow, spot_only, always;
   std::size_t records = 0;
   for (std::size_t t = 0, next = 0; t < n; ++t) {
     const bool has_second = next < filings.second.size() && filings.second[next].first == t;
     std::uint32_t& s = slot[t];
-    if (s != none && (folded[level_of_slot(s)] || (has_second && folded[level_of_slot(second_slot[next])]))) {
+    if (s != none && any_folded &&
+        (folded[level_of_slot(s)] || (has_second && folded[level_of_slot(second_slot[next])]))) {
       // Both pieces leave their cells and their levels' counts (a level left
       // with none is not visited).
       --count[s], --d.levels[level_of_slot(s)].count;
@@ -645,7 +653,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
       blocks = detail::ScanBlocks::plain(n);
     else if (!blocks)
       blocks = detail::ScanBlocks::plan(method, filings, tris);
-    keep_for_scan_strategy(d, method, tris, std::move(*blocks));
+    keep_for_scan_strategy(d, method, tris, std::move(*blocks), options.threads);
     return index;
   }
 
@@ -655,32 +663,79 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     d.cell_begin[c + 1] = d.cell_begin[c] + count[c];
     d.largest_cell = std::max<std::size_t>(d.largest_cell, count[c]);
   }
-  std::copy(d.cell_begin.begin(), d.cell_begin.end() - 1, count.begin());  // next free record per cell
   AlignedArray<float> rows(records * 9);  // the records' normals, shared below
   d.ids = AlignedArray<std::uint32_t>(records);
   d.record_caps = AlignedArray<detail::RecordCap>(records);
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
-  const auto put = [&](std::uint32_t s, std::size_t t, const detail::StoredCap& cap) {
-    const std::uint32_t r = count[s]++;
-    float* out = rows.data() + std::size_t(r) * 9;
-    for (int c = 0; c < 9; ++c) out[c] = src[c][t];
-    d.ids[r] = std::uint32_t(t);
-    d.record_caps[r] = detail::record_cap(cap.widened());
-  };
-  std::size_t next_second = 0;
-  for (std::size_t t = 0; t < n; ++t) {
-    const bool has_second = next_second < filings.second.size() && filings.second[next_second].first == t;
-    if (slot[t] != none) {
-      put(slot[t], t, caps[t]);
-      if (has_second) put(second_slot[next_second], t, filings.second[next_second].second);
+  // Triangles [begin, end) (second caps from `second`) into their cells'
+  // records, next[cell] the next free record of each.
+  const auto put_range = [&](std::size_t begin, std::size_t end, std::size_t second, std::uint32_t* next) {
+    const auto put = [&](std::uint32_t s, std::size_t t, const detail::StoredCap& cap) {
+      const std::uint32_t r = next[s]++;
+      float* out = rows.data() + std::size_t(r) * 9;
+      for (int c = 0; c < 9; ++c) out[c] = src[c][t];
+      d.ids[r] = std::uint32_t(t);
+      d.record_caps[r] = detail::record_cap(cap.widened());
+    };
+    for (std::size_t t = begin; t < end; ++t) {
+      const bool has_second = second < filings.second.size() && filings.second[second].first == t;
+      if (slot[t] != none) {
+        put(slot[t], t, caps[t]);
+        if (has_second) put(second_slot[second], t, filings.second[second].second);
+      }
+      second += has_second;
     }
-    next_second += has_second;
+  };
+  // With Threads::all, pieces of the triangles in order, each with its own
+  // next free record per cell (after the pieces before it): the records land
+  // where one pass would put them. Pieces cost a count per cell each, so
+  // there are few, and none on a mesh with more cells than triangles.
+  const std::size_t pieces =
+      options.threads == Threads::calling
+          ? 1
+          : std::max<std::size_t>(1, std::min({kMaxPutPieces, n / kPutPiece, 4 * n / (std::size_t(total_cells) + 1)}));
+  if (pieces == 1) {
+    std::copy(d.cell_begin.begin(), d.cell_begin.end() - 1, count.begin());  // next free record per cell
+    put_range(0, n, 0, count.data());
+  } else {
+    const auto piece_begin = [&](std::size_t p) { return n * p / pieces; };
+    const auto second_at = [&](std::size_t t) {
+      return std::size_t(std::lower_bound(filings.second.begin(), filings.second.end(), t,
+                                          [](const auto& e, std::size_t v) { return e.first < v; }) -
+                         filings.second.begin());
+    };
+    std::vector<std::vector<std::uint32_t>> next(pieces);
+    detail::parallel_ranges(pieces, 1, [&](std::size_t b, std::size_t e) {
+      for (std::size_t p = b; p < e; ++p) {
+        std::vector<std::uint32_t>& c = next[p];
+        c.assign(total_cells, 0);
+        std::size_t second = second_at(piece_begin(p));
+        for (std::size_t t = piece_begin(p), end = piece_begin(p + 1); t < end; ++t) {
+          const bool has_second = second < filings.second.size() && filings.second[second].first == t;
+          if (slot[t] != none) {
+            ++c[slot[t]];
+            if (has_second) ++c[second_slot[second]];
+          }
+          second += has_second;
+        }
+      }
+    });
+    for_ranges(total_cells, options.threads, [&](std::size_t b, std::size_t e) {
+      for (std::size_t cell = b; cell < e; ++cell) {
+        std::uint32_t at = d.cell_begin[cell];
+        for (std::size_t p = 0; p < pieces; ++p) at += std::exchange(next[p][cell], at);
+      }
+    });
+    detail::parallel_ranges(pieces, 1, [&](std::size_t b, std::size_t e) {
+      for (std::size_t p = b; p < e; ++p)
+        put_range(piece_begin(p), piece_begin(p + 1), second_at(piece_begin(p)), next[p].data());
+    });
   }
   // The records' normals shared in record order: a cell's triangles are
   // neighbours in normal space, mostly the same few vertices. (Written as
   // rows in triangle order first, as the records were: the table's pass
   // reads them in a row, and a flat table keeps them as they are.)
-  d.records = detail::CornerTable::from_rows(std::move(rows), records);
+  d.records = detail::CornerTable::from_rows(std::move(rows), records, options.threads);
   d.spot_normals = AlignedFloats(9, spot_only.size());
   for (int c = 0; c < 9; ++c)
     for (std::size_t e = 0; e < spot_only.size(); ++e) d.spot_normals[c][e] = src[c][spot_only[e]];

@@ -190,14 +190,19 @@ std::optional<glm::dvec3> block_centre(const std::vector<Cap>& members) {
 }  // namespace
 
 std::size_t ScanBlocks::bytes() const {
-  return (order.size() + first.size()) * sizeof(std::uint32_t) + always.bytes() + groups.size() * sizeof(Group) +
-         (x.size() + y.size() + z.size() + limit2.size()) * sizeof(float);
+  return (order.size() + first.size()) * sizeof(std::uint32_t) + narrow_order.size() * sizeof(std::uint16_t) +
+         always.bytes() + groups.size() * sizeof(Group) + (x.size() + y.size() + z.size() + limit2.size()) * sizeof(float);
+}
+
+void ScanBlocks::narrow() {
+  if (order.empty() || triangles() > std::size_t{1} << 16) return;
+  narrow_order.assign(order.begin(), order.end());  // every id below 2^16
+  std::vector<std::uint32_t>().swap(order);
 }
 
 ScanBlocks ScanBlocks::plain(std::size_t n) {
   ScanBlocks s;
-  s.order.resize(n);
-  for (std::size_t t = 0; t < n; ++t) s.order[t] = std::uint32_t(t);
+  s.positions = n;  // (no order: the positions are the triangles)
   s.first.push_back(0);
   return s;
 }
@@ -262,7 +267,8 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
 
   ScanBlocks s;
   s.blocked = keyed.size();
-  s.order.resize(n - always.size());
+  s.positions = n - always.size();
+  s.order.resize(s.positions);
   s.always = RankedIds(always, n);
   for (std::size_t k = 0; k < keyed.size(); ++k) s.order[k] = keyed[k].second;
   std::copy(tail.begin(), tail.end(), s.order.begin() + std::ptrdiff_t(s.blocked));
@@ -308,6 +314,7 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
     s.x[b] = float(centre.x), s.y[b] = float(centre.y), s.z[b] = float(centre.z);
     s.limit2[b] = block_limit2(radius);
   }
+  if (s.in_order()) std::vector<std::uint32_t>().swap(s.order);  // the identity: positions are triangles
   return s;
 }
 
@@ -362,7 +369,7 @@ double ScanBlocks::estimated_cost(Method method) const {
   }
   scanned /= kCostDirections, runs /= kCostDirections;
   return kRunTriangleCost * scanned + kRunCost[m] * runs + kTestCost[m] * double(blocks()) +
-         double(order.size() - blocked);
+         double(positions - blocked);
 }
 
 void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit_h[3],
@@ -375,10 +382,8 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
   std::uint32_t found[kRun + dispatch::kNonzeroIndicesSlack];
   // found[0, kept) are positions: append their triangles (the plain scan's
   // positions are its triangles).
-  const bool in_order = s.in_order();
   const auto append = [&](std::size_t kept) {
-    if (!in_order)
-      for (std::size_t j = 0; j < kept; ++j) found[j] = s.order[found[j]];
+    s.triangles_at(found, kept);
     hits.insert(hits.end(), found, found + kept);
   };
   // bytes[0, count) or the bits of words are positions [at, at + count).
@@ -452,17 +457,16 @@ void scan_blocks(const ScanBlocks& s, const Prepared& prepared, const float unit
     scan_run(*runs[r].group, runs[r].begin, runs[r].end);
   }
   const std::size_t from_blocks = hits.size();
-  if (s.blocked < s.order.size()) {
+  if (s.blocked < s.positions) {
     std::uint64_t tail_words[kTailRun / 64];
     thread_local std::vector<std::uint32_t> tail_found;
     if (tail_found.size() < kTailRun + kSetBitIndicesSlack) tail_found.resize(kTailRun + kSetBitIndicesSlack);
-    for (std::size_t at = s.blocked; at < s.order.size(); at += kTailRun) {
-      const std::size_t count = std::min(kTailRun, s.order.size() - at);
+    for (std::size_t at = s.blocked; at < s.positions; at += kTailRun) {
+      const std::size_t count = std::min(kTailRun, s.positions - at);
       PreparedFrames::detect_range_bits(prepared, unit_h, at, count, tail_words);
       std::uint32_t* const out = tail_found.data();
       const std::size_t kept = set_bit_indices(tail_words, count, std::uint32_t(at), out);
-      if (!in_order)
-        for (std::size_t j = 0; j < kept; ++j) out[j] = s.order[out[j]];
+      s.triangles_at(out, kept);
       hits.insert(hits.end(), out, out + kept);
     }
   }

@@ -20,9 +20,15 @@ namespace glint::detail {
 inline constexpr std::size_t kScanBlockSize = 64;
 
 struct ScanBlocks {
-  // order[k] is the triangle at scan position k. Positions [0, blocked)
-  // are the blocks; [blocked, order.size()) the tail, ascending triangles.
+  // order[k] is the triangle at scan position k, for the `positions`
+  // positions. Positions [0, blocked) are the blocks; [blocked, positions)
+  // the tail, ascending triangles. Empty when in_order(): the identity (4
+  // bytes a triangle the plain scan no longer keeps).
   std::vector<std::uint32_t> order;
+  // The same in 16 bits once narrow() has run on a mesh of at most 2^16
+  // triangles (order is then empty).
+  std::vector<std::uint16_t> narrow_order;
+  std::size_t positions = 0;
   std::size_t blocked = 0;
   // The triangles detect() accepts for every h, ascending, and in no
   // position: a corner that is zero or not finite (the prepared forms
@@ -48,11 +54,21 @@ struct ScanBlocks {
   std::vector<float> x, y, z, limit2;
 
   std::size_t blocks() const { return limit2.size(); }
-  std::size_t triangles() const { return order.size() + always.size(); }
+  std::size_t triangles() const { return positions + always.size(); }
   // The positions are the triangles (no block, none left out): the plain
   // scan, which is also what plan() returns when it finds no block to make.
   bool in_order() const { return blocked == 0 && always.empty(); }
   std::size_t bytes() const;
+  // order as narrow_order where every triangle fits in 16 bits (after
+  // prepare() has read order).
+  void narrow();
+  // The triangles at positions p[0, m), in place.
+  void triangles_at(std::uint32_t* p, std::size_t m) const {
+    if (!narrow_order.empty())
+      for (std::size_t j = 0; j < m; ++j) p[j] = narrow_order[p[j]];
+    else if (!order.empty())
+      for (std::size_t j = 0; j < m; ++j) p[j] = order[p[j]];
+  }
 
   // The scan order and blocks for the triangles of `filings` (filed for
   // `method`): those with one cap grouped by route, sorted by the cap's radius class (octaves,

@@ -2,7 +2,8 @@
 // of its triangle's corners, through corner() and gather(), shared or flat,
 // in mesh order, in a shuffled order and past the recent table's reach; a
 // welded mesh stores each vertex normal about once; a soup of unrelated
-// normals falls back to nine floats an item.
+// normals falls back to nine floats an item; Threads::all builds the same
+// table.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include <tuple>
 #include <vector>
 
+#include "glint/mesh.hpp"
 #include "src/corner_table.hpp"
 #include "support/index_soup.hpp"
 #include "tools/default_scene.hpp"
@@ -97,7 +99,8 @@ TEST_CASE("corner table: a welded mesh shares its vertices' normals, and reads b
   CHECK(t.shared());
   CHECK(t.distinct() >= exact);
   CHECK(double(t.distinct()) <= 1.02 * double(exact));  // mesh order: nearly every equal corner found
-  CHECK(t.bytes() == 12 * s.size() + 12 * t.distinct());
+  CHECK(t.index_bytes() == 2);  // at most 2^16 normals
+  CHECK(t.bytes() == 6 * s.size() + 12 * t.distinct());
   check_round_trip(t, s, nullptr);
 }
 
@@ -124,6 +127,8 @@ TEST_CASE("corner table: items in another order, and more distinct normals than 
   const CornerTable banded = CornerTable::build(s.view(), sorted.data(), sorted.size());
   check_round_trip(banded, s, &sorted);
   CHECK(banded.shared());
+  CHECK(banded.index_bytes() == 4);  // more than 2^16 normals
+  CHECK(banded.bytes() == 12 * banded.size() + 12 * banded.distinct());
   const std::size_t exact = distinct_corners(s, &sorted);
   CHECK(banded.distinct() >= exact);
   CHECK(double(banded.distinct()) <= 1.05 * double(exact));
@@ -157,6 +162,86 @@ TEST_CASE("corner table: from rows (the index's records) equals the table built 
     CHECK(b.bytes() == a.bytes());
     check_round_trip(a, src, &order);
     check_round_trip(b, src, &order);
+  }
+}
+
+// The sharing pass runs in segments of 2^18 items, each with a recent table
+// of its own (src/corner_table.cpp), so that Threads::all can run them on
+// oneTBB's workers: the table is the same, index for index, either way.
+// Welded over several segments, a segment's restart stores few normals
+// again; a first segment of unrelated normals stops at two distinct an item
+// and runs again to its end when the whole table stays shared; a soup over
+// several segments is flat either way.
+TEST_CASE("corner table: segments on worker threads make the calling thread's table") {
+  constexpr std::size_t kSegment = std::size_t{1} << 18;
+  const auto index_of = [](const CornerTable& t, std::size_t i, int k) { return t.corner(i, k) - t.corner(0, 0); };
+  // (Same indices, same width: same() compares bytes() too.)
+  const auto same = [&](const CornerTable& a, const CornerTable& b) {
+    REQUIRE(a.size() == b.size());
+    CHECK(a.shared() == b.shared());
+    CHECK(a.distinct() == b.distinct());
+    CHECK(a.bytes() == b.bytes());
+    if (!a.shared() || !b.shared()) return;
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (int k = 0; k < 3; ++k) differ += index_of(a, i, k) != index_of(b, i, k);
+    CHECK(differ == 0);
+  };
+  const Soup welded = welded_sphere(small() ? 7 : 8);  // 327K or 1.3M triangles: 2 or 5 segments
+  REQUIRE(welded.size() > kSegment);
+  {
+    const CornerTable a = CornerTable::build(welded.view(), nullptr, welded.size());
+    const CornerTable b = CornerTable::build(welded.view(), nullptr, welded.size(), glint::Threads::all);
+    const std::size_t exact = distinct_corners(welded);
+    CHECK(a.index_bytes() == 4);
+    CHECK(a.distinct() >= exact);
+    CHECK(double(a.distinct()) <= 1.02 * double(exact));
+    same(a, b);
+    check_round_trip(a, welded, nullptr);
+    check_round_trip(b, welded, nullptr);
+  }
+  std::mt19937_64 rng(13);
+  std::normal_distribution<float> g;
+  const auto random_normal = [&] { return glm::vec3{g(rng), g(rng), g(rng)}; };
+  Soup mixed;  // one segment of unrelated normals, then the welded mesh
+  for (std::size_t i = 0; i < kSegment; ++i) mixed.push(random_normal(), random_normal(), random_normal());
+  for (std::size_t i = 0; i < welded.size(); ++i) mixed.push(welded.corner(i, 0), welded.corner(i, 1), welded.corner(i, 2));
+  {
+    const CornerTable a = CornerTable::build(mixed.view(), nullptr, mixed.size());
+    const CornerTable b = CornerTable::build(mixed.view(), nullptr, mixed.size(), glint::Threads::all);
+    CHECK(a.index_bytes() == 4);  // 3 x 2^18 + ~welded / 2 distinct: under two an item
+    CHECK(a.distinct() >= 3 * kSegment + distinct_corners(welded));
+    same(a, b);
+    check_round_trip(a, mixed, nullptr);
+    check_round_trip(b, mixed, nullptr);
+  }
+  Soup repeated;  // a small welded mesh 16 times over two segments: 2-byte indices
+  const Soup small_sphere = welded_sphere(5);
+  for (int r = 0; r < 16; ++r)
+    for (std::size_t i = 0; i < small_sphere.size(); ++i)
+      repeated.push(small_sphere.corner(i, 0), small_sphere.corner(i, 1), small_sphere.corner(i, 2));
+  REQUIRE(repeated.size() > kSegment);
+  {
+    const CornerTable a = CornerTable::build(repeated.view(), nullptr, repeated.size());
+    const CornerTable b = CornerTable::build(repeated.view(), nullptr, repeated.size(), glint::Threads::all);
+    CHECK(a.index_bytes() == 2);
+    // Each segment stores them again, and a normal whose slot another one
+    // took stores again at each repetition (about 8% of them, 25 times).
+    CHECK(a.distinct() >= 2 * distinct_corners(small_sphere));
+    CHECK(a.distinct() <= 65536);
+    same(a, b);
+    check_round_trip(a, repeated, nullptr);
+    check_round_trip(b, repeated, nullptr);
+  }
+  Soup soup;  // unrelated normals over two segments and a bit
+  for (std::size_t i = 0; i < 2 * kSegment + 1000; ++i) soup.push(random_normal(), random_normal(), random_normal());
+  {
+    const CornerTable a = CornerTable::build(soup.view(), nullptr, soup.size());
+    const CornerTable b = CornerTable::build(soup.view(), nullptr, soup.size(), glint::Threads::all);
+    CHECK_FALSE(a.shared());
+    CHECK(a.bytes() == 36 * soup.size());
+    same(a, b);
+    check_round_trip(b, soup, nullptr);
   }
 }
 
@@ -213,8 +298,22 @@ TEST_CASE("corner table: a soup of unrelated normals is flat, nine floats an ite
   const CornerTable f = CornerTable::build(flat.view(), nullptr, flat.size());
   CHECK(f.shared());
   CHECK(f.distinct() == flat.size());
-  CHECK(f.bytes() == 24 * flat.size());
+  CHECK(f.bytes() == 18 * flat.size());  // 2-byte indices
   check_round_trip(f, flat, nullptr);
+  // 2-byte indices while they reach every normal: 2^16 distinct normals
+  // (indices up to 65,535) are narrow, one more is not.
+  for (const std::size_t n : {std::size_t{1} << 16, (std::size_t{1} << 16) + 1}) {
+    while (flat.size() < n) {
+      const glm::vec3 m{g(rng), g(rng), g(rng)};
+      flat.push(m, m, m);
+    }
+    const CornerTable w = CornerTable::build(flat.view(), nullptr, n);
+    CAPTURE(n);
+    CHECK(w.distinct() == n);
+    CHECK(w.index_bytes() == (n <= 65536 ? 2u : 4u));
+    CHECK(w.bytes() == (n <= 65536 ? 18 : 24) * n);
+    check_round_trip(w, flat, nullptr);
+  }
   // Empty.
   const CornerTable e = CornerTable::build(Soup{}.view(), nullptr, 0);
   CHECK(e.size() == 0);

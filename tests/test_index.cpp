@@ -424,12 +424,14 @@ TEST_CASE("index: a query touches a small part of the mesh; the records share th
     CHECK(index.overflow_count() * 200 < s.size());
     CHECK(index.largest_cell() * 20 < s.size());
     CHECK(index.filed_entries() < s.size() * 3);
-    // A record is an id, a cap and three corner indices (24 bytes), and each
-    // vertex normal is stored about once (12 bytes): records of nine floats
-    // (48 bytes) would be past the bound.
+    // A record is an id, a cap and three corner indices (4 + 8 + 6 bytes:
+    // the table's 10K normals take 2-byte indices), each vertex normal is
+    // stored about once (12 bytes), and the cells' offsets are under 3 bytes
+    // a triangle: 4-byte indices (24-byte records), or records of nine
+    // floats (48), would be past the bound.
     const std::size_t n = s.size(), records = index.filed_entries(), vertices = n / 2 + 2;
-    CHECK(index.memory_bytes() > records * 24 + vertices * 12);
-    CHECK(index.memory_bytes() < records * 24 + vertices * 12 * 11 / 10 + n * 6);
+    CHECK(index.memory_bytes() > records * 18 + vertices * 12);
+    CHECK(index.memory_bytes() < records * 18 + vertices * 12 * 11 / 10 + n * 3);
     CHECK(index.memory_bytes() < (m == Method::safe ? 3 : 2) * prepared.memory_bytes() / 2);
   }
 }
@@ -754,34 +756,42 @@ TEST_CASE("index: plans and the automatic rule") {
     CHECK(single.query(glm::vec3(0.02f, 0.02f, 1), hits) == 1);
     CHECK(single.query(glm::vec3(0, 0, -1), hits) == 0);
     CHECK(single.query(glm::vec3(0.0f), hits) == 1);  // a hostile h rules nothing out
-    // Memory: the prepared data, the scan order (4 bytes a triangle) and
-    // query_spot's corners, each vertex's normal once (12 bytes of indices
-    // a triangle and 12 a vertex: src/corner_table.hpp), the blocks.
+    // Memory: the prepared data, the scan order (2 bytes a triangle: 20K
+    // triangles) and query_spot's corners, each vertex's normal once (6
+    // bytes of 2-byte indices a triangle, 10K normals, and 12 a vertex:
+    // src/corner_table.hpp), the blocks (under a byte a triangle); a 4-byte
+    // order or 4-byte indices would be past the bound.
     const glint::Prepared p = glint::prepare(m, noisy.view());
-    const std::size_t n = noisy.size(), vertices = n / 2 + 2, floor = p.memory_bytes() + n * 16 + vertices * 12;
+    const std::size_t n = noisy.size(), vertices = n / 2 + 2, floor = p.memory_bytes() + n * 8 + vertices * 12;
     CHECK(automatic.memory_bytes() > floor);
-    CHECK(automatic.memory_bytes() < floor + n * 2);
+    CHECK(automatic.memory_bytes() < floor + n);
+    // The plain scan: the prepared data and query_spot's corners, no scan
+    // order (its positions are the triangles; an identity list would be 4
+    // bytes a triangle past the bound).
+    CHECK(plain.memory_bytes() > p.memory_bytes() + n * 6 + vertices * 12);
+    CHECK(plain.memory_bytes() < p.memory_bytes() + n * 6 + vertices * 12 * 11 / 10 + 4096);
   }
 }
 
 
 // IndexOptions::threads = Threads::all files the triangles on oneTBB's
 // workers (chunks of the filing pass, pieces of the cell pass): the same
-// index as the calling thread's, entry for entry. A mesh of 65K noisy
+// index as the calling thread's, entry for entry. A mesh of 328K noisy
 // triangles (many chunks and pieces), random soups and antipodal slivers
 // (second caps from several chunks, joined in order), on cells and on a
 // culled scan (its plan reads the threaded filings).
 TEST_CASE("index: a threaded build is the calling thread's index") {
-  // The slivers spread one per ~2,000 triangles, so that their second caps
-  // come from many chunks.
-  const Soup sphere = noisy_sphere(6, 0.05, 21);  // 81,920 triangles
+  // The slivers spread one per ~8,000 triangles, so that their second caps
+  // come from many chunks and from every piece of the records (327,680
+  // triangles: the threaded build writes the cells' records in 5 pieces).
+  const Soup sphere = noisy_sphere(7, 0.05, 21);
   Soup slivers, s;
   std::vector<glm::vec3> antipodes;
   push_antipodal_slivers(slivers, antipodes, 40, 23);
   for (std::size_t i = 0; i < sphere.size(); ++i) {
     s.push(sphere.corner(i, 0), sphere.corner(i, 1), sphere.corner(i, 2));
-    if (i % 2000 == 1000 && i / 2000 < slivers.size()) {
-      const std::size_t k = i / 2000;
+    if (i % 8000 == 4000 && i / 8000 < slivers.size()) {
+      const std::size_t k = i / 8000;
       s.push(slivers.corner(k, 0), slivers.corner(k, 1), slivers.corner(k, 2));
     }
   }

@@ -116,9 +116,10 @@ struct IndexOptions {
   // IndexPlan::cells (another plan with it throws std::invalid_argument).
   std::uint32_t resolution = 0;
   IndexPlan plan = IndexPlan::automatic;
-  // Who files the triangles (their caps and cells, most of build()'s time):
-  // Threads::all splits them over oneTBB's workers. The index is the same
-  // either way.
+  // Who builds: Threads::all runs the filing (the caps and cells, most of
+  // build()'s time), the writing of the records and the sharing of their
+  // corner normals on oneTBB's workers. The index is the same either way,
+  // entry for entry.
   Threads threads = Threads{};  // Threads::calling
 };
 
