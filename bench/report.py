@@ -165,6 +165,11 @@ def index_targets(md, rows, isas, best):
                     ratio = real_us(b) / real_us(sc)
                     md.append(f"| `{m}` build ≤ 10 prepared scans ({isa}), {n:,} | {ratio:.0f} scans ({real_us(b) / 1e3:.0f} ms) | "
                               f"{verdict_cell(ratio <= 10) if isa == 'avx512' else 'reported'} |")
+            # Two threads (Threads::all capped at 2) against the calling thread's build.
+            one, two = rows.get(f"index/{m}/build/{n}"), rows.get(f"index/{m}/build_threads:2/{n}/real_time")
+            if one and two:
+                md.append(f"| `{m}` build, two threads against one ({best}), {n:,} | {real_us(one) / real_us(two):.2f}× less "
+                          f"({real_us(two) / 1e3:.0f} ms) | reported |")
     for n in INDEX_SIZES:
         b = rows.get(f"index/safe/build/{n}")
         if b:
@@ -211,19 +216,20 @@ def index_targets(md, rows, isas, best):
               "first-touches 48 fresh bytes per triangle while scattering them into cells (its id, its cap and a "
               "row of its nine normals; tens of scans on this VM), and shares the rows' corners (docs/index.md §1, "
               "\"Shared corners\": three hash-table lookups a record, about an eighth of the build). Ten scans (4 ns "
-              "a triangle at 1M) is less than writing 48 bytes per triangle to fresh memory costs here; threads (`IndexOptions::threads`; the `index/<method>/build_threads:2` "
-              "benchmarks, in the JSON) and a build from the caller's `Prepared` would narrow the gap, not close "
-              "it.")
+              "a triangle at 1M) is less than writing 48 bytes per triangle to fresh memory costs here. Threads "
+              "(`IndexOptions::threads`: the filing, the records and the sharing pass on oneTBB's workers, "
+              "docs/index.md §1; the two-thread rows above) and a build from the caller's `Prepared` narrow the "
+              "gap, not close it.")
     if memory_missed:
         md.append("- **Memory.** With cells, each filed triangle is a 24-byte record (a 4-byte id, its cap in 8 "
                   "bytes, which the query tests before it reads the normals, and three 4-byte indices of its "
-                  "corners) and its share of the table of distinct corner normals, 12 bytes each "
-                  "(docs/index.md §1, \"Shared corners\"): about 6 bytes a triangle on a welded mesh; a soup of unrelated normals "
-                  "keeps nine floats a record instead (the table is flat: 48 bytes against prepared `safe`'s 27). "
-                  "The culled and plain scans (the 61K row and the real meshes) keep the whole prepared data, "
-                  "which cells do not, plus the scan order (4 bytes a triangle) and every triangle's corners for "
-                  "`query_spot` the same way (about 18): about 49 bytes a triangle against prepared `safe`'s 27, "
-                  "1.7–1.9×; below 1.5× would take query_spot's corners away from the scans.")
+                  "corners; 2-byte ones where the table has at most 2^16 normals) and its share of the table of "
+                  "distinct corner normals, 12 bytes each (docs/index.md §1, \"Shared corners\"): about 6 bytes a "
+                  "triangle on a welded mesh; a soup of unrelated normals keeps nine floats a record instead (the "
+                  "table is flat: 48 bytes against prepared `safe`'s 27). The culled and plain scans (the 61K row "
+                  "and the real meshes) keep the whole prepared data, which cells do not, plus the culled scan's "
+                  "order (4 bytes a triangle, 2 on meshes of at most 2^16 triangles) and every triangle's corners "
+                  "for `query_spot` the same way (about 12–18 bytes).")
     slow = [(m, n, want) for (m, n), want in TODAY.items()
             if rows.get(f"index/{m}/{best}/query/{n}") and rows.get(f"index/{m}/{best}/scan/{n}")
             and real_us(rows[f"index/{m}/{best}/scan/{n}"]) / real_us(rows[f"index/{m}/{best}/query/{n}"]) < want]
@@ -247,7 +253,7 @@ def index_targets(md, rows, isas, best):
               "merging in the triangles every h hits (a corner normal zero or not finite, about 1 ns each: 924 of "
               "the 202K dragon's 1,115 hits a query, 432 of the 48K dragon's 550; they are never scanned). The "
               "culled scan keeps the prepared data, the scan order and every triangle's corners (each vertex normal "
-              "once): about 1.7× the prepared data for `safe` on a welded mesh. Most of what the blocks scan on the 202K dragon is the caps themselves: "
+              "once): " + mesh_memory(rows, best) + ". Most of what the blocks scan on the 202K dragon is the caps themselves: "
               "a random h lies in 2,583 `safe` caps of blocked triangles and only 159 of them accept it "
               "(their regions are long and thin, 1/10 to 1/200 of their cap's area); cutting the regions into "
               "pieces was measured and dropped (docs/index.md §1, \"The scan's blocks\").")
@@ -273,6 +279,16 @@ def strategy_name(b):
         return "cells"
     blocks = b.get("scan_blocks", 0)
     return f"culled scan, {blocks:,.0f} blocks" if blocks else "plain scan"
+
+
+def mesh_memory(rows, best):
+    """The real meshes' index memory, as a range per method, for the notes."""
+    parts = []
+    for m in ("safe", "exact"):
+        ratios = [b["memory_ratio"] for _, _, _, b in mesh_rows(rows, m, best) if b and b.get("memory_ratio")]
+        if ratios:
+            parts.append(f"{min(ratios):.2f}–{max(ratios):.2f}× the prepared data for `{m}`")
+    return (", ".join(parts) + " on the real meshes here") if parts else "see the memory rows above"
 
 
 def mesh_rows(rows, m, isa):

@@ -148,14 +148,15 @@ class NormalIndex {
   std::size_t query_spot(const glm::vec3& h, Spot spot, std::vector<std::uint32_t>& lit) const;
 
   // All bytes the index holds. IndexStrategy::cells: records (triangle id,
-  // cap, three corner indices), the corner normals (each distinct normal
-  // once: docs/index.md §1, "Shared corners"), offsets, overflow; about
-  // 1.1x the prepared data for safe and 0.6x for exact on a smooth welded
-  // mesh. IndexStrategy::scan: the prepared data, the scan order, the blocks
-  // and every triangle's corners the same way; 1.7-1.9x for safe and
-  // 1.3-1.5x for exact on welded meshes. A soup of unrelated corner normals
-  // keeps nine floats a triangle instead (flat): about 0.7x the prepared
-  // safe data more.
+  // cap, three corner indices: 2 bytes each where at most 2^16 distinct
+  // normals, else 4), the corner normals (each distinct normal once:
+  // docs/index.md §1, "Shared corners"), offsets, overflow; about 1.1x the
+  // prepared data for safe and 0.6x for exact on a smooth welded mesh.
+  // IndexStrategy::scan: the prepared data, the culled scan's order (16-bit
+  // up to 2^16 triangles; the plain scan keeps none), the blocks and every
+  // triangle's corners the same way; 1.3-1.9x for safe and 1.2-1.5x for
+  // exact on welded meshes. A soup of unrelated corner normals keeps nine
+  // floats a triangle instead (flat): about 0.7x the prepared safe data more.
   std::size_t memory_bytes() const noexcept;
   Method method() const noexcept;
   std::size_t size() const noexcept;              // triangles indexed
