@@ -23,6 +23,7 @@
 #include "dispatch/kernels.hpp"
 #include "glint/index.hpp"
 #include "hit_bits.hpp"
+#include "index_inspect.hpp"
 #include "index_filing.hpp"
 #include "kernels/margins.hpp"
 #include "kernels/reference/geometry.hpp"
@@ -638,7 +639,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     const double cells_cost = kScanMargin * query_cost + merge_cost, plain_cost = double(n);
     plan = cells_cost > plain_cost ? IndexPlan::plain_scan : IndexPlan::cells;
     if (cells_cost * kPlanFloor > plain_cost) {
-      blocks = detail::ScanBlocks::plan(method, filings, tris);
+      blocks = detail::ScanBlocks::plan(method, filings, tris, options.threads);
       // Against the plain scan, whose hits ascend as found, the culled scan's
       // sort counts too; the cells sort theirs as well.
       const double cost = blocks->estimated_cost(method) + merge_cost;
@@ -652,7 +653,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
     if (plan == IndexPlan::plain_scan)
       blocks = detail::ScanBlocks::plain(n);
     else if (!blocks)
-      blocks = detail::ScanBlocks::plan(method, filings, tris);
+      blocks = detail::ScanBlocks::plan(method, filings, tris, options.threads);
     keep_for_scan_strategy(d, method, tris, std::move(*blocks), options.threads);
     return index;
   }
@@ -868,4 +869,45 @@ std::size_t NormalIndex::overflow_count() const noexcept {
 std::size_t NormalIndex::scan_blocks() const noexcept { return data_ ? data_->scan.blocks() : 0; }
 std::size_t NormalIndex::largest_cell() const noexcept { return data_ ? data_->largest_cell : 0; }
 
+namespace detail {
+
+std::vector<std::uint32_t> IndexInspector::record_ids(const NormalIndex& index) {
+  if (!index.data_) return {};
+  const auto& ids = index.data_->ids;
+  return std::vector<std::uint32_t>(ids.data(), ids.data() + ids.size());
+}
+
+std::vector<std::uint8_t> IndexInspector::record_caps(const NormalIndex& index) {
+  if (!index.data_) return {};
+  const auto& caps = index.data_->record_caps;
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(caps.data());
+  return std::vector<std::uint8_t>(bytes, bytes + caps.size() * sizeof(RecordCap));
+}
+
+std::vector<std::uint32_t> IndexInspector::cell_begin(const NormalIndex& index) {
+  return index.data_ ? index.data_->cell_begin : std::vector<std::uint32_t>{};
+}
+
+std::vector<std::uint32_t> IndexInspector::corner_indices(const NormalIndex& index) {
+  if (!index.data_) return {};
+  const NormalIndex::Data& d = *index.data_;
+  const CornerTable& t = d.strategy == IndexStrategy::cells ? d.records : d.scan_normals;
+  std::vector<std::uint32_t> out;
+  if (!t.shared()) return out;
+  out.reserve(3 * t.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    for (int k = 0; k < 3; ++k) out.push_back(std::uint32_t((t.corner(i, k) - t.corner(0, 0)) / 3));
+  return out;
+}
+
+std::vector<std::uint32_t> IndexInspector::scan_order(const NormalIndex& index) {
+  if (!index.data_ || index.data_->strategy != IndexStrategy::scan) return {};
+  const ScanBlocks& s = index.data_->scan;
+  std::vector<std::uint32_t> out(s.positions);
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = std::uint32_t(k);
+  s.triangles_at(out.data(), out.size());
+  return out;
+}
+
+}  // namespace detail
 }  // namespace glint

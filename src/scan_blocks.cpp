@@ -17,6 +17,7 @@
 #include "dispatch/kernels.hpp"
 #include "hit_bits.hpp"
 #include "kernels/reference/reference.hpp"
+#include "parallel_ranges.hpp"
 #include "prepared_frames.hpp"
 
 namespace glint::detail {
@@ -217,7 +218,34 @@ bool always_hit(const TriangleNormalsView& tris, std::size_t t) {
          !normalizable(tris.cx[t], tris.cy[t], tris.cz[t]);
 }
 
-ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const TriangleNormalsView& tris) {
+// Sorts v ascending; with Threads::all, pieces on oneTBB's workers merged
+// in rounds. The elements are distinct, so the order is the one std::sort
+// gives, whoever sorts.
+template <class T>
+void sort_distinct(std::vector<T>& v, Threads threads) {
+  constexpr std::size_t kMinPiece = std::size_t{1} << 16;
+  std::size_t pieces = 1;
+  if (threads != Threads::calling)
+    while (pieces < 8 && v.size() / (2 * pieces) >= kMinPiece) pieces *= 2;
+  if (pieces == 1) return std::sort(v.begin(), v.end());
+  const auto at = [&](std::size_t p) { return v.size() * p / pieces; };
+  parallel_ranges(pieces, 1, [&](std::size_t b, std::size_t e) {
+    for (std::size_t p = b; p < e; ++p) std::sort(v.begin() + std::ptrdiff_t(at(p)), v.begin() + std::ptrdiff_t(at(p + 1)));
+  });
+  std::vector<T> other(v.size());
+  for (std::size_t width = 1; width < pieces; width *= 2) {  // runs of `width` pieces, merged in pairs
+    parallel_ranges(pieces / (2 * width), 1, [&](std::size_t b, std::size_t e) {
+      for (std::size_t m = b; m < e; ++m) {
+        const std::size_t lo = at(2 * m * width), mid = at((2 * m + 1) * width), hi = at((2 * m + 2) * width);
+        std::merge(v.begin() + std::ptrdiff_t(lo), v.begin() + std::ptrdiff_t(mid), v.begin() + std::ptrdiff_t(mid),
+                   v.begin() + std::ptrdiff_t(hi), other.begin() + std::ptrdiff_t(lo));
+      }
+    });
+    v.swap(other);
+  }
+}
+
+ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const TriangleNormalsView& tris, Threads threads) {
   const std::size_t n = filings.caps.size();
   if (tris.count != n) throw std::logic_error("glint::NormalIndex::build: filings and triangles differ in count");
   // A second cap matters to query when it is exact's second piece of the
@@ -263,7 +291,7 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
     const std::uint64_t route = key >> 40, octave = key >> 32 & 255;
     key = route << 40 | std::uint64_t(class_of[route][octave]) << 32 | (key & 0xffffffff);
   }
-  std::sort(keyed.begin(), keyed.end());
+  sort_distinct(keyed, threads);  // (distinct: each triangle once)
 
   ScanBlocks s;
   s.blocked = keyed.size();
@@ -297,23 +325,28 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
   // squared.
   const std::size_t blocks = s.first.size() - 1;
   s.x.resize(blocks), s.y.resize(blocks), s.z.resize(blocks), s.limit2.resize(blocks);
-  std::vector<Cap> members;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    members.clear();
-    for (std::size_t k = s.first[b]; k < s.first[b + 1]; ++k) members.push_back(filings.caps[s.order[k]].widened());
-    glm::dvec3 centre(1.0, 0.0, 0.0);
-    double radius = kPi;
-    if (const auto found = block_centre(members)) {  // else the caps' centres cancel: pass every h
-      centre = *found;
-      radius = 0;
-      for (const Cap& c : members) {
-        const glm::dvec3 ci = centre_of(c);
-        radius = std::max(radius, std::atan2(glm::length(glm::cross(centre, ci)), glm::dot(centre, ci)) + c.radius);
+  // Each block on its own (on oneTBB's workers with Threads::all).
+  const auto block_caps = [&](std::size_t first_block, std::size_t end_block) {
+    std::vector<Cap> members;
+    for (std::size_t b = first_block; b < end_block; ++b) {
+      members.clear();
+      for (std::size_t k = s.first[b]; k < s.first[b + 1]; ++k) members.push_back(filings.caps[s.order[k]].widened());
+      glm::dvec3 centre(1.0, 0.0, 0.0);
+      double radius = kPi;
+      if (const auto found = block_centre(members)) {  // else the caps' centres cancel: pass every h
+        centre = *found;
+        radius = 0;
+        for (const Cap& c : members) {
+          const glm::dvec3 ci = centre_of(c);
+          radius = std::max(radius, std::atan2(glm::length(glm::cross(centre, ci)), glm::dot(centre, ci)) + c.radius);
+        }
       }
+      s.x[b] = float(centre.x), s.y[b] = float(centre.y), s.z[b] = float(centre.z);
+      s.limit2[b] = block_limit2(radius);
     }
-    s.x[b] = float(centre.x), s.y[b] = float(centre.y), s.z[b] = float(centre.z);
-    s.limit2[b] = block_limit2(radius);
-  }
+  };
+  if (threads == Threads::calling || blocks < 64) block_caps(0, blocks);
+  else parallel_ranges(blocks, 32, block_caps);
   if (s.in_order()) std::vector<std::uint32_t>().swap(s.order);  // the identity: positions are triangles
   return s;
 }

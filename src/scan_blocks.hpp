@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "glint/glint.hpp"
+#include "glint/mesh.hpp"  // Threads
 #include "index_filing.hpp"
 #include "ranked_ids.hpp"
 
@@ -78,7 +79,10 @@ struct ScanBlocks {
   // makes it narrow (the members' minimax); the rest (no cap, or two pieces
   // of the region its kernel tests) is the tail, but for `always` (read
   // from `tris`, the triangles filed).
-  static ScanBlocks plan(Method method, const Filings& filings, const TriangleNormalsView& tris);
+  // With Threads::all the sort and the blocks' caps run on oneTBB's workers
+  // (the same blocks either way).
+  static ScanBlocks plan(Method method, const Filings& filings, const TriangleNormalsView& tris,
+                         Threads threads = Threads{});
   // Every triangle in scan order, as the tail alone (a plain scan).
   static ScanBlocks plain(std::size_t n);
   // After prepare() of the triangles in scan order: each side group's first

@@ -21,12 +21,14 @@ foreach(t IN LISTS GLINT_TEST_FILES)
   add_test(NAME ${t} COMMAND glint_tests --source-file=*${t}.cpp --no-intro=true)
 endforeach()
 # Run under ThreadSanitizer in CI (the tests whose label is `threads`): the
-# Mesh's threads, and the index's threaded build and its corner table's
-# segments (oneTBB; one test case each, also part of test_index and
-# test_corner_table).
+# Mesh's threads, and the index's threaded build, its corner table's
+# segments and its culled scan's plan (oneTBB; one test case each, also part
+# of test_index, test_corner_table and test_scan_blocks).
 add_test(NAME test_index_threads COMMAND glint_tests "--test-case=index: a threaded build*" --no-intro=true)
 add_test(NAME test_corner_table_threads COMMAND glint_tests "--test-case=corner table: segments*" --no-intro=true)
-set_tests_properties(test_mesh_threads test_index_threads test_corner_table_threads PROPERTIES LABELS threads)
+add_test(NAME test_scan_blocks_threads COMMAND glint_tests "--test-case=scan blocks: Threads::all*" --no-intro=true)
+set_tests_properties(test_mesh_threads test_index_threads test_corner_table_threads test_scan_blocks_threads
+                     PROPERTIES LABELS threads)
 # The longest tests first under ctest -j, before ctest has timings of its own
 # (a fresh build, as in CI): they bound the wall time, most of all emulated.
 set_tests_properties(test_guarantees PROPERTIES COST 100)
@@ -37,7 +39,7 @@ set_tests_properties(test_index PROPERTIES COST 90)
 # enclosure and oracle tests a fifth or a third of their inputs, the Mesh
 # tests smaller meshes; natively, all of them.
 if(GLINT_SMALL_TESTS)
-  set_property(TEST ${GLINT_TEST_FILES} test_index_threads test_corner_table_threads APPEND PROPERTY ENVIRONMENT GLINT_TEST_SMALL=1)
+  set_property(TEST ${GLINT_TEST_FILES} test_index_threads test_corner_table_threads test_scan_blocks_threads APPEND PROPERTY ENVIRONMENT GLINT_TEST_SMALL=1)
 endif()
 
 # Thread safety: concurrent calls and force_isa/reset_isa racing with them.

@@ -10,10 +10,12 @@
 #include <cstdlib>
 #include <random>
 #include <stdexcept>
+#include <set>
 #include <thread>
 #include <vector>
 
 #include "glint/glint.hpp"
+#include "src/index_inspect.hpp"
 #include "support/index_soup.hpp"
 #include "support/generators.hpp"
 #include "support/obj_mesh.hpp"
@@ -781,26 +783,59 @@ TEST_CASE("index: plans and the automatic rule") {
 // (second caps from several chunks, joined in order), on cells and on a
 // culled scan (its plan reads the threaded filings).
 TEST_CASE("index: a threaded build is the calling thread's index") {
-  // The slivers spread one per ~8,000 triangles, so that their second caps
-  // come from many chunks and from every piece of the records (327,680
-  // triangles: the threaded build writes the cells' records in 5 pieces).
+  // 327,680 triangles of a sphere, two random soups and 40 antipodal
+  // slivers (second caps). A sliver sits at every triangle where the
+  // threaded build may start a piece of the records (n p / q for q <= 8
+  // pieces: 21 places), the rest one per ~8,000 triangles, so that second
+  // caps come from many chunks, from every piece, and first in a piece.
   const Soup sphere = noisy_sphere(7, 0.05, 21);
-  Soup slivers, s;
+  Soup slivers, rest, s;
   std::vector<glm::vec3> antipodes;
   push_antipodal_slivers(slivers, antipodes, 40, 23);
-  for (std::size_t i = 0; i < sphere.size(); ++i) {
-    s.push(sphere.corner(i, 0), sphere.corner(i, 1), sphere.corner(i, 2));
-    if (i % 8000 == 4000 && i / 8000 < slivers.size()) {
-      const std::size_t k = i / 8000;
-      s.push(slivers.corner(k, 0), slivers.corner(k, 1), slivers.corner(k, 2));
-    }
-  }
+  for (std::size_t i = 0; i < sphere.size(); ++i) rest.push(sphere.corner(i, 0), sphere.corner(i, 1), sphere.corner(i, 2));
   for (std::uint64_t seed : {31u, 32u}) {
     const Soup r = random_soup(seed);
-    for (std::size_t i = 0; i < r.size(); ++i) s.push(r.corner(i, 0), r.corner(i, 1), r.corner(i, 2));
+    for (std::size_t i = 0; i < r.size(); ++i) rest.push(r.corner(i, 0), r.corner(i, 1), r.corner(i, 2));
   }
-  const auto v = s.view();
-  for (Method m : {Method::safe, Method::exact})
+  const std::size_t n = rest.size() + slivers.size();
+  std::set<std::size_t> sliver_at;
+  for (std::size_t q = 2; q <= 8; ++q)
+    for (std::size_t p = 1; p < q; ++p) sliver_at.insert(n * p / q);
+  REQUIRE(sliver_at.size() == 21);
+  for (std::size_t i = 4000; sliver_at.size() < slivers.size(); i += 8000) sliver_at.insert(i);
+  for (std::size_t i = 0, next_sliver = 0, next_rest = 0; i < n; ++i) {
+    const Soup& from = sliver_at.count(i) ? slivers : rest;
+    const std::size_t k = sliver_at.count(i) ? next_sliver++ : next_rest++;
+    s.push(from.corner(k, 0), from.corner(k, 1), from.corner(k, 2));
+  }
+  REQUIRE(s.size() == n);
+  using glint::detail::IndexInspector;
+  for (Method m : {Method::safe, Method::exact}) {
+    // Triangles with two records (a second cap filed too: this method's
+    // slivers and soups), swapped to every place a piece may start, so that
+    // a piece's first triangle has a second record to write.
+    Soup sm = s;
+    {
+      const NormalIndex cells = NormalIndex::build(m, s.view(), {0, glint::IndexPlan::cells});
+      std::vector<std::uint32_t> ids = IndexInspector::record_ids(cells);
+      std::sort(ids.begin(), ids.end());
+      std::vector<std::uint32_t> doubles;
+      for (std::size_t i = 1; i < ids.size(); ++i)
+        if (ids[i] == ids[i - 1] && !sliver_at.count(ids[i])) doubles.push_back(ids[i]);
+      CAPTURE(doubles.size());
+      REQUIRE(doubles.size() >= 21);
+      std::size_t j = 0;
+      for (std::size_t q = 2; q <= 8; ++q)
+        for (std::size_t p = 1; p < q; ++p) {
+          const std::size_t at = n * p / q;
+          if (std::binary_search(doubles.begin(), doubles.end(), std::uint32_t(at))) continue;  // one already
+          while (j < doubles.size() && doubles[j] < 4096) ++j;  // (keep a few for the chunks before)
+          REQUIRE(j < doubles.size());
+          for (auto& array : sm.c) std::swap(array[at], array[doubles[j]]);
+          ++j;
+        }
+    }
+    const auto v = sm.view();
     for (glint::IndexPlan plan : {glint::IndexPlan::cells, glint::IndexPlan::culled_scan}) {
       CAPTURE(glint::to_string(m));
       CAPTURE(int(plan));
@@ -816,8 +851,16 @@ TEST_CASE("index: a threaded build is the calling thread's index") {
       CHECK(a.largest_cell() == b.largest_cell());
       CHECK(a.scan_blocks() == b.scan_blocks());
       CHECK(a.memory_bytes() == b.memory_bytes());
+      // Entry for entry: the records (cells), their caps, the offsets, the
+      // corner indices and the scan order (culled scan).
+      CHECK(IndexInspector::record_ids(a) == IndexInspector::record_ids(b));
+      CHECK(IndexInspector::record_caps(a) == IndexInspector::record_caps(b));
+      CHECK(IndexInspector::cell_begin(a) == IndexInspector::cell_begin(b));
+      CHECK(IndexInspector::corner_indices(a) == IndexInspector::corner_indices(b));
+      CHECK(IndexInspector::scan_order(a) == IndexInspector::scan_order(b));
+      CHECK(IndexInspector::corner_indices(a).size() == 3 * (plan == glint::IndexPlan::cells ? a.filed_entries() : n));
       std::vector<glm::vec3> probes = antipodes;  // each checked against the scan
-      const auto more = probe_directions(s, a.resolution(), 5, scaled(300));
+      const auto more = probe_directions(sm, a.resolution(), 5, scaled(300));
       probes.insert(probes.end(), more.begin(), more.end());
       std::vector<std::uint32_t> hits_a, hits_b;
       for (std::size_t p = 0; p < probes.size(); ++p) {
@@ -832,4 +875,5 @@ TEST_CASE("index: a threaded build is the calling thread's index") {
         }
       }
     }
+  }
 }

@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -145,4 +147,44 @@ TEST_CASE("scan blocks: two dense octaves far apart in radius never share a bloc
   std::size_t expected = 0;
   for (const std::size_t count : on_face) expected += (count + 63) / 64;
   CHECK(narrow_blocks == expected);
+}
+
+// ScanBlocks::plan with Threads::all sorts in pieces on oneTBB's workers and
+// measures the blocks' caps there: the same plan as the calling thread's,
+// position for position and bit for bit (600K caps: eight pieces, merged in
+// three rounds; small: 200K, two pieces).
+TEST_CASE("scan blocks: Threads::all plans the calling thread's blocks") {
+  const char* e = std::getenv("GLINT_TEST_SMALL");
+  const std::size_t n = e && *e && *e != '0' ? 200000 : 600000;
+  std::vector<float> radii(n);
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<float> u(-9.0f, -1.0f);  // radii 2^-9 .. 2^-1 rad, every octave between
+  for (float& r : radii) r = std::exp2(u(rng));
+  const HandFiled h(radii, 23);
+  const ScanBlocks a = ScanBlocks::plan(glint::Method::safe, h.filings, h.tris.view());
+  const ScanBlocks b = ScanBlocks::plan(glint::Method::safe, h.filings, h.tris.view(), glint::Threads::all);
+  check_blocks(a, h);
+  CHECK(a.blocked == b.blocked);
+  CHECK(a.positions == b.positions);
+  CHECK(a.order == b.order);
+  CHECK(a.first == b.first);
+  const auto bits = [](const std::vector<float>& v) {
+    std::vector<std::uint32_t> out(v.size());
+    std::memcpy(out.data(), v.data(), v.size() * sizeof(float));
+    return out;
+  };
+  CHECK(bits(a.x) == bits(b.x));
+  CHECK(bits(a.y) == bits(b.y));
+  CHECK(bits(a.z) == bits(b.z));
+  CHECK(bits(a.limit2) == bits(b.limit2));
+  REQUIRE(a.groups.size() == b.groups.size());
+  for (std::size_t g = 0; g < a.groups.size(); ++g) {
+    CHECK(a.groups[g].route == b.groups[g].route);
+    CHECK(a.groups[g].first_block == b.groups[g].first_block);
+    CHECK(a.groups[g].end_block == b.groups[g].end_block);
+  }
+  // The sort itself: the order ascends by (route, class, curve key), which
+  // a merge that dropped or repeated a piece would break (check_blocks:
+  // each triangle once) or misorder (the blocks' faces).
+  check_blocks(b, h);
 }

@@ -117,11 +117,15 @@ struct IndexOptions {
   std::uint32_t resolution = 0;
   IndexPlan plan = IndexPlan::automatic;
   // Who builds: Threads::all runs the filing (the caps and cells, most of
-  // build()'s time), the writing of the records and the sharing of their
-  // corner normals on oneTBB's workers. The index is the same either way,
-  // entry for entry.
+  // build()'s time), the writing of the records, the sharing of their
+  // corner normals and the culled scan's sort and block caps on oneTBB's
+  // workers. The index is the same either way, entry for entry.
   Threads threads = Threads{};  // Threads::calling
 };
+
+namespace detail {
+struct IndexInspector;  // the tests' view of the layout (src/index_inspect.hpp)
+}
 
 class NormalIndex {
  public:
@@ -173,6 +177,7 @@ class NormalIndex {
   struct Data;  // internal
 
  private:
+  friend struct detail::IndexInspector;
   std::unique_ptr<Data> data_;
 };
 
