@@ -15,6 +15,7 @@
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <oneapi/tbb/task_arena.h>
 
 #include "aligned_floats.hpp"
 #include "checks.hpp"
@@ -689,12 +690,16 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   };
   // With Threads::all, pieces of the triangles in order, each with its own
   // next free record per cell (after the pieces before it): the records land
-  // where one pass would put them. Pieces cost a count per cell each, so
-  // there are few, and none on a mesh with more cells than triangles.
+  // where one pass would put them, however many pieces. Pieces cost a count
+  // per cell each (4 bytes a cell while the build runs), so there are no
+  // more than the arena's threads, and none on a mesh with more cells than
+  // a quarter of its triangles.
+  const std::size_t threads = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
   const std::size_t pieces =
       options.threads == Threads::calling
           ? 1
-          : std::max<std::size_t>(1, std::min({kMaxPutPieces, n / kPutPiece, 4 * n / (std::size_t(total_cells) + 1)}));
+          : std::max<std::size_t>(
+                1, std::min({kMaxPutPieces, threads, n / kPutPiece, 4 * n / (std::size_t(total_cells) + 1)}));
   if (pieces == 1) {
     std::copy(d.cell_begin.begin(), d.cell_begin.end() - 1, count.begin());  // next free record per cell
     put_range(0, n, 0, count.data());

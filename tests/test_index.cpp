@@ -786,8 +786,9 @@ TEST_CASE("index: a threaded build is the calling thread's index") {
   // 327,680 triangles of a sphere, two random soups and 40 antipodal
   // slivers (second caps). A sliver sits at every triangle where the
   // threaded build may start a piece of the records (n p / q for q <= 8
-  // pieces: 21 places), the rest one per ~8,000 triangles, so that second
-  // caps come from many chunks, from every piece, and first in a piece.
+  // pieces, as many as the arena's threads: 21 places), the rest one per
+  // ~8,000 triangles, so that second caps come from many chunks, from every
+  // piece, and first in a piece.
   const Soup sphere = noisy_sphere(7, 0.05, 21);
   Soup slivers, rest, s;
   std::vector<glm::vec3> antipodes;
