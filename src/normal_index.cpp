@@ -669,21 +669,23 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   d.ids = AlignedArray<std::uint32_t>(records);
   d.record_caps = AlignedArray<detail::RecordCap>(records);
   const float* src[9] = {tris.ax, tris.ay, tris.az, tris.bx, tris.by, tris.bz, tris.cx, tris.cy, tris.cz};
+  // Record r: triangle t's normals, id and cap.
+  const auto write = [&](std::uint32_t r, std::size_t t, const detail::StoredCap& cap) {
+    float* out = rows.data() + std::size_t(r) * 9;
+    for (int c = 0; c < 9; ++c) out[c] = src[c][t];
+    d.ids[r] = std::uint32_t(t);
+    d.record_caps[r] = detail::record_cap(cap.widened());
+  };
   // Triangles [begin, end) (second caps from `second`) into their cells'
-  // records, next[cell] the next free record of each.
+  // records, next[cell] the next free record of each. (The calling thread's
+  // pass below is the same loop on `count`: through this one's pointer it
+  // measured 2-3% slower.)
   const auto put_range = [&](std::size_t begin, std::size_t end, std::size_t second, std::uint32_t* next) {
-    const auto put = [&](std::uint32_t s, std::size_t t, const detail::StoredCap& cap) {
-      const std::uint32_t r = next[s]++;
-      float* out = rows.data() + std::size_t(r) * 9;
-      for (int c = 0; c < 9; ++c) out[c] = src[c][t];
-      d.ids[r] = std::uint32_t(t);
-      d.record_caps[r] = detail::record_cap(cap.widened());
-    };
     for (std::size_t t = begin; t < end; ++t) {
       const bool has_second = second < filings.second.size() && filings.second[second].first == t;
       if (slot[t] != none) {
-        put(slot[t], t, caps[t]);
-        if (has_second) put(second_slot[second], t, filings.second[second].second);
+        write(next[slot[t]]++, t, caps[t]);
+        if (has_second) write(next[second_slot[second]]++, t, filings.second[second].second);
       }
       second += has_second;
     }
@@ -702,7 +704,14 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
                 1, std::min({kMaxPutPieces, threads, n / kPutPiece, 4 * n / (std::size_t(total_cells) + 1)}));
   if (pieces == 1) {
     std::copy(d.cell_begin.begin(), d.cell_begin.end() - 1, count.begin());  // next free record per cell
-    put_range(0, n, 0, count.data());
+    for (std::size_t t = 0, second = 0; t < n; ++t) {
+      const bool has_second = second < filings.second.size() && filings.second[second].first == t;
+      if (slot[t] != none) {
+        write(count[slot[t]]++, t, caps[t]);
+        if (has_second) write(count[second_slot[second]]++, t, filings.second[second].second);
+      }
+      second += has_second;
+    }
   } else {
     const auto piece_begin = [&](std::size_t p) { return n * p / pieces; };
     const auto second_at = [&](std::size_t t) {
