@@ -33,7 +33,8 @@ std::uint32_t slot_of(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
 // its own, which starts empty, so the segments run in any order, on any
 // thread, and the table is the same whatever `Threads` says; a segment's
 // first use of a normal the segment before it had is stored again (on the
-// index's 983K records, 4 segments: 0.1% more normals).
+// index's 983K records, 4 segments: about 1% more normals, 0.2% more of the
+// index's memory).
 constexpr std::size_t kSegment = std::size_t{1} << 18;
 
 // A table of at most this many normals keeps 2-byte indices.
