@@ -4,8 +4,8 @@
 // and a local eye as the render tool places them.
 //
 // Names: mesh/flat/<isa>/<triangles> (the baseline), mesh/place/<isa>/<n>,
-// mesh/masks/<lights>/<isa>/<n>, mesh/threads/<1|2>/{place,masks8}/<n> (the
-// widest ISA, wall-clock time), mesh/build/<n>. Counters: triangle_lights (per second: work
+// mesh/masks/<lights>/<isa>/<n>, mesh/threads/<1|2>/{place,masks8,build}/<n> (the
+// widest ISA, wall-clock time), mesh/build/<n> (the calling thread). Counters: triangle_lights (per second: work
 // rate), pairs_decided (share of (cluster, light) pairs the cones decide),
 // kept (share of (triangle, light) bits set), bytes_per_triangle.
 #include <benchmark/benchmark.h>
@@ -114,11 +114,11 @@ void masks(benchmark::State& state, Isa isa, int level, std::size_t lights, Thre
   state.counters["kept"] = double(bits) / double(s.tris.size() * lights);
 }
 
-void build(benchmark::State& state, int level) {
+void build(benchmark::State& state, int level, Threads threads) {
   const MeshScene& s = mesh_scene(level);
   reset_isa();
   for (auto _ : state) {
-    Mesh m = Mesh::build(s.mesh.positions, s.mesh.normals, s.mesh.indices);
+    Mesh m = Mesh::build(s.mesh.positions, s.mesh.normals, s.mesh.indices, threads);
     benchmark::DoNotOptimize(m);
   }
   state.counters["triangles"] = double(s.tris.size());
@@ -141,7 +141,8 @@ void with_threads(benchmark::State& state, int threads, F&& f) {
 void register_mesh() {
   for (int level : {6, 7, 9}) {
     const std::string n = size_name(level);
-    benchmark::RegisterBenchmark(("mesh/build/" + n).c_str(), build, level)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("mesh/build/" + n).c_str(), build, level, Threads::calling)
+        ->Unit(benchmark::kMillisecond);
     for (Isa isa : supported_isas()) {
       if (isa == Isa::scalar && level != 6) continue;
       const std::string i(to_string(isa));
@@ -166,6 +167,12 @@ void register_mesh() {
       benchmark::RegisterBenchmark((prefix + "masks8/" + n).c_str(),
                                    [=](benchmark::State& st) {
                                      with_threads(st, threads, [&](auto& s) { masks(s, widest, level, 8, Threads::all); });
+                                   })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+      benchmark::RegisterBenchmark((prefix + "build/" + n).c_str(),
+                                   [=](benchmark::State& st) {
+                                     with_threads(st, threads, [&](auto& s) { build(s, level, Threads::all); });
                                    })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();

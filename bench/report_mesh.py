@@ -86,14 +86,17 @@ def mesh_section(md, rows, isas, verdict_cell):
     md.append("| triangles | call | 1 thread | 2 threads | 2 ÷ 1 |")
     md.append("|---|---|---|---|---|")
     for n in SIZES:
-        for call in ("place", "masks8"):
+        for call in ("place", "masks8", "build"):
             t1 = _ms(get(f"mesh/threads/1/{call}/{n}/real_time"))
             t2 = _ms(get(f"mesh/threads/2/{call}/{n}/real_time"))
-            md.append(f"| {n:,} | {'place' if call == 'place' else 'specular_masks, 8 lights'} | {_fmt(t1)} | "
+            label = {"place": "place", "masks8": "specular_masks, 8 lights", "build": "`Mesh::build`"}[call]
+            md.append(f"| {n:,} | {label} | {_fmt(t1)} | "
                       f"{_fmt(t2)} | {f'{t1 / t2:.2f}×' if t1 and t2 else '–'} |")
     md.append("")
 
     md.append("### `Mesh::build` and memory\n")
+    md.append("On the calling thread (`Threads::all` on two threads: the table above; docs/mesh.md §2, "
+              "\"Pieces\").\n")
     md.append("| triangles | build | per triangle | clusters | bytes per triangle |")
     md.append("|---|---|---|---|---|")
     for n in SIZES:

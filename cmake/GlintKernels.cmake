@@ -33,6 +33,7 @@ add_library(glint STATIC
   src/ranked_ids.cpp
   src/scan_blocks.cpp
   kernels/reference/mesh.cpp
+  src/mesh_clusters.cpp
   src/mesh_build.cpp
   src/mesh_query.cpp
   dispatch/select.cpp

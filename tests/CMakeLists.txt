@@ -6,12 +6,14 @@ set(GLINT_TEST_FILES
   test_formulas test_methods test_contract test_dispatch test_oracle test_guarantees test_bunny
   test_prepared test_placement test_index test_index_scan test_margins test_mesh test_mesh_contract test_mesh_bounds
   test_mesh_threads test_margin_enclosures test_safe_enclosure test_cone_enclosure
-  test_spot_enclosure test_beyond_enclosure test_rim_region test_cube_map test_scan_blocks test_spot_reach test_corner_table)
+  test_spot_enclosure test_beyond_enclosure test_rim_region test_cube_map test_scan_blocks test_spot_reach test_corner_table
+  test_mesh_clusters)
 add_executable(glint_tests main.cpp)
 foreach(t IN LISTS GLINT_TEST_FILES)
   target_sources(glint_tests PRIVATE ${t}.cpp)
 endforeach()
-target_link_libraries(glint_tests PRIVATE glint::glint glint_scene doctest::doctest)
+# (meshoptimizer: tests/test_mesh_clusters.cpp calls it to check the clusters.)
+target_link_libraries(glint_tests PRIVATE glint::glint glint_scene doctest::doctest meshoptimizer::meshoptimizer)
 target_include_directories(glint_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 # Expected values computed here must round as the library does: the same
 # flags (on AArch64, GCC would otherwise contract a*b+c into FMA).
@@ -21,13 +23,13 @@ foreach(t IN LISTS GLINT_TEST_FILES)
   add_test(NAME ${t} COMMAND glint_tests --source-file=*${t}.cpp --no-intro=true)
 endforeach()
 # Run under ThreadSanitizer in CI (the tests whose label is `threads`): the
-# Mesh's threads, and the index's threaded build, its corner table's
+# Mesh's threads and its threaded build, and the index's threaded build, its corner table's
 # segments and its culled scan's plan (oneTBB; one test case each, also part
 # of test_index, test_corner_table and test_scan_blocks).
 add_test(NAME test_index_threads COMMAND glint_tests "--test-case=index: a threaded build*" --no-intro=true)
 add_test(NAME test_corner_table_threads COMMAND glint_tests "--test-case=corner table: segments*" --no-intro=true)
 add_test(NAME test_scan_blocks_threads COMMAND glint_tests "--test-case=scan blocks: Threads::all*" --no-intro=true)
-set_tests_properties(test_mesh_threads test_index_threads test_corner_table_threads test_scan_blocks_threads
+set_tests_properties(test_mesh_threads test_mesh_clusters test_index_threads test_corner_table_threads test_scan_blocks_threads
                      PROPERTIES LABELS threads)
 # The longest tests first under ctest -j, before ctest has timings of its own
 # (a fresh build, as in CI): they bound the wall time, most of all emulated.

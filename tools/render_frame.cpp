@@ -31,7 +31,7 @@ std::vector<ShininessGroup> build_groups(const Mesh& mesh, const std::vector<flo
       indices.push_back(local[v]);
     }
     for (std::size_t i = 3 * std::size_t(first); i < 3 * std::size_t(end); ++i) local[mesh.indices[i]] = ~0u;
-    ShininessGroup g{shininess[first], first, end - first, glint::Mesh::build(positions, normals, indices)};
+    ShininessGroup g{shininess[first], first, end - first, glint::Mesh::build(positions, normals, indices, glint::Threads::all)};
     g.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     seconds += g.build_seconds;
     groups.push_back(std::move(g));

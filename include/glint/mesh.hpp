@@ -106,8 +106,11 @@ class Mesh {
   // indices.size() is not a multiple of 3, std::out_of_range for an index >=
   // positions.size(), std::length_error for 2^32 or more triangles or
   // vertices. Copies what it needs: the spans may be released afterwards.
+  // Threads::all clusters the mesh's pieces (of at most 2^17 triangles:
+  // docs/mesh.md §2) and bounds its clusters on oneTBB's workers; the mesh
+  // is exactly the one Threads::calling builds.
   static Mesh build(std::span<const glm::vec3> positions, std::span<const glm::vec3> normals,
-                    std::span<const std::uint32_t> indices);
+                    std::span<const std::uint32_t> indices, Threads threads = Threads::calling);
 
   std::size_t size() const noexcept;  // triangles
   bool empty() const noexcept { return size() == 0; }

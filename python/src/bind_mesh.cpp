@@ -107,13 +107,14 @@ std::vector<Spot> spots_arg(py::handle shininess, py::handle cutoff, const char*
   return spots;
 }
 
-Mesh build_mesh(py::handle positions, py::handle normals, py::handle indices) {
+Mesh build_mesh(py::handle positions, py::handle normals, py::handle indices, py::handle threads) {
   constexpr const char* who = "glint.Mesh.build";
   const Points p = points_arg(positions, who, "positions");
   const Points n = points_arg(normals, who, "normals");
   const Indices i = indices_arg(indices, who);
+  const Threads t = threads_arg(threads, who);
   py::gil_scoped_release nogil;
-  return Mesh::build(p.points, n.points, i.indices);
+  return Mesh::build(p.points, n.points, i.indices, t);
 }
 
 py::array mesh_place(const Mesh& mesh, py::handle light, py::handle eye, double shininess, double cutoff,
@@ -215,14 +216,17 @@ eye inside a triangle's ball, a light opposite the eye) keeps the bit 1 /
 gives Placement.outside_crossing. Every ISA and both Threads give the same
 bytes. Safe to query from many threads at once.)");
   mesh.def(py::init<>(), "An empty mesh (len 0): every query returns an empty array.")
-      .def_static("build", &build_mesh, py::arg("positions"), py::arg("normals"), py::arg("indices"),
-                  R"(build(positions, normals, indices) -> glint.Mesh
+      .def_static("build", &build_mesh, py::arg("positions"), py::arg("normals"), py::arg("indices"), py::kw_only(),
+                  py::arg("threads") = threads_object(Threads::calling),
+                  R"(build(positions, normals, indices, *, threads=Threads.calling) -> glint.Mesh
 
 positions, normals -- (v, 3) real arrays, one vertex normal per position (any
                       length); read in place when C-ordered float32, else
                       converted.
 indices            -- (t, 3) or (3t,) of any integer dtype: triangle t has
                       corners positions[indices[t]].
+threads            -- Threads.calling (default) or Threads.all (oneTBB's
+                      workers too); the mesh is the same either way.
 Raises ValueError (normals and positions differ in count, 3t not a multiple
 of 3, bad shapes), IndexError (an index negative or >= v), OverflowError
 (2^32 or more vertices or triangles), TypeError (not real numbers).)")

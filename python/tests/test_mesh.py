@@ -1,5 +1,5 @@
 """glint.Mesh against the C++ glint::Mesh, byte for byte, on every ISA of this
-build and CPU: build (size, memory, clusters, cluster order), place,
+build and CPU: build (size, memory, clusters, cluster order; Threads both ways), place,
 specular_masks and cluster_masks, for the bunny, a height field, a triangle
 soup with hostile vertices, a mesh smaller than one block and an empty one;
 64 lights of every kind (and a 65th, refused), eyes local, distant, hostile
@@ -123,16 +123,17 @@ def test_build_and_clusters(meshes, name, isa):
     glint.force_isa(isa)
     case = meshes[name]
     info = [int(x) for x in out(case, isa, "mesh.txt").read_text().split()]
-    for layout, p, n, f in build_layouts(case):
-        mesh = glint.Mesh.build(p, n, f)
-        what = f"{isa} {name} from {layout}"
-        assert [len(mesh), mesh.memory_bytes, mesh.cluster_count] == info, what
-        clusters, order = mesh.clusters, mesh.cluster_order
-        assert clusters.dtype == np.uint32 and clusters.shape == (mesh.cluster_count, 2), what
-        assert order.dtype == np.uint32 and order.shape == (len(mesh),), what
-        same_bytes(clusters, out(case, isa, "mesh.clusters.u32"), None, what)
-        same_bytes(order, out(case, isa, "mesh.order.u32"), None, what)
-        assert np.array_equal(np.sort(order), np.arange(len(mesh))), what
+    for k, (layout, p, n, f) in enumerate(build_layouts(case)):
+        for t in THREADS:  # (the C++ reference builds on the calling thread)
+            mesh = glint.Mesh.build(p, n, f, threads=t if k % 2 else t.name)
+            what = f"{isa} {name} from {layout}, {t.name}"
+            assert [len(mesh), mesh.memory_bytes, mesh.cluster_count] == info, what
+            clusters, order = mesh.clusters, mesh.cluster_order
+            assert clusters.dtype == np.uint32 and clusters.shape == (mesh.cluster_count, 2), what
+            assert order.dtype == np.uint32 and order.shape == (len(mesh),), what
+            same_bytes(clusters, out(case, isa, "mesh.clusters.u32"), None, what)
+            same_bytes(order, out(case, isa, "mesh.order.u32"), None, what)
+            assert np.array_equal(np.sort(order), np.arange(len(mesh))), what
 
 
 @pytest.mark.parametrize("isa", ISAS)

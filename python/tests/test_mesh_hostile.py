@@ -45,6 +45,9 @@ BAD_BUILD = [
     (dict(indices=FACES.astype(np.int64) + 2**32), IndexError, "does not fit in 32 bits"),
     (dict(indices=np.full((2, 3), len(POSITIONS), np.uint32)), IndexError, "glint::Mesh::build: index"),
     (dict(indices=[[0, 1, 2], [0, 1]]), ValueError, ""),  # numpy: ragged
+    (dict(threads="some"), ValueError, "'some' is not one of calling, all"),
+    (dict(threads=2), ValueError, "is not a glint.Threads value"),
+    (dict(threads=None), TypeError, "must be a glint.Threads"),
 ]
 
 
@@ -129,6 +132,8 @@ def test_masks_refuse_spots(query):
 
 
 def test_threads_is_keyword_only():
+    with pytest.raises(TypeError):
+        glint.Mesh.build(POSITIONS, NORMALS, FACES, glint.Threads.all)
     with pytest.raises(TypeError):
         MESH.place(LIGHT, EYE, 32.0, 1 / 255, glint.Threads.all)
     with pytest.raises(TypeError):

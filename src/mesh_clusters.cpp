@@ -1,0 +1,215 @@
+// Mesh::build's clusters (src/mesh_clusters.hpp; docs/mesh.md §2, "Clusters").
+#include "mesh_clusters.hpp"
+
+#include <meshoptimizer.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+#include <glm/common.hpp>
+
+#include "kernels/mesh_layout.hpp"
+#include "parallel_ranges.hpp"
+
+namespace glint::detail {
+namespace {
+
+// meshopt_buildMeshlets' vertex limit per cluster (its maximum is 255): three
+// per triangle, so that meshes whose triangles share no vertex (STL files,
+// flat-shaded exports) still fill clusters of 64 triangles; a connected grid
+// patch of 64 triangles needs about 45.
+constexpr std::size_t kMaxClusterVertices = 3 * mesh::max_cluster_triangles;
+// meshopt's weight of its triangles' face-normal cone against compactness.
+constexpr float kConeWeight = 0.5f;
+
+// f(begin, end) over [0, n): on the calling thread, or one item at a time
+// on oneTBB's workers (an item here is a piece or a cut: milliseconds).
+template <class F>
+void each(std::size_t n, Threads threads, F&& f) {
+  if (threads == Threads::calling || n < 2) return f(std::size_t{0}, n);
+  parallel_ranges(n, 1, f);
+}
+
+// One piece's clusters: its triangles (ascending) with their vertices
+// numbered in order of first use, given to meshopt, whose clusters name each
+// triangle by its three local vertices; the triangle is found again among
+// those whose first corner is that vertex.
+MeshClusters cluster_piece(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                           const std::vector<std::uint32_t>& tris) {
+  const std::size_t m = tris.size(), corners = 3 * m;
+  // Local numbers from an open-addressing table of (vertex + 1, number),
+  // at most half full: sized for the mesh's vertices per corner (a welded
+  // mesh has about one per six corners, a soup one per corner), doubled and
+  // started again should the piece use more.
+  const double per_corner = std::min(1.0, double(positions.size()) / double(indices.size()));
+  std::size_t slots = std::bit_ceil(std::max<std::size_t>(1024, std::size_t(2.5 * per_corner * double(corners))));
+  std::vector<std::uint64_t> table;
+  std::vector<std::uint32_t> local(corners);
+  std::vector<glm::vec3> local_positions;
+  for (bool full = true; full;) {
+    full = false;
+    table.assign(slots, 0);
+    local_positions.clear();
+    const int shift = 64 - std::countr_zero(slots);
+    for (std::size_t i = 0; i < corners; ++i) {
+      const std::uint32_t v = indices[3 * std::size_t(tris[i / 3]) + i % 3];
+      std::size_t s = std::size_t((std::uint64_t(v) * 0x9E3779B97F4A7C15ull) >> shift);
+      while (table[s] != 0 && std::uint32_t(table[s]) != v + 1) s = (s + 1) & (slots - 1);
+      if (table[s] == 0) {
+        if (2 * (local_positions.size() + 1) > slots) {
+          full = true, slots *= 2;
+          break;
+        }
+        table[s] = std::uint64_t(local_positions.size()) << 32 | (v + 1);
+        local_positions.push_back(positions[v]);
+      }
+      local[i] = std::uint32_t(table[s] >> 32);
+    }
+  }
+  table = {};
+  const std::size_t vertices = local_positions.size();
+
+  const std::size_t bound = meshopt_buildMeshletsBound(corners, kMaxClusterVertices, mesh::max_cluster_triangles);
+  std::vector<meshopt_Meshlet> lets(bound);
+  // (Written by meshopt before they are read: not zero-filled.)
+  const auto let_vertices = std::make_unique_for_overwrite<unsigned[]>(bound * kMaxClusterVertices);
+  const auto let_triangles = std::make_unique_for_overwrite<unsigned char[]>(bound * mesh::max_cluster_triangles * 3);
+  lets.resize(meshopt_buildMeshlets(lets.data(), let_vertices.get(), let_triangles.get(), local.data(), corners,
+                                    &local_positions[0].x, vertices, sizeof(glm::vec3), kMaxClusterVertices,
+                                    mesh::max_cluster_triangles, kConeWeight));
+
+  // The piece's triangles by first corner (compressed rows), to find each one.
+  std::vector<std::uint32_t> row(vertices + 1, 0), by_first(m);
+  for (std::size_t j = 0; j < m; ++j) ++row[local[3 * j] + 1];
+  for (std::size_t v = 0; v < vertices; ++v) row[v + 1] += row[v];
+  {
+    std::vector<std::uint32_t> next(row.begin(), row.end() - 1);
+    for (std::size_t j = 0; j < m; ++j) by_first[next[local[3 * j]]++] = std::uint32_t(j);
+  }
+  std::vector<std::uint8_t> taken(m, 0);
+  MeshClusters out;
+  out.order.reserve(m);
+  out.first.reserve(lets.size() + 1);
+  out.first.push_back(0);
+  for (const meshopt_Meshlet& let : lets) {
+    for (std::size_t i = 0; i < let.triangle_count; ++i) {
+      const unsigned char* corner = &let_triangles[let.triangle_offset + 3 * i];
+      const std::uint32_t a = let_vertices[let.vertex_offset + corner[0]],
+                          b = let_vertices[let.vertex_offset + corner[1]],
+                          c = let_vertices[let.vertex_offset + corner[2]];
+      for (std::uint32_t r = row[a]; r < row[a + 1]; ++r) {
+        const std::uint32_t j = by_first[r];
+        if (!taken[j] && local[3 * j + 1] == b && local[3 * j + 2] == c) {
+          taken[j] = 1;
+          out.order.push_back(tris[j]);
+          break;
+        }
+      }
+    }
+    if (out.order.size() > out.first.back()) out.first.push_back(std::uint32_t(out.order.size()));
+  }
+  // meshopt emits every triangle once; should a future version not, the
+  // rest still gets clusters of its own, in order.
+  for (std::size_t j = 0; j < m; ++j)
+    if (!taken[j]) {
+      if (out.order.size() - out.first.back() == mesh::max_cluster_triangles)
+        out.first.push_back(std::uint32_t(out.order.size()));
+      out.order.push_back(tris[j]);
+    }
+  if (out.order.size() > out.first.back()) out.first.push_back(std::uint32_t(out.order.size()));
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::uint32_t>> cluster_pieces(std::span<const glm::vec3> positions,
+                                                       std::span<const std::uint32_t> indices,
+                                                       const std::vector<std::uint32_t>& good, Threads threads,
+                                                       std::size_t piece_limit) {
+  const std::size_t n = good.size();
+  piece_limit = std::max<std::size_t>(1, piece_limit);
+  if (n <= piece_limit) return {good};
+  // Three times each centroid (the cuts need only an order).
+  std::vector<glm::vec3> centroid(n);
+  each((n + 65535) / 65536, threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = 65536 * b; i < std::min(n, 65536 * e); ++i) {
+      const std::size_t t = good[i];
+      centroid[i] = positions[indices[3 * t]] + positions[indices[3 * t + 1]] + positions[indices[3 * t + 2]];
+    }
+  });
+  // Cut in rounds: each round halves every piece that is still too large
+  // (the halves stay where the piece was in `at`, so the pieces end in the
+  // order of the cuts' tree).
+  std::vector<std::uint32_t> at(n);
+  std::iota(at.begin(), at.end(), 0u);
+  struct Piece {
+    std::size_t begin, end;
+  };
+  std::vector<Piece> pieces{{0, n}};
+  for (bool cut = true; cut;) {
+    cut = false;
+    std::vector<Piece> next(2 * pieces.size(), Piece{0, 0});
+    each(pieces.size(), threads, [&](std::size_t b, std::size_t e) {
+      for (std::size_t p = b; p < e; ++p) {
+        const Piece piece = pieces[p];
+        if (piece.end - piece.begin <= piece_limit) {
+          next[2 * p] = piece;
+          continue;
+        }
+        glm::vec3 lo(INFINITY), hi(-INFINITY);
+        for (std::size_t i = piece.begin; i < piece.end; ++i)
+          lo = glm::min(lo, centroid[at[i]]), hi = glm::max(hi, centroid[at[i]]);
+        const glm::vec3 side = hi - lo;
+        const int axis = side.x >= side.y && side.x >= side.z ? 0 : side.y >= side.z ? 1 : 2;
+        // Ties by triangle: the cut is the same on every standard library.
+        const auto before = [&](std::uint32_t i, std::uint32_t j) {
+          const float a = centroid[i][axis], b = centroid[j][axis];
+          return a < b || (a == b && i < j);
+        };
+        const std::size_t middle = piece.begin + (piece.end - piece.begin) / 2;
+        std::nth_element(at.begin() + std::ptrdiff_t(piece.begin), at.begin() + std::ptrdiff_t(middle),
+                         at.begin() + std::ptrdiff_t(piece.end), before);
+        next[2 * p] = {piece.begin, middle};
+        next[2 * p + 1] = {middle, piece.end};
+      }
+    });
+    pieces.clear();
+    for (const Piece& piece : next)
+      if (piece.end > piece.begin) {
+        cut = cut || piece.end - piece.begin > piece_limit;
+        pieces.push_back(piece);
+      }
+  }
+  // Each piece's triangles in ascending order: a counting sort by piece.
+  std::vector<std::uint32_t> piece_of(n);
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+    for (std::size_t i = pieces[p].begin; i < pieces[p].end; ++i) piece_of[at[i]] = std::uint32_t(p);
+  std::vector<std::vector<std::uint32_t>> out(pieces.size());
+  for (std::size_t p = 0; p < pieces.size(); ++p) out[p].reserve(pieces[p].end - pieces[p].begin);
+  for (std::size_t i = 0; i < n; ++i) out[piece_of[i]].push_back(good[i]);
+  return out;
+}
+
+MeshClusters cluster_triangles(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
+                               const std::vector<std::uint32_t>& good, Threads threads, std::size_t piece_limit) {
+  MeshClusters out;
+  out.first.push_back(0);
+  if (good.empty()) return out;
+  const std::vector<std::vector<std::uint32_t>> pieces = cluster_pieces(positions, indices, good, threads, piece_limit);
+  std::vector<MeshClusters> parts(pieces.size());
+  each(pieces.size(), threads, [&](std::size_t b, std::size_t e) {
+    for (std::size_t p = b; p < e; ++p) parts[p] = cluster_piece(positions, indices, pieces[p]);
+  });
+  out.order.reserve(good.size());
+  for (const MeshClusters& part : parts) {
+    const std::uint32_t base = std::uint32_t(out.order.size());
+    out.order.insert(out.order.end(), part.order.begin(), part.order.end());
+    for (std::size_t k = 1; k < part.first.size(); ++k) out.first.push_back(base + part.first[k]);
+  }
+  return out;
+}
+
+}  // namespace glint::detail
