@@ -1,4 +1,5 @@
-// `arrays` float arrays of `count` entries in one zero-filled allocation,
+// `arrays` float arrays of `count` entries in one zero-filled allocation
+// (or one the caller fills),
 // each 64-byte aligned and padded to a multiple of 16 floats; and
 // AlignedArray<T>, a fixed-size uninitialised array for data written once.
 //
@@ -41,7 +42,14 @@ struct FreeAligned {
 class AlignedFloats {
  public:
   AlignedFloats() = default;
-  AlignedFloats(std::size_t arrays, std::size_t count) : arrays_(arrays) {
+  AlignedFloats(std::size_t arrays, std::size_t count) : AlignedFloats(arrays, count, Unfilled{}) {
+    if (bytes()) std::memset(data_.get(), 0, bytes());
+  }
+  // Not zero-filled, for a caller that writes every entry, the padding to
+  // stride() included (on threads of its own: the first touch of fresh
+  // memory is most of a fill's cost).
+  struct Unfilled {};
+  AlignedFloats(std::size_t arrays, std::size_t count, Unfilled) : arrays_(arrays) {
     constexpr std::size_t max = std::numeric_limits<std::size_t>::max();
     if (count > max - 15) throw std::length_error("glint: too many triangles");
     stride_ = (count + 15) / 16 * 16;
@@ -49,7 +57,6 @@ class AlignedFloats {
     const std::size_t bytes = stride_ * arrays * sizeof(float);
     if (bytes == 0) return;
     data_.reset(static_cast<float*>(allocate_aligned(bytes)));
-    std::memset(data_.get(), 0, bytes);
   }
   AlignedFloats clone() const {
     AlignedFloats c(arrays_, stride_);
@@ -59,6 +66,7 @@ class AlignedFloats {
   float* operator[](std::size_t array) const noexcept { return data_.get() + array * stride_; }
   std::size_t bytes() const noexcept { return stride_ * arrays_ * sizeof(float); }
   std::size_t arrays() const noexcept { return arrays_; }
+  std::size_t stride() const noexcept { return stride_; }  // entries per array
 
  private:
   std::unique_ptr<float, FreeAligned> data_;

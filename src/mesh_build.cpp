@@ -98,7 +98,9 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
     slots += Data::padded(size);
   }
   d.order = std::move(clusters.order);
-  d.triangle = detail::AlignedFloats(Data::kTriangleArrays, slots);
+  // (Every entry written below, padding lanes too, by the threads that
+  // write the clusters.)
+  d.triangle = detail::AlignedFloats(Data::kTriangleArrays, slots, detail::AlignedFloats::Unfilled{});
   d.cluster = detail::AlignedFloats(Data::kClusterArrays, d.padded_clusters());
 
   // Each cluster's bounds and its triangles' are its own: with Threads::all
@@ -127,7 +129,8 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
         for (int e = 0; e < 3; ++e) tri[Data::kCapAxis + e][s] = cap.axis[e];
         tri[Data::kCap][s] = std::sqrt(cap.limit2);
         if (!bounded) {
-          tri[Data::kRadius][s] = INFINITY;  // centroid stays 0: the ball bounds nothing
+          for (int e = 0; e < 3; ++e) tri[Data::kCentroid + e][s] = 0.0f;
+          tri[Data::kRadius][s] = INFINITY;  // the ball bounds nothing
           continue;
         }
         const dvec3 p[3] = {dvec3(positions[indices[3 * t]]), dvec3(positions[indices[3 * t + 1]]),
@@ -145,7 +148,11 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
         tri[Data::kRadius][s] = round_up(r * (1.0 + 0x1p-40));
         for (int corner = 0; corner < 3; ++corner) axis_sum += unit(normals[indices[3 * t + corner]]);
       }
-      // Padding lanes keep zero normals (hostile) and a zero ball.
+      // Padding lanes: zero normals (hostile) and a zero ball. (And after the
+      // last cluster, the arrays' own padding to their stride.)
+      const std::size_t pad_end = k + 1 == d.ranges.size() ? tri.stride() : d.slot[k] + Data::padded(members.size());
+      for (std::size_t a = 0; a < Data::kTriangleArrays; ++a)
+        std::fill(tri[a] + d.slot[k] + members.size(), tri[a] + pad_end, 0.0f);
       if (!bounded || !(glm::length(axis_sum) > 0.0)) {
         clu[Data::kBallRadius][k] = INFINITY;
         clu[Data::kCos][k] = -1.0f;

@@ -7,7 +7,6 @@
 #include <bit>
 #include <cmath>
 #include <memory>
-#include <numeric>
 
 #include <glm/common.hpp>
 
@@ -132,19 +131,24 @@ std::vector<std::vector<std::uint32_t>> cluster_pieces(std::span<const glm::vec3
   const std::size_t n = good.size();
   piece_limit = std::max<std::size_t>(1, piece_limit);
   if (n <= piece_limit) return {good};
-  // Three times each centroid (the cuts need only an order).
-  std::vector<glm::vec3> centroid(n);
+  // Each triangle as three times its centroid (the cuts need only an order)
+  // and its place in `good`, together, so that the cuts read and move them
+  // in place.
+  struct Point {
+    glm::vec3 c;
+    std::uint32_t i;
+  };
+  std::vector<Point> points(n);
   each((n + 65535) / 65536, threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = 65536 * b; i < std::min(n, 65536 * e); ++i) {
       const std::size_t t = good[i];
-      centroid[i] = positions[indices[3 * t]] + positions[indices[3 * t + 1]] + positions[indices[3 * t + 2]];
+      points[i] = {positions[indices[3 * t]] + positions[indices[3 * t + 1]] + positions[indices[3 * t + 2]],
+                   std::uint32_t(i)};
     }
   });
   // Cut in rounds: each round halves every piece that is still too large
-  // (the halves stay where the piece was in `at`, so the pieces end in the
-  // order of the cuts' tree).
-  std::vector<std::uint32_t> at(n);
-  std::iota(at.begin(), at.end(), 0u);
+  // (the halves stay where the piece was in `points`, so the pieces end in
+  // the order of the cuts' tree).
   struct Piece {
     std::size_t begin, end;
   };
@@ -160,18 +164,16 @@ std::vector<std::vector<std::uint32_t>> cluster_pieces(std::span<const glm::vec3
           continue;
         }
         glm::vec3 lo(INFINITY), hi(-INFINITY);
-        for (std::size_t i = piece.begin; i < piece.end; ++i)
-          lo = glm::min(lo, centroid[at[i]]), hi = glm::max(hi, centroid[at[i]]);
+        for (std::size_t k = piece.begin; k < piece.end; ++k) lo = glm::min(lo, points[k].c), hi = glm::max(hi, points[k].c);
         const glm::vec3 side = hi - lo;
         const int axis = side.x >= side.y && side.x >= side.z ? 0 : side.y >= side.z ? 1 : 2;
         // Ties by triangle: the cut is the same on every standard library.
-        const auto before = [&](std::uint32_t i, std::uint32_t j) {
-          const float a = centroid[i][axis], b = centroid[j][axis];
-          return a < b || (a == b && i < j);
+        const auto before = [axis](const Point& u, const Point& v) {
+          return u.c[axis] < v.c[axis] || (u.c[axis] == v.c[axis] && u.i < v.i);
         };
         const std::size_t middle = piece.begin + (piece.end - piece.begin) / 2;
-        std::nth_element(at.begin() + std::ptrdiff_t(piece.begin), at.begin() + std::ptrdiff_t(middle),
-                         at.begin() + std::ptrdiff_t(piece.end), before);
+        std::nth_element(points.begin() + std::ptrdiff_t(piece.begin), points.begin() + std::ptrdiff_t(middle),
+                         points.begin() + std::ptrdiff_t(piece.end), before);
         next[2 * p] = {piece.begin, middle};
         next[2 * p + 1] = {middle, piece.end};
       }
@@ -186,7 +188,8 @@ std::vector<std::vector<std::uint32_t>> cluster_pieces(std::span<const glm::vec3
   // Each piece's triangles in ascending order: a counting sort by piece.
   std::vector<std::uint32_t> piece_of(n);
   for (std::size_t p = 0; p < pieces.size(); ++p)
-    for (std::size_t i = pieces[p].begin; i < pieces[p].end; ++i) piece_of[at[i]] = std::uint32_t(p);
+    for (std::size_t k = pieces[p].begin; k < pieces[p].end; ++k) piece_of[points[k].i] = std::uint32_t(p);
+  points = {};
   std::vector<std::vector<std::uint32_t>> out(pieces.size());
   for (std::size_t p = 0; p < pieces.size(); ++p) out[p].reserve(pieces[p].end - pieces[p].begin);
   for (std::size_t i = 0; i < n; ++i) out[piece_of[i]].push_back(good[i]);
