@@ -199,3 +199,49 @@ TEST_CASE("mesh clusters: Threads::all builds exactly the Mesh the calling threa
   CHECK(std::memcmp(da->triangle[0], db->triangle[0], da->triangle.bytes()) == 0);
   CHECK(std::memcmp(da->cluster[0], db->cluster[0], da->cluster.bytes()) == 0);
 }
+
+TEST_CASE("mesh clusters: padding lanes and hostile triangles' centroids are zero, on memory used before") {
+  // The triangle arrays are not zero-filled when allocated: the bounds pass
+  // writes every entry. Memory that held other bytes (freed just before, so
+  // that the allocator hands it out again) must not show through.
+  SceneMesh m = glint::test::scene_bunny();
+  for (std::size_t t = 3; t < m.triangles(); t += 101) {
+    const auto v = std::uint32_t(m.positions.size());
+    m.positions.push_back(m.positions[m.indices[3 * t]]);
+    m.normals.push_back(glm::vec3(0.0f));  // a zero normal: hostile
+    m.indices[3 * t] = v;
+  }
+  const Mesh first = Mesh::build(m.positions, m.normals, m.indices);
+  const std::size_t bytes = glint::detail::MeshAccess::data(first)->triangle.bytes();
+  for (Threads threads : {Threads::calling, Threads::all}) {
+    {
+      void* junk = std::aligned_alloc(64, bytes);
+      REQUIRE(junk);
+      std::memset(junk, 0xFF, bytes);  // NaN in every float
+      std::free(junk);
+    }
+    const Mesh mesh = Mesh::build(m.positions, m.normals, m.indices, threads);
+    const auto* d = glint::detail::MeshAccess::data(mesh);
+    REQUIRE(d->triangle.bytes() == bytes);
+    std::vector<bool> used(d->triangle.stride(), false), hostile(d->triangle.stride(), false);
+    for (std::size_t k = 0; k < mesh.cluster_count(); ++k)
+      for (std::uint32_t i = 0; i < d->ranges[k].count; ++i) {
+        used[d->slot[k] + i] = true;
+        const std::uint32_t t = d->order[d->ranges[k].first + i];
+        for (int c = 0; c < 3; ++c) hostile[d->slot[k] + i] = hostile[d->slot[k] + i] || m.normals[m.indices[3 * t + c]] == glm::vec3(0.0f);
+      }
+    std::size_t pads = 0, hostiles = 0;
+    for (std::size_t s = 0; s < used.size(); ++s) {
+      if (!used[s]) {
+        ++pads;
+        for (std::size_t a = 0; a < Mesh::Data::kTriangleArrays; ++a) CHECK(d->triangle[a][s] == 0.0f);
+      } else if (hostile[s]) {
+        ++hostiles;
+        for (int e = 0; e < 3; ++e) CHECK(d->triangle[Mesh::Data::kCentroid + e][s] == 0.0f);
+      }
+    }
+    CHECK(pads > 0);
+    CHECK(hostiles > 0);
+    CHECK(std::memcmp(d->triangle[0], glint::detail::MeshAccess::data(first)->triangle[0], bytes) == 0);
+  }
+}
