@@ -66,13 +66,13 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
 
   const std::size_t n = indices.size() / 3;
   std::vector<std::uint32_t> good, hostile;
-  for (std::uint32_t t = 0; t < n; ++t) {
+  for (std::size_t t = 0; t < n; ++t) {  // (3 * t in size_t: t may pass 2^32 / 3)
     bool ok = true;
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t v = indices[3 * t + k];
       ok = ok && usable_position(positions[v]) && usable_normal(normals[v]);
     }
-    (ok ? good : hostile).push_back(t);
+    (ok ? good : hostile).push_back(std::uint32_t(t));
   }
   // Clusters: meshoptimizer's of the good triangles, then the hostile ones
   // in clusters of their own, in order.
@@ -114,7 +114,7 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
       dvec3 axis_sum(0.0);
       glm::vec3 lo(INFINITY), hi(-INFINITY);
       for (std::size_t i = 0; i < members.size(); ++i) {
-        const std::uint32_t t = members[i];
+        const std::size_t t = members[i];
         const std::size_t s = d.slot[k] + i;
         // Normalized once here, as every kernel's analyse() would each frame
         // (the same function, so the same floats); NaN where it fails.
@@ -162,7 +162,7 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
       // The ball: about the box's centre, through the farthest corner.
       const glm::vec3 centre((dvec3(lo) + dvec3(hi)) * 0.5);
       double radius = 0.0;
-      for (std::uint32_t t : members)
+      for (const std::size_t t : members)
         for (int corner = 0; corner < 3; ++corner)
           radius = std::max(radius, glm::length(dvec3(positions[indices[3 * t + corner]]) - dvec3(centre)));
       // The cone: about the normalized mean of the unit normals, through the
@@ -170,7 +170,7 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
       const glm::vec3 axis(glm::normalize(axis_sum));
       const dvec3 stored_axis = unit(axis);
       double chord = 0.0;
-      for (std::uint32_t t : members)
+      for (const std::size_t t : members)
         for (int corner = 0; corner < 3; ++corner)
           chord = std::max(chord, glm::length(stored_axis - unit(normals[indices[3 * t + corner]])));
       const double theta = chord_angle(chord) + 0x1p-30;  // past double's error of the angle

@@ -32,43 +32,41 @@ void each(std::size_t n, Threads threads, F&& f) {
   parallel_ranges(n, 1, f);
 }
 
-// One piece's clusters: its triangles (ascending) with their vertices
-// numbered in order of first use, given to meshopt, whose clusters name each
+// One piece's clusters: its triangles (ascending) with the vertices they
+// use numbered 0, 1, ... in ascending order, given to meshopt, whose clusters name each
 // triangle by its three local vertices; the triangle is found again among
 // those whose first corner is that vertex.
 MeshClusters cluster_piece(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
                            const std::vector<std::uint32_t>& tris) {
   const std::size_t m = tris.size(), corners = 3 * m;
-  // Local numbers from an open-addressing table of (vertex + 1, number),
-  // at most half full: sized for the mesh's vertices per corner (a welded
-  // mesh has about one per six corners, a soup one per corner), doubled and
-  // started again should the piece use more.
-  const double per_corner = std::min(1.0, double(positions.size()) / double(indices.size()));
-  std::size_t slots = std::bit_ceil(std::max<std::size_t>(1024, std::size_t(2.5 * per_corner * double(corners))));
-  std::vector<std::uint64_t> table;
+  // Local numbers in ascending order of the mesh's vertex numbers: the
+  // corners as (vertex, corner) keys, radix-sorted by vertex, 11 bits a pass
+  // (as many passes as the mesh's vertex numbers need). Linear in the corners
+  // whatever the numbers are; a hash table here (the first version) let
+  // crafted vertex numbers collide into one probe run, quadratic: 50 s for
+  // one piece of 2^17 triangles.
+  std::vector<std::uint64_t> keys(corners), sorted(corners);
+  for (std::size_t i = 0; i < corners; ++i)
+    keys[i] = std::uint64_t(indices[3 * std::size_t(tris[i / 3]) + i % 3]) << 32 | i;
+  constexpr int kDigit = 11;
+  const int bits = std::bit_width(std::uint32_t(positions.size() - 1));
+  for (int shift = 32; shift < 32 + bits; shift += kDigit) {
+    std::vector<std::uint32_t> start((std::size_t{1} << kDigit) + 1, 0);
+    for (const std::uint64_t k : keys) ++start[(k >> shift & ((1u << kDigit) - 1)) + 1];
+    for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+    for (const std::uint64_t k : keys) sorted[start[k >> shift & ((1u << kDigit) - 1)]++] = k;
+    keys.swap(sorted);
+  }
+  sorted = {};
   std::vector<std::uint32_t> local(corners);
   std::vector<glm::vec3> local_positions;
-  for (bool full = true; full;) {
-    full = false;
-    table.assign(slots, 0);
-    local_positions.clear();
-    const int shift = 64 - std::countr_zero(slots);
-    for (std::size_t i = 0; i < corners; ++i) {
-      const std::uint32_t v = indices[3 * std::size_t(tris[i / 3]) + i % 3];
-      std::size_t s = std::size_t((std::uint64_t(v) * 0x9E3779B97F4A7C15ull) >> shift);
-      while (table[s] != 0 && std::uint32_t(table[s]) != v + 1) s = (s + 1) & (slots - 1);
-      if (table[s] == 0) {
-        if (2 * (local_positions.size() + 1) > slots) {
-          full = true, slots *= 2;
-          break;
-        }
-        table[s] = std::uint64_t(local_positions.size()) << 32 | (v + 1);
-        local_positions.push_back(positions[v]);
-      }
-      local[i] = std::uint32_t(table[s] >> 32);
-    }
+  local_positions.reserve(m);  // (a welded mesh has about half as many vertices as triangles)
+  for (std::size_t j = 0; j < corners; ++j) {
+    const std::uint32_t v = std::uint32_t(keys[j] >> 32);
+    if (j == 0 || v != std::uint32_t(keys[j - 1] >> 32)) local_positions.push_back(positions[v]);
+    local[std::uint32_t(keys[j])] = std::uint32_t(local_positions.size() - 1);
   }
-  table = {};
+  keys = {};
   const std::size_t vertices = local_positions.size();
 
   const std::size_t bound = meshopt_buildMeshletsBound(corners, kMaxClusterVertices, mesh::max_cluster_triangles);

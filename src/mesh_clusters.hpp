@@ -29,9 +29,10 @@ struct MeshClusters {
 // (ascending; their corners' positions finite and within ±2^60), every one
 // of them once: meshopt_buildMeshlets on each piece, in piece order. A
 // piece's triangles keep their ascending order, and the vertices they use
-// are renumbered in order of first use (which changes none of meshopt's
-// choices), so a mesh of one piece gets exactly meshopt's clusters of the
-// whole mesh.
+// are renumbered 0, 1, ... in ascending order (which changes none of
+// meshopt's choices: they depend on the triangles' order, never on vertex
+// numbers), so a mesh of one piece gets exactly meshopt's clusters of the
+// whole mesh. Linear in the piece's triangles, whatever the vertex numbers.
 // (`piece_limit` other than kClusterPieceTriangles: the tests' small pieces.)
 MeshClusters cluster_triangles(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
                                const std::vector<std::uint32_t>& good, Threads threads,

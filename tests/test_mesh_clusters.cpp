@@ -8,8 +8,11 @@
 
 #include <meshoptimizer.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -146,6 +149,71 @@ TEST_CASE("mesh clusters: pieces are spatial halves of at most the limit, every 
   }
 }
 
+TEST_CASE("mesh clusters: pieces of triangles with one centroid are runs in triangle order") {
+  // Every centroid the same: the cuts fall back on the triangles' order
+  // alone, on every standard library.
+  SceneMesh m{"one centroid", {}, {}, {}};
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  m.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  const std::uint32_t rotations[3][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}};
+  for (std::uint32_t t = 0; t < 3001; ++t) m.indices.insert(m.indices.end(), rotations[t % 3], rotations[t % 3] + 3);
+  const std::vector<std::uint32_t> good = every_triangle(m);
+  for (std::size_t limit : {std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
+    CAPTURE(limit);
+    const auto pieces = cluster_pieces(m.positions, m.indices, good, Threads::all, limit);
+    std::uint32_t next = 0;
+    for (const auto& p : pieces) {
+      REQUIRE(!p.empty());
+      CHECK(p.front() == next);
+      CHECK(p.back() == next + p.size() - 1);
+      next += std::uint32_t(p.size());
+    }
+    CHECK(next == good.size());
+  }
+}
+
+TEST_CASE("mesh clusters: vertex numbers spread over a large vertex array, and crafted ones") {
+  // A soup whose corners use vertex numbers (1) a random sample of a vertex
+  // array 40 times larger, the largest number in use, and (2) numbers that
+  // all land in an 8,192-slot window of the first version's hash table
+  // (multiplicative, linear probing: one probe run, quadratic; 2.6 s for
+  // this soup, against 0.08 s for sequential numbers).
+  const std::size_t m = small_run() ? 4096 : 32768, corners = 3 * m;
+  std::mt19937_64 rng(23);
+  for (int kind = 0; kind < 2; ++kind) {
+    CAPTURE(kind);
+    std::vector<std::uint32_t> ids;
+    if (kind == 0) {
+      std::uniform_int_distribution<std::uint32_t> pick(0, std::uint32_t(40 * corners - 1));
+      std::vector<bool> used(40 * corners, false);
+      used.back() = true, ids.push_back(std::uint32_t(40 * corners - 1));
+      while (ids.size() < corners) {
+        const std::uint32_t v = pick(rng);
+        if (!used[v]) used[v] = true, ids.push_back(v);
+      }
+    } else {
+      // (Its slots for this soup: 2.5 per corner, to a power of two.)
+      const int slot_bits = std::bit_width(std::size_t(2.5 * double(corners)) - 1);
+      for (std::uint64_t v = 0; ids.size() < corners; ++v)
+        if (((v * 0x9E3779B97F4A7C15ull) >> (64 - slot_bits)) < 8192) ids.push_back(std::uint32_t(v));
+    }
+    std::shuffle(ids.begin(), ids.end(), rng);
+    const std::uint32_t largest = *std::max_element(ids.begin(), ids.end());
+    SceneMesh s{"spread vertex numbers", std::vector<glm::vec3>(largest + 1, glm::vec3(0.0f)),
+                std::vector<glm::vec3>(largest + 1, glm::vec3(0.0f, 0.0f, 1.0f)), ids};
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (std::size_t t = 0; t < m; ++t) {
+      const glm::vec3 c(u(rng), u(rng), u(rng));
+      for (int k = 0; k < 3; ++k) s.positions[ids[3 * t + k]] = c + 0.001f * glm::vec3(k == 0, k == 1, k == 2);
+    }
+    const std::vector<std::uint32_t> good = every_triangle(s);
+    const MeshClusters expected = meshopt_clusters(s, good);
+    const MeshClusters got = cluster_triangles(s.positions, s.indices, good, Threads::calling);
+    CHECK(got.order == expected.order);
+    CHECK(got.first == expected.first);
+  }
+}
+
 TEST_CASE("mesh clusters: each piece's clusters are meshoptimizer's of that piece") {
   const SceneMesh m = mixed_mesh();
   const std::vector<std::uint32_t> good = every_triangle(m);
@@ -198,12 +266,28 @@ TEST_CASE("mesh clusters: Threads::all builds exactly the Mesh the calling threa
   REQUIRE(da->cluster.bytes() == db->cluster.bytes());
   CHECK(std::memcmp(da->triangle[0], db->triangle[0], da->triangle.bytes()) == 0);
   CHECK(std::memcmp(da->cluster[0], db->cluster[0], da->cluster.bytes()) == 0);
+
+  // No triangle, and hostile triangles only (16 and 17: a whole block and one more).
+  for (std::size_t count : {0, 16, 17, 200}) {
+    CAPTURE(count);
+    std::vector<glm::vec3> p(3 * count + 1, glm::vec3(1.0f)), nv(3 * count + 1, glm::vec3(0.0f, 0.0f, NAN));
+    std::vector<std::uint32_t> idx(3 * count);
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = std::uint32_t(i);
+    const Mesh x = Mesh::build(p, nv, idx, Threads::calling), y = Mesh::build(p, nv, idx, Threads::all);
+    const auto* dx = glint::detail::MeshAccess::data(x);
+    const auto* dy = glint::detail::MeshAccess::data(y);
+    REQUIRE(x.size() == count);
+    CHECK(dx->order == dy->order);
+    REQUIRE(dx->triangle.bytes() == dy->triangle.bytes());
+    if (dx->triangle.bytes()) CHECK(std::memcmp(dx->triangle[0], dy->triangle[0], dx->triangle.bytes()) == 0);
+    if (dx->cluster.bytes()) CHECK(std::memcmp(dx->cluster[0], dy->cluster[0], dx->cluster.bytes()) == 0);
+  }
 }
 
 TEST_CASE("mesh clusters: padding lanes and hostile triangles' centroids are zero, on memory used before") {
   // The triangle arrays are not zero-filled when allocated: the bounds pass
-  // writes every entry. Memory that held other bytes (freed just before, so
-  // that the allocator hands it out again) must not show through.
+  // writes every entry. Whatever bytes the allocator hands out must not show
+  // through.
   SceneMesh m = glint::test::scene_bunny();
   for (std::size_t t = 3; t < m.triangles(); t += 101) {
     const auto v = std::uint32_t(m.positions.size());
@@ -213,13 +297,16 @@ TEST_CASE("mesh clusters: padding lanes and hostile triangles' centroids are zer
   }
   const Mesh first = Mesh::build(m.positions, m.normals, m.indices);
   const std::size_t bytes = glint::detail::MeshAccess::data(first)->triangle.bytes();
+  // glibc fills every block it hands out with the complement of M_PERTURB's
+  // byte (0xA5 bytes: a nonzero float) once the mmap threshold keeps blocks
+  // this size on the heap (fresh mapped pages would be zero). Other
+  // allocators (ASan's) ignore it; the test then still checks the values.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_PERTURB, 0x5A);
+  struct Restore {
+    ~Restore() { mallopt(M_PERTURB, 0), mallopt(M_MMAP_THRESHOLD, 128 << 10); }
+  } restore;
   for (Threads threads : {Threads::calling, Threads::all}) {
-    {
-      void* junk = std::aligned_alloc(64, bytes);
-      REQUIRE(junk);
-      std::memset(junk, 0xFF, bytes);  // NaN in every float
-      std::free(junk);
-    }
     const Mesh mesh = Mesh::build(m.positions, m.normals, m.indices, threads);
     const auto* d = glint::detail::MeshAccess::data(mesh);
     REQUIRE(d->triangle.bytes() == bytes);
