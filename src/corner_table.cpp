@@ -150,8 +150,7 @@ CornerTable CornerTable::share(std::size_t count, Threads threads, Corner&& corn
           std::vector<float>().swap(seg[s].normals);
         }
       };
-      if (threads == Threads::calling || segments < 2) place(0, segments);
-      else parallel_ranges(segments, 1, place);
+      for_ranges(segments, threads, 1, place);
       if (!narrow) t.wide_ = std::move(corners);
       t.index_bytes_ = narrow ? 2 : 4;
       t.distinct_ = floats / 3;

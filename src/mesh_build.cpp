@@ -80,7 +80,8 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
   const std::size_t good_clusters = clusters.count();
   for (std::size_t i = 0; i < hostile.size(); i += mesh::max_cluster_triangles) {
     const std::size_t end = std::min(hostile.size(), i + mesh::max_cluster_triangles);
-    clusters.order.insert(clusters.order.end(), hostile.begin() + std::ptrdiff_t(i), hostile.begin() + std::ptrdiff_t(end));
+    clusters.order.insert(clusters.order.end(), hostile.begin() + std::ptrdiff_t(i),
+                          hostile.begin() + std::ptrdiff_t(end));
     clusters.first.push_back(std::uint32_t(clusters.order.size()));
   }
 
@@ -184,10 +185,7 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
       clu[Data::kSin][k] = convex ? round_up(std::sin(theta)) : 0.0f;
     }
   };
-  if (threads == Threads::calling || d.ranges.size() < 2 * kClusterGrain)
-    bound_clusters(0, d.ranges.size());
-  else
-    detail::parallel_ranges(d.ranges.size(), kClusterGrain, bound_clusters);
+  detail::for_ranges(d.ranges.size(), threads, kClusterGrain, bound_clusters);
   for (std::size_t k = d.ranges.size(); k < d.padded_clusters(); ++k) {
     clu[Data::kBallRadius][k] = INFINITY;
     clu[Data::kCos][k] = -1.0f;

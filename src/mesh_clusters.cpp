@@ -24,18 +24,10 @@ constexpr std::size_t kMaxClusterVertices = 3 * mesh::max_cluster_triangles;
 // meshopt's weight of its triangles' face-normal cone against compactness.
 constexpr float kConeWeight = 0.5f;
 
-// f(begin, end) over [0, n): on the calling thread, or one item at a time
-// on oneTBB's workers (an item here is a piece or a cut: milliseconds).
-template <class F>
-void each(std::size_t n, Threads threads, F&& f) {
-  if (threads == Threads::calling || n < 2) return f(std::size_t{0}, n);
-  parallel_ranges(n, 1, f);
-}
-
-// One piece's clusters: its triangles (ascending) with the vertices they
-// use numbered 0, 1, ... in ascending order, given to meshopt, whose clusters name each
-// triangle by its three local vertices; the triangle is found again among
-// those whose first corner is that vertex.
+// One piece's clusters: its triangles (ascending), the vertices they use
+// numbered 0, 1, ... in ascending order, given to meshopt, whose clusters
+// name each triangle by its three local vertices; the triangle is found
+// again among those whose first corner is that vertex.
 MeshClusters cluster_piece(std::span<const glm::vec3> positions, std::span<const std::uint32_t> indices,
                            const std::vector<std::uint32_t>& tris) {
   const std::size_t m = tris.size(), corners = 3 * m;
@@ -137,7 +129,7 @@ std::vector<std::vector<std::uint32_t>> cluster_pieces(std::span<const glm::vec3
     std::uint32_t i;
   };
   std::vector<Point> points(n);
-  each((n + 65535) / 65536, threads, [&](std::size_t b, std::size_t e) {
+  for_ranges((n + 65535) / 65536, threads, 1, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = 65536 * b; i < std::min(n, 65536 * e); ++i) {
       const std::size_t t = good[i];
       points[i] = {positions[indices[3 * t]] + positions[indices[3 * t + 1]] + positions[indices[3 * t + 2]],
@@ -154,7 +146,7 @@ std::vector<std::vector<std::uint32_t>> cluster_pieces(std::span<const glm::vec3
   for (bool cut = true; cut;) {
     cut = false;
     std::vector<Piece> next(2 * pieces.size(), Piece{0, 0});
-    each(pieces.size(), threads, [&](std::size_t b, std::size_t e) {
+    for_ranges(pieces.size(), threads, 1, [&](std::size_t b, std::size_t e) {
       for (std::size_t p = b; p < e; ++p) {
         const Piece piece = pieces[p];
         if (piece.end - piece.begin <= piece_limit) {
@@ -162,7 +154,8 @@ std::vector<std::vector<std::uint32_t>> cluster_pieces(std::span<const glm::vec3
           continue;
         }
         glm::vec3 lo(INFINITY), hi(-INFINITY);
-        for (std::size_t k = piece.begin; k < piece.end; ++k) lo = glm::min(lo, points[k].c), hi = glm::max(hi, points[k].c);
+        for (std::size_t k = piece.begin; k < piece.end; ++k)
+          lo = glm::min(lo, points[k].c), hi = glm::max(hi, points[k].c);
         const glm::vec3 side = hi - lo;
         const int axis = side.x >= side.y && side.x >= side.z ? 0 : side.y >= side.z ? 1 : 2;
         // Ties by triangle: the cut is the same on every standard library.
@@ -201,7 +194,8 @@ MeshClusters cluster_triangles(std::span<const glm::vec3> positions, std::span<c
   if (good.empty()) return out;
   const std::vector<std::vector<std::uint32_t>> pieces = cluster_pieces(positions, indices, good, threads, piece_limit);
   std::vector<MeshClusters> parts(pieces.size());
-  each(pieces.size(), threads, [&](std::size_t b, std::size_t e) {
+  // (A piece is milliseconds of work: one a range, as for the cuts.)
+  for_ranges(pieces.size(), threads, 1, [&](std::size_t b, std::size_t e) {
     for (std::size_t p = b; p < e; ++p) parts[p] = cluster_piece(positions, indices, pieces[p]);
   });
   out.order.reserve(good.size());

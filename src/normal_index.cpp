@@ -202,14 +202,9 @@ std::uint32_t default_finest(const AlignedArray<detail::StoredCap>& caps) {
   return std::uint32_t(std::clamp(std::floor(std::min(by_caps, by_memory)), 1.0, double(kMaxResolution)));
 }
 
-// f(begin, end) over [0, n) in pieces: on the calling thread, or on
-// oneTBB's workers (pieces of 8192 or more: ranges over 16384 are halved).
-template <class F>
-void for_ranges(std::size_t n, Threads threads, F&& f) {
-  constexpr std::size_t grain = 16384;
-  if (threads == Threads::calling || n < 2 * grain) return f(std::size_t{0}, n);
-  detail::parallel_ranges(n, grain, f);
-}
+// Triangles or cells per oneTBB range of the build's passes
+// (detail::for_ranges: pieces of 8192 or more, ranges over 16384 halved).
+constexpr std::size_t kRangeGrain = 16384;
 
 // The finest level whose caps may be this wide, or -1 (overflow).
 int level_for(const std::vector<Level>& levels, double radius) {
@@ -551,7 +546,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
   // Each cap's cell is its own (on oneTBB's workers with Threads::all);
   // then, in order, both pieces or neither, and the cells' counts.
   AlignedArray<std::uint32_t> slot(n);  // written for every triangle
-  for_ranges(n, options.threads, [&](std::size_t begin, std::size_t end) {
+  detail::for_ranges(n, options.threads, kRangeGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t) slot[t] = slot_of(caps[t]);
   });
   std::vector<std::uint32_t> second_slot(filings.second.size());
@@ -735,7 +730,7 @@ NormalIndex NormalIndex::build(Method method, const TriangleNormalsView& tris, I
         }
       }
     });
-    for_ranges(total_cells, options.threads, [&](std::size_t b, std::size_t e) {
+    detail::for_ranges(total_cells, options.threads, kRangeGrain, [&](std::size_t b, std::size_t e) {
       for (std::size_t cell = b; cell < e; ++cell) {
         std::uint32_t at = d.cell_begin[cell];
         for (std::size_t p = 0; p < pieces; ++p) at += std::exchange(next[p][cell], at);

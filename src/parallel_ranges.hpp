@@ -27,6 +27,8 @@
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 
+#include "glint/mesh.hpp"  // Threads
+
 namespace glint::detail {
 
 // f(begin, end) over pieces of [0, n), on oneTBB's workers and the calling
@@ -50,6 +52,14 @@ void parallel_ranges(std::size_t n, std::size_t grain, F&& f) {
     f(r.begin(), r.end());
   });
   (void)done.load(std::memory_order_acquire);
+}
+
+// f(begin, end) over [0, n): all of it on the calling thread when `threads`
+// says so or n < 2 * grain (no split would be made), else parallel_ranges.
+template <class F>
+void for_ranges(std::size_t n, Threads threads, std::size_t grain, F&& f) {
+  if (threads == Threads::calling || n < 2 * grain) return f(std::size_t{0}, n);
+  parallel_ranges(n, grain, f);
 }
 
 }  // namespace glint::detail

@@ -345,8 +345,7 @@ ScanBlocks ScanBlocks::plan(Method method, const Filings& filings, const Triangl
       s.limit2[b] = block_limit2(radius);
     }
   };
-  if (threads == Threads::calling || blocks < 64) block_caps(0, blocks);
-  else parallel_ranges(blocks, 32, block_caps);
+  for_ranges(blocks, threads, 32, block_caps);
   if (s.in_order()) std::vector<std::uint32_t>().swap(s.order);  // the identity: positions are triangles
   return s;
 }

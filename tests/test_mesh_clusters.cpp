@@ -90,7 +90,8 @@ MeshClusters meshopt_clusters(const SceneMesh& m, const std::vector<std::uint32_
   for (const auto& let : lets) {
     for (std::size_t i = 0; i < let.triangle_count; ++i) {
       std::array<unsigned, 3> v;
-      for (int c = 0; c < 3; ++c) v[c] = let_vertices[let.vertex_offset + let_triangles[let.triangle_offset + 3 * i + c]];
+      for (int c = 0; c < 3; ++c)
+        v[c] = let_vertices[let.vertex_offset + let_triangles[let.triangle_offset + 3 * i + c]];
       auto& same = by_corners[v];
       REQUIRE(!same.empty());
       out.order.push_back(same.front());
@@ -110,7 +111,8 @@ struct Box {
 Box centroid_box(const SceneMesh& m, const std::vector<std::uint32_t>& tris) {
   Box b;
   for (std::uint32_t t : tris) {
-    const glm::vec3 c = m.positions[m.indices[3 * t]] + m.positions[m.indices[3 * t + 1]] + m.positions[m.indices[3 * t + 2]];
+    const glm::vec3 c =
+        m.positions[m.indices[3 * t]] + m.positions[m.indices[3 * t + 1]] + m.positions[m.indices[3 * t + 2]];
     b.lo = glm::min(b.lo, c), b.hi = glm::max(b.hi, c);
   }
   return b;
@@ -315,7 +317,8 @@ TEST_CASE("mesh clusters: padding lanes and hostile triangles' centroids are zer
       for (std::uint32_t i = 0; i < d->ranges[k].count; ++i) {
         used[d->slot[k] + i] = true;
         const std::uint32_t t = d->order[d->ranges[k].first + i];
-        for (int c = 0; c < 3; ++c) hostile[d->slot[k] + i] = hostile[d->slot[k] + i] || m.normals[m.indices[3 * t + c]] == glm::vec3(0.0f);
+        for (int c = 0; c < 3; ++c)
+          if (m.normals[m.indices[3 * t + c]] == glm::vec3(0.0f)) hostile[d->slot[k] + i] = true;
       }
     std::size_t pads = 0, hostiles = 0;
     for (std::size_t s = 0; s < used.size(); ++s) {
