@@ -26,7 +26,8 @@ constexpr const char* kWho = "glint::Mesh::build";
 // A coordinate beyond this marks its triangle hostile: every distance the
 // kernels form from such points stays far from float overflow (docs/mesh.md §4).
 constexpr float kMaxCoordinate = 0x1p60f;
-// Clusters per oneTBB range of the bounds' pass (about 30 us of work each).
+// Clusters per oneTBB range of the bounds' pass (about 0.7 ms of work each:
+// 4,096 triangles at about 180 ns).
 constexpr std::size_t kClusterGrain = 64;
 bool usable_position(const glm::vec3& p) {
   return std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate && std::fabs(p.z) <= kMaxCoordinate;
