@@ -4,10 +4,11 @@
 // and a local eye as the render tool places them.
 //
 // Names: mesh/flat/<isa>/<triangles> (the baseline), mesh/place/<isa>/<n>,
-// mesh/masks/<lights>/<isa>/<n>, mesh/threads/<1|2>/{place,masks8,build}/<n> (the
-// widest ISA, wall-clock time), mesh/build/<n> (the calling thread). Counters: triangle_lights (per second: work
-// rate), pairs_decided (share of (cluster, light) pairs the cones decide),
-// kept (share of (triangle, light) bits set), bytes_per_triangle.
+// mesh/masks/<lights>/<isa>/<n>, mesh/threads/<1|2>/{place,masks8,build}/<n>
+// (the widest ISA, wall-clock time), mesh/build/<n> (the calling thread).
+// Counters: triangle_lights (per second: work rate), pairs_decided (share of
+// (cluster, light) pairs the cones decide), kept (share of (triangle, light)
+// bits set), bytes_per_triangle.
 #include <benchmark/benchmark.h>
 
 #include <map>

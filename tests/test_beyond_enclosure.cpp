@@ -25,6 +25,7 @@
 #include "kernels/reference/reference.hpp"
 #include "support/generators.hpp"
 #include "support/rounding_model.hpp"
+#include "support/small_run.hpp"
 
 namespace {
 
@@ -120,8 +121,7 @@ bool build(std::mt19937_64& rng, Input& in, real& E) {
 TEST_CASE("beyond's margins cover the worst rounding their proof allows (enclosure), and a quarter does not") {
   namespace m = glint::margins;
   // Under emulation (GLINT_TEST_SMALL, as test_margins.cpp) a fifth of the inputs.
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int wanted = small && *small && std::string(small) != "0" ? 4000 : 20000;
+  const int wanted = glint::test::small_run() ? 4000 : 20000;
   std::mt19937_64 rng(20261216);
   real worst = -INFINITY, worst_S = 0, worst_need_u = 0, worst_cut = -INFINITY, worst_cut_S = 0, worst_full = -INFINITY;
   int inputs = 0;

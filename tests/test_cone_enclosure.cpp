@@ -27,6 +27,7 @@
 #include "support/generators.hpp"
 #include "support/rounding_model.hpp"
 #include "support/rounding_starts.hpp"
+#include "support/small_run.hpp"
 
 namespace {
 
@@ -80,8 +81,7 @@ glm::vec3 along(glm::vec3 v) {
 TEST_CASE("cone's margin covers the worst rounding its proof allows, and a quarter of it does not") {
   using namespace glint::test;
   // Under emulation (GLINT_TEST_SMALL, as test_margins.cpp) a fifth of the inputs.
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int wanted = small && *small && std::string(small) != "0" ? 120 : 600;
+  const int wanted = glint::test::small_run() ? 120 : 600;
   std::mt19937_64 rng(20261217);
   real worst = -INFINITY, worst_dmax = 0;
   int inputs = 0;

@@ -22,6 +22,7 @@
 #include "glint/mesh.hpp"
 #include "src/corner_table.hpp"
 #include "support/index_soup.hpp"
+#include "support/small_run.hpp"
 #include "tools/default_scene.hpp"
 
 using glint::detail::CornerTable;
@@ -29,12 +30,8 @@ using glint::test::Soup;
 
 namespace {
 
-// GLINT_TEST_SMALL=1 (emulated and sanitized runs): a level-7 sphere for
-// the level-8 one and a quarter of the twins.
-bool small() {
-  const char* e = std::getenv("GLINT_TEST_SMALL");
-  return e && *e && *e != '0';
-}
+// small_run() (emulated and sanitized runs): a level-7 sphere for the
+// level-8 one and a quarter of the twins.
 
 std::uint32_t bits(float f) {
   std::uint32_t b;
@@ -109,7 +106,7 @@ TEST_CASE("corner table: items in another order, and more distinct normals than 
   // table; small: 328K of level 7) in a shuffled order: equal corners far apart are stored twice,
   // never read back wrong; in cell-like order (sorted by the first corner's
   // direction) most are found.
-  const Soup s = welded_sphere(small() ? 7 : 8);
+  const Soup s = welded_sphere(glint::test::small_run() ? 7 : 8);
   std::vector<std::uint32_t> order(s.size());
   std::iota(order.begin(), order.end(), 0u);
   std::mt19937_64 rng(7);
@@ -187,7 +184,7 @@ TEST_CASE("corner table: segments on worker threads make the calling thread's ta
       for (int k = 0; k < 3; ++k) differ += index_of(a, i, k) != index_of(b, i, k);
     CHECK(differ == 0);
   };
-  const Soup welded = welded_sphere(small() ? 7 : 8);  // 327K or 1.3M triangles: 2 or 5 segments
+  const Soup welded = welded_sphere(glint::test::small_run() ? 7 : 8);  // 327K or 1.3M triangles: 2 or 5 segments
   REQUIRE(welded.size() > kSegment);
   {
     const CornerTable a = CornerTable::build(welded.view(), nullptr, welded.size());
@@ -267,7 +264,7 @@ TEST_CASE("corner table: signed zeros, NaN payloads and infinities are kept apar
   Soup twins;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<float> u(-1, 1);
-  for (int j = 0; j < (small() ? 1 << 18 : 1 << 20); ++j) {
+  for (int j = 0; j < (glint::test::small_run() ? 1 << 18 : 1 << 20); ++j) {
     const float x = u(rng), z = u(rng);
     const glm::vec3 a = j % 2 ? glm::vec3{x, 0.0f, z} : glm::vec3{nan1, x, z};
     const glm::vec3 b = j % 2 ? glm::vec3{x, -0.0f, z} : glm::vec3{nan2, x, z};

@@ -19,6 +19,7 @@
 #include "support/index_soup.hpp"
 #include "support/generators.hpp"
 #include "support/obj_mesh.hpp"
+#include "support/small_run.hpp"
 #include "support/soa.hpp"
 #include "tools/default_scene.hpp"
 
@@ -33,14 +34,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 // GLINT_TEST_SMALL=1 (set by CTest for the emulated AArch64 run): a sixteenth
 // of the probes of every kind (the cube corners, poles and hostile h all).
-bool small() {
-  static const bool is_small = [] {
-    const char* e = std::getenv("GLINT_TEST_SMALL");
-    return e && *e && *e != '0';
-  }();
-  return is_small;
-}
-int scaled(int count) { return small() ? std::max(count / 16, 8) : count; }
+int scaled(int count) { return glint::test::small_run() ? std::max(count / 16, 8) : count; }
 
 Soup from_mesh(const std::vector<glm::vec3>& normals, const std::vector<std::uint32_t>& indices) {
   Soup s;
@@ -330,7 +324,7 @@ TEST_CASE("index: slivers whose exact region reaches the antipode") {
   MESSAGE(slivers.size() << " of " << all.size() << " triangles accept their antipode under exact");
   REQUIRE(slivers.size() >= 1);
   // And random slivers that do, many of them (the sphere has one or two).
-  push_antipodal_slivers(slivers, antipodes, small() ? 20 : 200, 41);
+  push_antipodal_slivers(slivers, antipodes, glint::test::small_run() ? 20 : 200, 41);
   // Some ordinary triangles too, so cells are shared.
   for (std::size_t i = 0; i < all.size(); i += 97) slivers.push(all.corner(i, 0), all.corner(i, 1), all.corner(i, 2));
   std::mt19937_64 rng(23);
@@ -377,7 +371,7 @@ TEST_CASE("index: slivers whose exact region reaches the antipode") {
 // mutant that keeps the second cap; GLINT_TEST_SMALL runs it alone.)
 TEST_CASE("index: a sliver whose second cap's level joins the overflow list leaves the cells whole") {
   for (std::uint64_t seed : {5u, 6u, 7u}) {
-    if (small() && seed != 5) continue;
+    if (glint::test::small_run() && seed != 5) continue;
     CAPTURE(seed);
     Soup s = tiled_sphere(5);
     std::vector<glm::vec3> antipodes;
@@ -403,7 +397,7 @@ TEST_CASE("index: exact at explicit resolutions, the coarsest and finer than the
   const Soup sphere = tiled_sphere();
   const Soup soup = random_soup(3);
   for (std::uint32_t r : {1u, 2u, 5u, 64u, 301u}) {
-    if (small() && (r == 2 || r == 301)) continue;
+    if (glint::test::small_run() && (r == 2 || r == 301)) continue;
     CAPTURE(r);
     check_queries(sphere, Method::safe, {r}, 300, 64);
     check_queries(soup, Method::exact, {r}, 300, 64);
@@ -504,7 +498,7 @@ TEST_CASE("index: cells on the bunny and random soups at explicit resolutions") 
   const Soup b = bunny();
   const Soup soup = random_soup(5);
   for (std::uint32_t r : {3u, 12u, 40u}) {
-    if (small() && r == 40) continue;
+    if (glint::test::small_run() && r == 40) continue;
     CAPTURE(r);
     for (Method m : {Method::safe, Method::exact}) {
       const NormalIndex index = NormalIndex::build(m, b.view(), {r});
@@ -525,7 +519,7 @@ TEST_CASE("index: levels are sqrt 2 apart") {
   const Soup b = bunny();
   for (const auto& [r, levels] : std::initializer_list<std::pair<std::uint32_t, std::size_t>>{
            {1, 1}, {2, 2}, {3, 3}, {4, 3}, {6, 4}, {175, 13}, {1000, 18}}) {
-    if (small() && r == 1000) continue;
+    if (glint::test::small_run() && r == 1000) continue;
     CAPTURE(r);
     const NormalIndex index = NormalIndex::build(Method::exact, b.view(), {r});
     CHECK(index.resolution() == r);
@@ -679,7 +673,7 @@ TEST_CASE("index: the culled scan finds triangles at their own corners") {
   IsaGuard guard;
   const Soup s = noisy_sphere(5, 0.05, 9);
   const auto v = s.view();
-  const std::size_t stride = small() ? 97 : 7;
+  const std::size_t stride = glint::test::small_run() ? 97 : 7;
   for (Method m : {Method::safe, Method::exact}) {
     CAPTURE(glint::to_string(m));
     glint::reset_isa();
@@ -720,7 +714,7 @@ TEST_CASE("index: plans and the automatic rule") {
   // measured 1.6-2.9x faster than the cells (docs/index.md §1, "The scan's
   // blocks").
   const Soup noisy = noisy_sphere(5, 0.3, 3), small_sphere = tiled_sphere(),
-             sphere = small() ? Soup{} : tiled_sphere(7);
+             sphere = glint::test::small_run() ? Soup{} : tiled_sphere(7);
   for (Method m : {Method::safe, Method::exact}) {
     CAPTURE(glint::to_string(m));
     // The noisy sphere (normals turned up to 17 degrees): cells cannot pay
@@ -733,7 +727,7 @@ TEST_CASE("index: plans and the automatic rule") {
     CHECK(culled.strategy() == glint::IndexStrategy::scan);
     CHECK(culled.scan_blocks() > 0);
     // The large smooth sphere keeps cells, and no blocks.
-    if (!small()) {
+    if (!glint::test::small_run()) {
       const NormalIndex cells = NormalIndex::build(m, sphere.view());
       CHECK(cells.strategy() == glint::IndexStrategy::cells);
       CHECK(cells.scan_blocks() == 0);

@@ -27,6 +27,7 @@
 #include "support/generators.hpp"
 #include "support/index_soup.hpp"
 #include "support/obj_mesh.hpp"
+#include "support/small_run.hpp"
 
 using glint::Method;
 using glint::NormalIndex;
@@ -237,8 +238,7 @@ std::size_t edge_probes(std::uint64_t seed, Tangent&& tangent, Probe&& probe) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const char* small = std::getenv("GLINT_TEST_SMALL");  // the emulated AArch64 run
-  const int samples = small && *small && *small != '0' ? 10000 : 100000;
+  const int samples = glint::test::small_run() ? 10000 : 100000;
   std::size_t probes = 0;
   for (const double R : {0.0, 1e-7, 5e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.5, 1.0, 2.0, 3.0, 3.14}) {
     for (int i = 0; i < samples; ++i) {
@@ -409,8 +409,7 @@ TEST_CASE("index scan: the cells a query reads hold its cap's extreme at cell bo
   constexpr double kPi = 3.14159265358979323846, kQuarter = kPi / 4;
   std::mt19937_64 rng(4096);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int samples = small && *small && *small != '0' ? 10000 : 100000;
+  const int samples = glint::test::small_run() ? 10000 : 100000;
   std::size_t probes = 0, near_border = 0;
   for (const std::uint32_t R : {64u, 1000u, 4096u}) {
     const glint::detail::CubeMap map(R);

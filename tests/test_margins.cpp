@@ -26,6 +26,7 @@
 #include "support/generators.hpp"
 #include "support/margin_corpus.hpp"
 #include "support/margin_search.hpp"
+#include "support/small_run.hpp"
 #include "support/soa.hpp"
 
 using namespace glint::test;
@@ -33,11 +34,6 @@ using namespace glint::test::margins;
 using glint::Method;
 
 namespace {
-
-bool small_run() {
-  const char* e = std::getenv("GLINT_TEST_SMALL");
-  return e && *e && std::string(e) != "0";
-}
 
 std::vector<Found> committed(Check check) {
   return corpus::read(std::string(GLINT_TEST_DATA) + "/margins/" + std::string(name(check)) + ".txt");

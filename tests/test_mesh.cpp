@@ -13,6 +13,7 @@
 #include "glint/mesh.hpp"
 #include "support/mesh_oracle.hpp"
 #include "support/mesh_scenes.hpp"
+#include "support/small_run.hpp"
 
 using glint::Eye;
 using glint::Light;
@@ -22,11 +23,6 @@ using glint::Spot;
 using namespace glint::test;
 
 namespace {
-
-bool small_run() {
-  const char* e = std::getenv("GLINT_TEST_SMALL");
-  return e && *e && *e != '0';
-}
 
 double radius_of(Spot s) { return std::acos(std::pow(double(s.cutoff), 1.0 / double(s.shininess))); }
 

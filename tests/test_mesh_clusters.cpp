@@ -27,6 +27,7 @@
 #include "src/mesh_clusters.hpp"
 #include "src/mesh_data.hpp"
 #include "support/mesh_scenes.hpp"
+#include "support/small_run.hpp"
 
 using glint::Mesh;
 using glint::Threads;
@@ -36,11 +37,6 @@ using glint::detail::MeshClusters;
 using glint::test::SceneMesh;
 
 namespace {
-
-bool small_run() {
-  const char* e = std::getenv("GLINT_TEST_SMALL");
-  return e && *e && *e != '0';
-}
 
 std::vector<std::uint32_t> every_triangle(const SceneMesh& m) {
   std::vector<std::uint32_t> all(m.triangles());
@@ -121,7 +117,7 @@ Box centroid_box(const SceneMesh& m, const std::vector<std::uint32_t>& tris) {
 }  // namespace
 
 TEST_CASE("mesh clusters: pieces are spatial halves of at most the limit, every good triangle once") {
-  const SceneMesh m = glint::test::scene_default(small_run() ? 3 : 4);
+  const SceneMesh m = glint::test::scene_default(glint::test::small_run() ? 3 : 4);
   // The good triangles: every other one, so that a piece's triangles are not
   // simply a run of the mesh.
   std::vector<std::uint32_t> good;
@@ -180,7 +176,7 @@ TEST_CASE("mesh clusters: vertex numbers spread over a large vertex array, and c
   // all land in an 8,192-slot window of the first version's hash table
   // (multiplicative, linear probing: one probe run, quadratic; 2.6 s for
   // this soup, against 0.08 s for sequential numbers).
-  const std::size_t m = small_run() ? 4096 : 32768, corners = 3 * m;
+  const std::size_t m = glint::test::small_run() ? 4096 : 32768, corners = 3 * m;
   std::mt19937_64 rng(23);
   for (int kind = 0; kind < 2; ++kind) {
     CAPTURE(kind);
@@ -246,7 +242,7 @@ TEST_CASE("mesh clusters: Threads::all builds exactly the Mesh the calling threa
   // on a small one; hostile triangles (a NaN normal, a coordinate past
   // 2^60) in clusters of their own; clusters enough for the bounds' pass to
   // run in ranges on oneTBB's workers.
-  SceneMesh m = glint::test::scene_default(small_run() ? 4 : 6);
+  SceneMesh m = glint::test::scene_default(glint::test::small_run() ? 4 : 6);
   for (std::size_t t = 5; t < m.triangles(); t += 997) {
     const auto v = std::uint32_t(m.positions.size());
     m.positions.push_back(m.positions[m.indices[3 * t]]);

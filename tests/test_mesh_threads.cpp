@@ -11,6 +11,7 @@
 
 #include "glint/mesh.hpp"
 #include "support/mesh_scenes.hpp"
+#include "support/small_run.hpp"
 
 using glint::Eye;
 using glint::Light;
@@ -18,15 +19,8 @@ using glint::Mesh;
 using glint::Placement;
 using glint::Spot;
 
-namespace {
-bool small_run() {
-  const char* e = std::getenv("GLINT_TEST_SMALL");
-  return e && *e && *e != '0';
-}
-}  // namespace
-
 TEST_CASE("Threads::all writes exactly what the calling thread writes") {
-  const auto m = glint::test::scene_default(small_run() ? 2 : 4);
+  const auto m = glint::test::scene_default(glint::test::small_run() ? 2 : 4);
   const Mesh mesh = Mesh::build(m.positions, m.normals, m.indices);
   const auto all = glint::test::setups(m);
   std::vector<Light> lights;
@@ -49,7 +43,7 @@ TEST_CASE("Threads::all writes exactly what the calling thread writes") {
 }
 
 TEST_CASE("one Mesh, four threads at once, each with its own lights, while the ISA switches") {
-  const auto m = glint::test::scene_default(small_run() ? 2 : 3);
+  const auto m = glint::test::scene_default(glint::test::small_run() ? 2 : 3);
   const Mesh mesh = Mesh::build(m.positions, m.normals, m.indices);
   const auto all = glint::test::setups(m);
   // Expected results, one thread, before any switching.

@@ -16,6 +16,7 @@
 #include "support/generators.hpp"
 #include "support/mesh_oracle.hpp"
 #include "support/oracle.hpp"
+#include "support/small_run.hpp"
 
 using glint::test::inside_double;
 using glint::test::inside_exact;
@@ -469,8 +470,7 @@ TEST_CASE("mesh oracle: thin and ordinary triangles agree with an independent an
     return glm::normalize(dvec3(x, y, z));
   };
   // GLINT_TEST_SMALL=1 (the emulated AArch64 run): a third of the triangles.
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int trials = small && *small && *small != '0' ? 99 : 300;
+  const int trials = glint::test::small_run() ? 99 : 300;
   std::size_t inside_seen = 0, outside_seen = 0, slivers_below_threshold = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const dvec3 a = random_unit();

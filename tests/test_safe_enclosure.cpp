@@ -28,6 +28,7 @@
 #include "kernels/reference/reference.hpp"
 #include "support/generators.hpp"
 #include "support/rounding_model.hpp"
+#include "support/small_run.hpp"
 
 namespace {
 
@@ -119,8 +120,7 @@ Worst worst_at(const glm::vec3 corner[3], glm::vec3 h, std::mt19937_64& rng) {
 TEST_CASE("safe's margin covers the worst rounding its proof allows, and a quarter of it does not") {
   using namespace glint::test;
   // Under emulation (GLINT_TEST_SMALL, as test_margins.cpp) a fifth of the inputs.
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int wanted = small && *small && std::string(small) != "0" ? 300 : 1500;
+  const int wanted = glint::test::small_run() ? 300 : 1500;
   std::mt19937_64 rng(20261216);
   Worst worst;
   int inputs = 0;

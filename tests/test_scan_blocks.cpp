@@ -28,6 +28,7 @@
 #include "kernels/prepared_layout.hpp"
 #include "src/index_filing.hpp"
 #include "src/scan_blocks.hpp"
+#include "support/small_run.hpp"
 
 namespace {
 
@@ -154,8 +155,7 @@ TEST_CASE("scan blocks: two dense octaves far apart in radius never share a bloc
 // position for position and bit for bit (600K caps: eight pieces, merged in
 // three rounds; small: 200K, two pieces).
 TEST_CASE("scan blocks: Threads::all plans the calling thread's blocks") {
-  const char* e = std::getenv("GLINT_TEST_SMALL");
-  const std::size_t n = e && *e && *e != '0' ? 200000 : 600000;
+  const std::size_t n = glint::test::small_run() ? 200000 : 600000;
   std::vector<float> radii(n);
   std::mt19937_64 rng(19);
   std::uniform_real_distribution<float> u(-9.0f, -1.0f);  // radii 2^-9 .. 2^-1 rad, every octave between

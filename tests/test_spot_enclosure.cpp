@@ -31,6 +31,7 @@
 #include "src/spot_limits.hpp"
 #include "support/rounding_model.hpp"
 #include "support/rounding_starts.hpp"
+#include "support/small_run.hpp"
 
 namespace {
 
@@ -68,8 +69,7 @@ real distance(const R3& a, const R3& b) {
 TEST_CASE("place's corner-reach margins cover the worst rounding their proof allows (enclosure), and a quarter of spot_absolute does not") {
   using namespace glint::test;
   // Under emulation (GLINT_TEST_SMALL, as test_margins.cpp) a fifth of the inputs.
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int wanted = small && *small && std::string(small) != "0" ? 120 : 600;
+  const int wanted = glint::test::small_run() ? 120 : 600;
   const real absolute = real(glint::margins::spot_absolute);
   std::mt19937_64 rng(20261216);
   real worst = -INFINITY, worst_chord = 0;
@@ -154,8 +154,7 @@ R3 random_direction(std::mt19937_64& rng, bool diagonal) {
 
 TEST_CASE("place's between margin covers the worst rounding its proof allows (enclosure), and a quarter of it does not") {
   using namespace glint::test;
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int wanted = small && *small && std::string(small) != "0" ? 300 : 1500;
+  const int wanted = glint::test::small_run() ? 300 : 1500;
   const real margin = real(glint::margins::spot_between);
   std::mt19937_64 rng(20261217);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
@@ -253,8 +252,7 @@ ArcShares arc_shares(glm::vec3 p_in, glm::vec3 q_in, glm::vec3 h_in, real reach_
 
 TEST_CASE("place's great-circle margins cover the worst rounding their proof allows (enclosure), and a quarter of spot_corner and spot_edge does not") {
   using namespace glint::test;
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int wanted = small && *small && std::string(small) != "0" ? 200 : 5000;
+  const int wanted = glint::test::small_run() ? 200 : 5000;
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   real worst_great_circle = -INFINITY, worst_normal = -INFINITY;

@@ -35,6 +35,7 @@
 #include "kernels/reference/reference.hpp"
 #include "src/spot_limits.hpp"
 #include "support/rounding_model.hpp"
+#include "support/small_run.hpp"
 
 namespace {
 
@@ -263,8 +264,7 @@ NearChain near_chain(vec3 h_in, vec3 p_in, vec3 q_in, float reach_chord, const s
 TEST_CASE("spot reach: the near chain's worst rounding stays within spot_cap_reach's pad, and each of its terms is needed") {
   std::mt19937_64 rng(2029);
   std::normal_distribution<double> normal;
-  const char* small = std::getenv("GLINT_TEST_SMALL");
-  const int cases = small && *small && *small != '0' ? 15 : 200;
+  const int cases = glint::test::small_run() ? 15 : 200;
   const auto random_unit = [&] { return glm::normalize(dvec3(normal(rng), normal(rng), normal(rng))); };
   // The largest share of the pad used, and of each term when it dominates.
   double worst = 0, worst_spot = 0, worst_edge = 0, worst_short = 0;
