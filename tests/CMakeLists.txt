@@ -152,7 +152,7 @@ if(GLINT_BUILD_TOOLS)
   find_package(nlohmann_json REQUIRED CONFIG)
   # test_flatten_scene builds assimp scenes in memory: it needs assimp itself.
   add_executable(glint_tool_tests test_tool.cpp test_scene_import.cpp test_materials.cpp test_flatten_scene.cpp
-                 test_gltf_check.cpp test_ply_check.cpp test_obj_check.cpp
+                 test_gltf_check.cpp test_ply_check.cpp test_obj_check.cpp test_import_files.cpp
                  ${PROJECT_SOURCE_DIR}/tools/png.cpp)
   target_link_libraries(glint_tool_tests PRIVATE glint::glint glint_mesh_io assimp::assimp doctest::doctest
                         nlohmann_json::nlohmann_json PNG::PNG)

@@ -13,7 +13,7 @@ find_package(nlohmann_json REQUIRED CONFIG)
 # A static library's private dependency is linked by whoever links it (the
 # tests, the fuzzers), in other folders: make the imported targets global.
 set_target_properties(assimp::assimp nlohmann_json::nlohmann_json PROPERTIES IMPORTED_GLOBAL TRUE)
-add_library(glint_mesh_io STATIC mesh_io.cpp scene_import.cpp gltf_check.cpp ply_check.cpp obj_check.cpp)
+add_library(glint_mesh_io STATIC mesh_io.cpp scene_import.cpp import_files.cpp gltf_check.cpp ply_check.cpp obj_check.cpp)
 target_link_libraries(glint_mesh_io PUBLIC glint_scene PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
 endif()
 

@@ -23,6 +23,7 @@
 #include <assimp/scene.h>
 
 #include "gltf_check.hpp"
+#include "import_files.hpp"
 #include "obj_check.hpp"
 #include "ply_check.hpp"
 #include "scene_import.hpp"
@@ -335,7 +336,10 @@ LoadedMesh load_mesh(const std::string& path) {
     check_ply_file(path);
     check_obj_file(path);
     Assimp::Importer importer;
+    ImportFiles* const files = new ImportFiles(std::filesystem::path(path));
+    importer.SetIOHandler(files);  // (the importer owns it)
     const aiScene* scene = importer.ReadFile(path, kFlags);  // before GetErrorString (argument order is unspecified)
+    if (!files->refusal().empty()) throw MeshError(path + ": cannot parse: " + files->refusal());
     return flatten_scene(scene, path, importer.GetErrorString());
   });
 }
@@ -349,7 +353,10 @@ LoadedMesh load_mesh_from_memory(std::span<const std::uint8_t> bytes, const std:
     check_gltf_memory(bytes, extension, what);
     check_ply_body(bytes, what);
     Assimp::Importer importer;
+    ImportFiles* const files = new ImportFiles(std::nullopt);  // bytes alone: no file may be opened
+    importer.SetIOHandler(files);
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kFlags, extension.c_str());
+    if (!files->refusal().empty()) throw MeshError(what + ": cannot parse: " + files->refusal());
     return flatten_scene(scene, what, importer.GetErrorString());
   });
 }
