@@ -131,9 +131,16 @@ TEST_CASE("gltf_check: the one-triangle file and its valid variants are accepted
   CHECK(refusal(one_triangle_gltf()) == "");
   const auto bytes = one_triangle_gltf().dump();
   CHECK(refusal_in_memory({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()}, "gltf") == "");
-  // Not a glTF by extension or magic: not read at all, whatever it holds.
-  std::ofstream(folder() / "t.obj") << "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": 7}";
-  CHECK(refusal_of_file(folder() / "t.obj") == "");
+  // A JSON object is checked whatever the file's name (assimp reads a glTF
+  // by its content); other bytes are not read at all.
+  std::ofstream(folder() / "t.obj") << "\xEF\xBB\xBF \r\n{\"asset\": {\"version\": \"2.0\"}, \"buffers\": 7}";
+  CHECK(refusal_of_file(folder() / "t.obj").find("glTF buffers: is not an array") != std::string::npos);
+  std::ofstream(folder() / "t.json") << "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": 7}";
+  CHECK(refusal_of_file(folder() / "t.json").find("glTF buffers: is not an array") != std::string::npos);
+  std::ofstream(folder() / "u.json") << "{\"not\": \"a glTF\"}";
+  CHECK(refusal_of_file(folder() / "u.json") == "");
+  std::ofstream(folder() / "t2.obj") << "v 0 0 0 {\"asset\": {\"version\": \"2.0\"}, \"buffers\": 7}";
+  CHECK(refusal_of_file(folder() / "t2.obj") == "");
   const std::string garbage = "not json";
   const std::span<const std::uint8_t> g{reinterpret_cast<const std::uint8_t*>(garbage.data()), garbage.size()};
   CHECK(refusal_in_memory(g, "obj") == "");
@@ -193,11 +200,20 @@ TEST_CASE("gltf_check: bufferViews and accessors inside their bytes, to the byte
       {"no type", [](json& d) { d["accessors"][2].erase("type"); }, "accessors[2]: has no type"},
       {"float indices: 12 bytes in a 6-byte view", [](json& d) { d["accessors"][2]["componentType"] = 5126; }, "bytes 0 to 12"},
       {"count 0", [](json& d) { d["accessors"][0]["count"] = 0; }, "accessors[0]: count is 0"},
-      {"count 3.0 is 3", [](json& d) { d["accessors"][0]["count"] = 3.0; }, nullptr},
+      {"count 3.0: assimp reads a float as absent", [](json& d) { d["accessors"][0]["count"] = 3.0; }, "count is not a non-negative integer (a JSON number with"},
+      {"byteOffset 0.0 of an accessor", [](json& d) { d["accessors"][0]["byteOffset"] = 0.0; }, "accessors[0]: byteOffset is not a non-negative integer"},
+      {"byteOffset 36.0 of a view", [](json& d) { d["bufferViews"][1]["byteOffset"] = 36.0; }, "bufferViews[1]: byteOffset is not"},
       {"count 2.5", [](json& d) { d["accessors"][0]["count"] = 2.5; }, "count is not a non-negative integer"},
       {"count -1", [](json& d) { d["accessors"][0]["count"] = -1; }, "count is not a non-negative integer"},
       {"count \"3\"", [](json& d) { d["accessors"][0]["count"] = "3"; }, "count is not a non-negative integer"},
       {"accessors not an array", [](json& d) { d["accessors"] = json::object(); }, "glTF accessors: is not an array"},
+      {"NORMAL a VEC2", [](json& d) { d["accessors"][1]["type"] = "VEC2"; }, "glTF meshes[0].primitives[0]: NORMAL is a VEC2 accessor, not a VEC3"},
+      {"POSITION a VEC4", [](json& d) { d["accessors"][0]["type"] = "VEC4"; d["bufferViews"][0]["byteLength"] = 48; d["bufferViews"][1]["byteOffset"] = 48; d["bufferViews"][1]["byteLength"] = 24; d["accessors"][1]["count"] = 2; }, "POSITION is a VEC4 accessor"},
+      {"NORMAL an accessor that does not exist", [](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 3; }, "NORMAL accessor 3 does not exist (3 accessors)"},
+      {"indices a VEC3", [](json& d) { d["accessors"][2]["type"] = "VEC3"; d["accessors"][2]["count"] = 1; }, "indices are not a SCALAR of unsigned bytes, shorts or ints"},
+      {"indices of signed shorts", [](json& d) { d["accessors"][2]["componentType"] = 5122; }, "indices are not a SCALAR"},
+      {"indices of unsigned bytes", [](json& d) { d["accessors"][2]["componentType"] = 5121; }, nullptr},
+      {"POSITION given as a float", [](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 0.0; }, "POSITION is not a non-negative integer"},
       {"an accessor not an object", [](json& d) { d["accessors"][1] = 7; }, "accessors[1]: is not an object"},
   });
 }
@@ -357,4 +373,29 @@ TEST_CASE("gltf_check: load_mesh runs it (in the importer's child) before assimp
     CHECK(std::string(e.what()).find("<memory>.glb: cannot parse: glTF accessors[0]: bytes 4 to 40") == 0);
   }
   CHECK(glint::tools::load_mesh_from_memory(glb_of(one_triangle_gltf()), "glb").mesh.indices.size() == 3);
+}
+
+TEST_CASE("gltf_check: a key twice in one object is refused (this reader keeps the last, assimp's the first)") {
+  const std::string base = one_triangle_gltf().dump();
+  REQUIRE(base.back() == '}');
+  const auto text_refusal = [](const std::string& text) {
+    std::ofstream(folder() / "dup.gltf") << text;
+    return refusal_of_file(folder() / "dup.gltf");
+  };
+  CHECK(text_refusal(base) == "");  // the same keys in different objects are fine
+  // A glTF 2.0 asset for assimp, glTF 1.0 (unchecked) for the last one seen.
+  const std::string second_asset = base.substr(0, base.size() - 1) + R"(,"asset":{"version":"1.0"}})";
+  CHECK(text_refusal(second_asset).find("glTF JSON has the key 'asset' twice in one object") != std::string::npos);
+  // Inside a buffer: a path out of the folder first, a harmless uri last.
+  std::string uri_twice = base;
+  const std::size_t at = uri_twice.find(R"("uri":)");
+  REQUIRE(at != std::string::npos);
+  uri_twice.insert(at, R"("uri":"../../etc/passwd",)");
+  CHECK(text_refusal(uri_twice).find("the key 'uri' twice") != std::string::npos);
+  // Deep in the tree, and a key whose name needs escaping when shown.
+  std::string nested = base;
+  const std::size_t type_at = nested.find(R"("type":"VEC3")");
+  REQUIRE(type_at != std::string::npos);
+  nested.insert(type_at, R"("x\n":1,"x\n":2,)");
+  CHECK(text_refusal(nested).find("the key 'x\\x0a' twice") != std::string::npos);
 }

@@ -55,19 +55,17 @@ struct Source {
 
 std::string name_of(const char* array, std::size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
 
-// A count, offset or index: a non-negative integer (an integral float such
-// as 36.0 is taken as its integer, as lenient readers do); absent gives
-// nullopt.
+// A count, offset or index: a non-negative JSON integer; absent gives
+// nullopt. Not a float, even an integral one: assimp (RapidJSON's IsUint)
+// takes 12.0 or 1.2e1 for an absent field, so a byteOffset of 12.0 was
+// checked as 12 and read from 0.
 std::optional<std::uint64_t> integer(const Source& s, const json& object, const char* key, const std::string& where) {
   const auto it = object.find(key);
   if (it == object.end()) return std::nullopt;
   if (it->is_number_unsigned()) return it->get<std::uint64_t>();
   if (it->is_number_integer() && it->get<std::int64_t>() >= 0) return std::uint64_t(it->get<std::int64_t>());
-  if (it->is_number_float()) {
-    const double d = it->get<double>();
-    if (d >= 0 && d <= 0x1p53 && std::floor(d) == d) return std::uint64_t(d);
-  }
-  refuse(s, where, std::string(key) + " is not a non-negative integer");
+  refuse(s, where, std::string(key) + " is not a non-negative integer" +
+                       (it->is_number_float() ? " (a JSON number with a fraction or an exponent)" : ""));
 }
 
 std::uint64_t required(const Source& s, const json& object, const char* key, const std::string& where) {
@@ -266,15 +264,76 @@ void check_accessor(const Source& s, const json& accessor, std::size_t index, co
   }
 }
 
+// The accessors a primitive reads as positions, normals and indices have
+// the types the glTF 2.0 specification gives them: POSITION and NORMAL a
+// VEC3, indices a SCALAR of unsigned integers. assimp takes a VEC2 for
+// positions or normals as it comes (normals in the face's plane, positions
+// from the wrong bytes).
+void check_primitives(const Source& s, const json& mesh, std::size_t index, const json& accessors) {
+  const auto primitives = mesh.find("primitives");
+  if (primitives == mesh.end() || !primitives->is_array()) return;  // (assimp's to judge)
+  for (std::size_t p = 0; p < primitives->size(); ++p) {
+    const json& primitive = (*primitives)[p];
+    if (!primitive.is_object()) continue;
+    const std::string where = name_of("meshes", index) + ".primitives[" + std::to_string(p) + "]";
+    const auto accessor_of = [&](const json& object, const char* key, const std::string& role) -> const json* {
+      const auto a = integer(s, object, key, where);
+      if (!a) return nullptr;
+      if (*a >= accessors.size())
+        refuse(s, where, role + " accessor " + std::to_string(*a) + " does not exist (" +
+                             std::to_string(accessors.size()) + " accessors)");
+      return &accessors[*a];
+    };
+    const auto type_of = [](const json& accessor) {
+      const auto t = accessor.find("type");  // (check_accessor has seen that it is a string)
+      return t != accessor.end() && t->is_string() ? t->get<std::string>() : std::string();
+    };
+    if (const auto attributes = primitive.find("attributes"); attributes != primitive.end() && attributes->is_object())
+      for (const char* role : {"POSITION", "NORMAL"})
+        if (const json* a = accessor_of(*attributes, role, role); a && type_of(*a) != "VEC3")
+          refuse(s, where, std::string(role) + " is a " + printable(type_of(*a)) + " accessor, not a VEC3");
+    if (const json* a = accessor_of(primitive, "indices", "indices")) {
+      const auto component = integer(s, *a, "componentType", where);
+      if (type_of(*a) != "SCALAR" || !component || (*component != 5121 && *component != 5123 && *component != 5125))
+        refuse(s, where, "indices are not a SCALAR of unsigned bytes, shorts or ints");
+    }
+  }
+}
+
 void check_document(const Source& s, std::string_view text) {
   json root;
+  // A key twice in one object: this JSON reader keeps the last, assimp's
+  // (RapidJSON) the first, so the check would judge another document than
+  // the one imported (a second "asset" or "uri" hid a path out of the
+  // folder from it). Refused, with the key.
+  std::vector<std::vector<std::string>> keys;  // per open object
+  std::string duplicate;
+  const json::parser_callback_t note_keys = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) {
+      keys.emplace_back();
+    } else if (event == json::parse_event_t::object_end) {
+      if (!keys.empty()) keys.pop_back();
+    } else if (event == json::parse_event_t::key && !keys.empty() && parsed.is_string()) {
+      std::vector<std::string>& seen = keys.back();
+      const std::string& key = parsed.get_ref<const std::string&>();
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        if (duplicate.empty()) duplicate = key;
+      } else {
+        seen.push_back(key);
+      }
+    }
+    return true;
+  };
   try {
-    root = json::parse(text.begin(), text.end());
+    root = json::parse(text.begin(), text.end(), note_keys);
   } catch (const json::exception& e) {
     std::string message = e.what();
     if (const std::size_t at = message.find("] "); at != std::string::npos) message.erase(0, at + 2);
     throw MeshError(s.what + ": cannot parse: glTF JSON: " + printable(message));
   }
+  if (!duplicate.empty())
+    throw MeshError(s.what + ": cannot parse: glTF JSON has the key '" + printable(duplicate) +
+                    "' twice in one object (readers disagree on which one counts)");
   if (!root.is_object()) throw MeshError(s.what + ": cannot parse: glTF JSON is not an object");
   // glTF 1.0 (dictionaries, not arrays) is assimp's alone.
   const auto asset = root.find("asset");
@@ -289,6 +348,8 @@ void check_document(const Source& s, std::string_view text) {
   for (std::size_t i = 0; i < view_list.size(); ++i) views.push_back(check_view(s, view_list[i], i, buffers));
   const json& accessors = array_of(s, root, "accessors");
   for (std::size_t i = 0; i < accessors.size(); ++i) check_accessor(s, accessors[i], i, views);
+  const json& meshes = array_of(s, root, "meshes");
+  for (std::size_t i = 0; i < meshes.size(); ++i) check_primitives(s, meshes[i], i, accessors);
 }
 
 // A GLB: a 12-byte header, then a JSON chunk and an optional BIN chunk,
@@ -322,11 +383,23 @@ void check_glb(Source s, std::span<const std::uint8_t> file) {
   check_document(s, std::string_view(reinterpret_cast<const char*>(file.data() + 20), json_length));
 }
 
-// A glTF (by its extension) or a GLB (by its magic, whatever the extension).
+// Whether assimp may take the bytes for a glTF's JSON, whatever the file's
+// name: its glTF readers go by content (a JSON object naming "asset"), so
+// the check must too (a glTF named .json imported /etc/passwd past it).
+// Every JSON object is checked: one without a glTF 2.0 asset passes as
+// before (check_document).
+bool json_object(std::span<const std::uint8_t> bytes) {
+  std::size_t at = bytes.size() >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;  // a BOM
+  while (at < bytes.size() && (bytes[at] == ' ' || bytes[at] == '\t' || bytes[at] == '\r' || bytes[at] == '\n')) ++at;
+  return at < bytes.size() && bytes[at] == '{';
+}
+
+// A glTF (a JSON object, whatever the extension) or a GLB (by its magic,
+// whatever the extension).
 void check_gltf_bytes(const Source& s, std::span<const std::uint8_t> bytes, std::string_view extension) {
   const bool glb = bytes.size() >= 4 && read_u32(bytes.data()) == kGlbMagic;
   if (glb) return check_glb(s, bytes);
-  if (lower(std::string(extension)) == "gltf")
+  if (lower(std::string(extension)) == "gltf" || json_object(bytes))
     check_document(s, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
