@@ -63,22 +63,30 @@ std::string binary(bool little, std::uint64_t vertices, const char* count_type, 
 
 }  // namespace
 
-TEST_CASE("ply_check: ASCII, every count one too large and one too small") {
+TEST_CASE("ply_check: ASCII, one element a line, every count one too large and one too small") {
   CHECK(refusal(ascii("3", "1", kTriangle)) == "");
   CHECK(refusal(ascii("3", "1", kTriangle + "\n\n  \r\n")) == "");               // trailing blank lines
-  CHECK(refusal(ascii("3", "1", "0 0\n0 1 0 0 0 1 0 3\n0\t1 2")) == "");        // elements across lines: tokens count
+  CHECK(refusal(ascii("3", "1", "0 0 0\n\n1 0 0\r\n 0\t1 0 \n\n3 0 1 2")) == "");  // blank lines between, CR LF, no last LF
   CHECK(refusal(ascii("3", "1", kTriangle).insert(3, "\r")) == "");             // CR LF after "ply"
+  // assimp reads one element a line, zeros for what the line lacks and
+  // nothing of what it has past that: an element across lines was faces of
+  // vertex 0 (0, 0, 0), one with a value more a shifted walk.
+  CHECK(refusal(ascii("3", "1", "0 0\n0 1 0 0 0 1 0 3\n0\t1 2")) ==
+        "t.ply: cannot parse: PLY vertex 0 of 3 has 2 values on its line, fewer than its properties need (one element a line, as assimp reads it)");
+  CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\n3\n0 1 2\n")).find("face 0 of 1 has 1 values on its line, fewer") != std::string::npos);
+  CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0 7\n0 1 0\n3 0 1 2\n")) ==
+        "t.ply: cannot parse: PLY vertex 1 of 3 has 4 values on its line, more than the 3 its properties take (one element a line, as assimp reads it)");
   CHECK(refusal(ascii("3", "2", kTriangle)) ==
         "t.ply: cannot parse: PLY body ends inside face 1 of 2 (a list count or the header's counts are too large)");
   CHECK(refusal(ascii("3", "0", kTriangle)).find("body goes on after its last element") != std::string::npos);
-  CHECK(refusal(ascii("4", "1", kTriangle)).find("body ends inside face 0 of 1") != std::string::npos);
+  CHECK(refusal(ascii("4", "1", kTriangle)).find("vertex 3 of 4 has 4 values on its line, more than the 3") != std::string::npos);
   CHECK(refusal(ascii("2", "1", kTriangle)).find("face 0 of 1 has no vertices") != std::string::npos);  // its count falls on a 0
-  CHECK(refusal(ascii("2", "1", "0 0 0\n1 0 0\n3 1 0 3 0 1 2\n")).find("goes on after its last element") != std::string::npos);
-  CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n")).find("body ends inside face 0 of 1") != std::string::npos);
-  CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\n2 0 1 2\n")).find("goes on after its last element") != std::string::npos);
+  CHECK(refusal(ascii("2", "1", "0 0 0\n1 0 0\n3 1 0 3 0 1 2\n")).find("face 0 of 1 has 7 values on its line, more than the 4") != std::string::npos);
+  CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n")).find("face 0 of 1 has 4 values on its line, fewer") != std::string::npos);
+  CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\n2 0 1 2\n")).find("face 0 of 1 has 4 values on its line, more than the 3") != std::string::npos);
   // A face claiming 255 entries took the next faces' numbers as its own
   // (fabricated triangles, exit 0).
-  CHECK(refusal(ascii("3", "3", "0 0 0\n1 0 0\n0 1 0\n255 0 1 2\n3 0 1 2\n3 2 1 0\n")).find("ends inside face 0 of 3") !=
+  CHECK(refusal(ascii("3", "3", "0 0 0\n1 0 0\n0 1 0\n255 0 1 2\n3 0 1 2\n3 2 1 0\n")).find("face 0 of 3 has 4 values on its line, fewer") !=
         std::string::npos);
   CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\nx 0 1 2\n")).find("face 0 of 1's list count 'x' is not a count") !=
         std::string::npos);
@@ -87,16 +95,57 @@ TEST_CASE("ply_check: ASCII, every count one too large and one too small") {
   // an empty list elsewhere is only a list.
   CHECK(refusal(ascii("3", "2", "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n")) == "t.ply: cannot parse: PLY face 1 of 2 has no vertices");
   CHECK(refusal(ascii("3", "1", kTriangle + "0\n", "element edge 1\nproperty list uchar int vertex_indices\n")) == "");
-  // An element count no body can hold is refused when the tokens run out,
+  // An element count no body can hold is refused when the lines run out,
   // at once; an element of no properties reads nothing, however many.
-  CHECK(refusal(ascii("1152921504606846976", "1", kTriangle)).find("ends inside vertex 4 of 1152921504606846976") !=
+  CHECK(refusal(ascii("1152921504606846976", "1", kTriangle)).find("vertex 3 of 1152921504606846976 has 4 values") !=
+        std::string::npos);
+  CHECK(refusal(ascii("1152921504606846976", "0", "0 0 0\n")).find("ends inside vertex 1 of 1152921504606846976") !=
         std::string::npos);
   CHECK(refusal(ascii("3", "1", kTriangle, "element nothing 1152921504606846976\n")) == "");
-  // A header this check does not understand is left to assimp.
-  CHECK(refusal(ascii("3", "7", kTriangle, "property quaternion q\n")) == "");
-  CHECK(refusal(ascii("3", "7", kTriangle).replace(4, 16, "format ascii 2 x")) == "");
-  CHECK(refusal("plywood\n" + kTriangle) == "");
   CHECK(refusal("not a ply at all") == "");
+}
+
+TEST_CASE("ply_check: a header line the check does not understand is refused, not left to assimp") {
+  // assimp reads more headers than the check walks, and then builds faces
+  // the file does not hold from a body nobody checked: a property line with
+  // a word more gave a triangle of another face's corners; a list counted
+  // by a float a degenerate one.
+  const struct {
+    std::string header_change;
+    const char* refused;
+  } cases[] = {
+      {"property quaternion q\n", "header line 10 'property quaternion q': an unknown type"},
+      {"property float w extra\n", "header line 10 'property float w extra': not 'property TYPE NAME'"},
+      {"property list float uchar more\n", "a list counted by a type that is not an integer"},
+      {"property list uchar quaternion more\n", "an unknown value type"},
+      {"property list uchar int\n", "not 'property list COUNT_TYPE VALUE_TYPE NAME'"},
+      {"element tristrips 1\nproperty list int int vertex_indices\n", "'element tristrips 1': triangle strips (glint imports faces only)"},
+      {"element things x\n", "the count is not a number"},
+      {"element things\n", "not 'element NAME COUNT'"},
+      {"Created by a tool, no keyword\n", ""},  // skipped by both (Wuson.ply has one)
+      {"format ascii 1.0\n", ""},  // a second format line: the last one counts, as before
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.header_change);
+    const std::string r = refusal(ascii("3", "1", kTriangle, c.header_change));
+    if (!*c.refused) {
+      CHECK(r == "");
+    } else {
+      CHECK(r.find("t.ply: cannot parse: PLY header line") == 0);
+      CHECK(r.find(c.refused) != std::string::npos);
+    }
+  }
+  CHECK(refusal(ascii("3", "7", kTriangle).replace(4, 16, "format ascii 2 x")).find("header line 2 'format ascii 2 x': not 'format TYPE VERSION'") != std::string::npos);
+  CHECK(refusal(ascii("3", "7", kTriangle).replace(4, 16, "format binary_middle_endian 1.0")).find("an unknown format") != std::string::npos);
+  CHECK(refusal("plywood\n" + kTriangle).find("header line 1 'plywood': the first line is not 'ply'") != std::string::npos);
+  CHECK(refusal("ply\nelement vertex 0\nend_header\n").find("header line 3 'end_header': no format line before it") != std::string::npos);
+  CHECK(refusal("ply\nformat ascii 1.0\nend_header now\n").find("words after end_header") != std::string::npos);
+  CHECK(refusal("ply\nformat ascii 1.0\nproperty float x\nend_header\n").find("a property before any element") != std::string::npos);
+  CHECK(refusal("ply\nformat ascii 1.0\nelement vertex 0").find("header without an end_header line") != std::string::npos);
+  // A binary body behind a header with a word more: refused at the header.
+  std::string extra = binary(true, 3, "uchar", 3, 3);
+  extra.replace(extra.find("property float z"), 16, "property float z extra");
+  CHECK(refusal(extra).find("'property float z extra': not 'property TYPE NAME'") != std::string::npos);
 }
 
 TEST_CASE("ply_check: binary, both byte orders, counts signed and unsigned, 128-bit ends") {
@@ -149,7 +198,7 @@ TEST_CASE("ply_check: load_mesh and load_mesh_from_memory run it before assimp")
     FAIL("the 255-entry face was read");
   } catch (const glint::tools::MeshError& e) {
     CHECK(std::string(e.what()) == (dir / "fabricated.ply").string() +
-                                       ": cannot parse: PLY body ends inside face 0 of 3 (a list count or the header's counts are too large)");
+                                       ": cannot parse: PLY face 0 of 3 has 4 values on its line, fewer than its properties need (one element a line, as assimp reads it)");
   }
   const std::string bin = binary(true, 3, "uchar", 255, 3);
   try {

@@ -1,6 +1,8 @@
 #include "ply_check.hpp"
 
+#include <algorithm>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mapped_file.hpp"
@@ -68,66 +70,77 @@ std::optional<std::uint64_t> unsigned_number(std::string_view w) {
   return v;
 }
 
-// nullopt: a header this check does not understand (assimp's to judge).
-std::optional<Header> parse_header(std::string_view text) {
+[[noreturn]] void refuse(const std::string& what, const std::string& problem) {
+  throw MeshError(what + ": cannot parse: PLY " + problem);
+}
+
+// The header, or a refusal: a header line this check does not understand is
+// refused, not left to assimp, which reads more than the check does (a
+// property line with a word more, a list counted by a float) and then
+// builds faces the file does not hold from a body the check never walked.
+Header parse_header(std::string_view text, const std::string& what) {
   Header h;
   bool format_seen = false;
-  std::size_t at = 0;
-  bool first = true;
+  std::size_t at = 0, number = 0;
   while (at < text.size()) {
     const std::size_t eol = text.find('\n', at);
-    if (eol == std::string_view::npos) return std::nullopt;
+    if (eol == std::string_view::npos) break;
     const std::string_view line = text.substr(at, eol - at);
     at = eol + 1;
+    ++number;
     const auto w = words(line);
-    if (first) {
-      if (w.size() != 1 || w[0] != "ply") return std::nullopt;
-      first = false;
+    const auto unknown = [&](const std::string& why) {
+      refuse(what, "header line " + std::to_string(number) + " '" + printable(std::string(line.substr(0, 80))) +
+                       "': " + why);
+    };
+    if (number == 1) {
+      if (w.size() != 1 || w[0] != "ply") unknown("the first line is not 'ply'");
       continue;
     }
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "end_header") {
-      if (w.size() != 1 || !format_seen) return std::nullopt;
+      if (w.size() != 1) unknown("words after end_header");
+      if (!format_seen) unknown("no format line before it");
       h.body = at;
       return h;
     }
     if (w[0] == "format") {
-      if (w.size() != 3) return std::nullopt;
+      if (w.size() != 3) unknown("not 'format TYPE VERSION'");
       if (w[1] == "ascii") h.format = Format::ascii;
       else if (w[1] == "binary_little_endian") h.format = Format::little_endian;
       else if (w[1] == "binary_big_endian") h.format = Format::big_endian;
-      else return std::nullopt;
+      else unknown("an unknown format");
       format_seen = true;
     } else if (w[0] == "element") {
-      if (w.size() != 3) return std::nullopt;
+      if (w.size() != 3) unknown("not 'element NAME COUNT'");
       const auto count = unsigned_number(w[2]);
-      if (!count) return std::nullopt;
+      if (!count) unknown("the count is not a number");
+      // assimp 5.2 reads a triangle strip as one triangle, wound backwards.
+      if (w[1] == "tristrips") unknown("triangle strips (glint imports faces only)");
       h.elements.push_back({std::string(w[1]), *count, {}});
     } else if (w[0] == "property") {
-      if (h.elements.empty()) return std::nullopt;
+      if (h.elements.empty()) unknown("a property before any element");
       Property p;
-      if (w.size() == 5 && w[1] == "list") {
-        if (!is_integer_type(w[2]) || !type_bytes(w[3])) return std::nullopt;
+      if (w.size() >= 2 && w[1] == "list") {
+        if (w.size() != 5) unknown("not 'property list COUNT_TYPE VALUE_TYPE NAME'");
+        if (!is_integer_type(w[2])) unknown("a list counted by a type that is not an integer");
+        if (!type_bytes(w[3])) unknown("an unknown value type");
         p = {true, type_bytes(w[2]), type_bytes(w[3]), is_signed_type(w[2])};
-      } else if (w.size() == 3 && type_bytes(w[1])) {
-        p.value_bytes = type_bytes(w[1]);
       } else {
-        return std::nullopt;
+        if (w.size() != 3) unknown("not 'property TYPE NAME'");
+        if (!type_bytes(w[1])) unknown("an unknown type");
+        p.value_bytes = type_bytes(w[1]);
       }
       h.elements.back().properties.push_back(p);
-    } else {
-      return std::nullopt;
     }
+    // Any other line is skipped, as assimp skips it (Wuson.ply's header has
+    // a comment without the keyword): it declares nothing either reads.
   }
-  return std::nullopt;
+  refuse(what, "header without an end_header line");
 }
 
 std::string where(const Element& e, std::uint64_t i) {
   return printable(e.name) + " " + std::to_string(i) + " of " + std::to_string(e.count);
-}
-
-[[noreturn]] void refuse(const std::string& what, const std::string& problem) {
-  throw MeshError(what + ": cannot parse: PLY " + problem);
 }
 
 // assimp 5.2 aborts (a failed assertion in its triangulation) on a face of
@@ -179,31 +192,53 @@ void walk_binary(const Header& h, std::span<const std::uint8_t> bytes, const std
                        " bytes after its last element (a list count or the header's counts are too small)");
 }
 
+// ASCII: one element a line, as assimp 5.2 reads it (blank lines skipped):
+// it takes each element from the next line, fills the values the line lacks
+// with zeros and ignores the ones past what its properties need. Walking by
+// words instead let an element span lines, which assimp read as zeros (a
+// face `3` with its indices on the next line became (0, 0, 0)). So a line
+// must hold exactly its element's values.
 void walk_ascii(const Header& h, std::span<const std::uint8_t> bytes, const std::string& what) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   std::size_t at = h.body;
-  const auto next = [&]() -> std::string_view {
-    while (at < text.size() && is_space(text[at])) ++at;
-    const std::size_t from = at;
-    while (at < text.size() && !is_space(text[at])) ++at;
-    return text.substr(from, at - from);
+  std::vector<std::string_view> w;
+  // The next line that holds a word, as its words; false at the end.
+  const auto next_line = [&]() {
+    while (at < text.size()) {
+      const std::size_t eol = std::min(text.find('\n', at), text.size());
+      w = words(text.substr(at, eol - at));
+      at = eol + 1;
+      if (!w.empty()) return true;
+    }
+    return false;
   };
   for (const Element& e : h.elements) {
     if (e.properties.empty()) continue;  // (nothing to read, however many)
-    for (std::uint64_t i = 0; i < e.count; ++i)
+    for (std::uint64_t i = 0; i < e.count; ++i) {
+      if (!next_line()) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
+      const auto short_line = [&]() {
+        refuse(what, where(e, i) + " has " + std::to_string(w.size()) +
+                         " values on its line, fewer than its properties need (one element a line, as assimp reads it)");
+      };
+      std::size_t k = 0;  // the line's next word
       for (const Property& p : e.properties) {
-        const std::string_view word = next();
-        if (word.empty()) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
-        if (!p.list) continue;
-        const auto count = unsigned_number(word);
-        if (!count) refuse(what, where(e, i) + "'s list count '" + printable(std::string(word.substr(0, 32))) + "' is not a count");
+        if (k >= w.size()) short_line();
+        if (!p.list) {
+          ++k;
+          continue;
+        }
+        const auto count = unsigned_number(w[k]);
+        if (!count) refuse(what, where(e, i) + "'s list count '" + printable(std::string(w[k].substr(0, 32))) + "' is not a count");
         if (*count == 0) empty_face(e, i, what);
-        for (std::uint64_t k = 0; k < *count; ++k)
-          if (next().empty()) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
+        if (*count > w.size() - k - 1) short_line();
+        k += 1 + std::size_t(*count);
       }
+      if (k != w.size())
+        refuse(what, where(e, i) + " has " + std::to_string(w.size()) + " values on its line, more than the " +
+                         std::to_string(k) + " its properties take (one element a line, as assimp reads it)");
+    }
   }
-  if (!next().empty())
-    refuse(what, "body goes on after its last element (a list count or the header's counts are too small)");
+  if (next_line()) refuse(what, "body goes on after its last element (a list count or the header's counts are too small)");
 }
 
 }  // namespace
@@ -224,12 +259,11 @@ void check_ply_header(std::string_view head, const std::string& what) {
 void check_ply_body(std::span<const std::uint8_t> bytes, const std::string& what) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (text.substr(0, 3) != "ply") return;
-  const auto header = parse_header(text);
-  if (!header) return;
-  if (header->format == Format::ascii)
-    walk_ascii(*header, bytes, what);
+  const Header header = parse_header(text, what);
+  if (header.format == Format::ascii)
+    walk_ascii(header, bytes, what);
   else
-    walk_binary(*header, bytes, what);
+    walk_binary(header, bytes, what);
 }
 
 void check_ply_file(const std::filesystem::path& path) {
