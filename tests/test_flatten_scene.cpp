@@ -238,3 +238,49 @@ TEST_CASE("flatten_scene: glossiness, then roughness, then a stated exponent > 0
   // Triangles in the node's mesh order (3, 2, 1, 0), materials in file order.
   CHECK(r.triangle_material == std::vector<std::uint32_t>{3, 2, 1, 0});
 }
+
+TEST_CASE("flatten_scene: a mesh of more than three vertices a triangle keeps only the vertices its triangles use") {
+  // A sparse accessor of 2^22 zero vertices, one triangle in it, drawn by
+  // ten nodes, made 42M vertices (gigabytes) for 10 triangles. Here: 1000
+  // vertices, two triangles sharing a corner, drawn twice, once mirrored.
+  auto s = scene_with(1);
+  aiMesh* m = s->mMeshes[0];
+  delete[] m->mVertices, delete[] m->mNormals;
+  m->mNumVertices = 1000;
+  m->mVertices = new aiVector3D[1000];
+  m->mNormals = new aiVector3D[1000];
+  for (unsigned v = 0; v < 1000; ++v) m->mVertices[v] = aiVector3D(float(v), float(v % 7), 1.0f), m->mNormals[v] = aiVector3D(0, 0, 1);
+  delete[] m->mFaces;
+  m->mNumFaces = 2;
+  m->mFaces = new aiFace[2];
+  const unsigned corners[2][3] = {{900, 5, 17}, {17, 5, 999}};
+  for (int f = 0; f < 2; ++f) {
+    m->mFaces[f].mNumIndices = 3;
+    m->mFaces[f].mIndices = new unsigned[3]{corners[f][0], corners[f][1], corners[f][2]};
+  }
+  draw(add_child(s->mRootNode, "plain"), {0});
+  aiNode* mirror = add_child(s->mRootNode, "mirror");
+  mirror->mTransformation = aiMatrix4x4(-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
+  draw(mirror, {0});
+  const Imported out = flatten_scene(s.get(), "test", nullptr);
+  REQUIRE(out.positions.size() == 8);  // 4 used vertices, twice
+  REQUIRE(out.indices.size() == 12);
+  for (int instance = 0; instance < 2; ++instance)
+    for (int f = 0; f < 2; ++f)
+      for (int k = 0; k < 3; ++k) {
+        // The mirrored instance's winding is reversed (corners 0, 2, 1).
+        const int from = instance == 0 || k == 0 ? k : 3 - k;
+        const aiVector3D want = m->mVertices[corners[f][from]];
+        const glm::vec3 got = out.positions[out.indices[std::size_t(6 * instance + 3 * f + k)]];
+        CHECK(got.x == (instance ? -want.x : want.x));
+        CHECK(got.y == want.y);
+        CHECK(got.z == want.z);
+      }
+  // Three vertices a triangle or fewer: every vertex, as the file has them.
+  auto t = scene_with(1);
+  draw(t->mRootNode, {0});
+  CHECK(flatten_scene(t.get(), "test", nullptr).positions.size() == 3);
+  // An index past the vertices is refused here as in the copy.
+  m->mFaces[1].mIndices[2] = 1000;
+  CHECK(error_of(s.get()) == "test: face index out of range");
+}

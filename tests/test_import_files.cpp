@@ -104,12 +104,14 @@ TEST_CASE("import files: outside the folder, through a link out of it, or not a 
     std::string text;
     std::string refused;
   } cases[] = {
-      // glTF's check (tools/gltf_check.hpp) reads a `.gltf` or a GLB; assimp
-      // reads a glTF by its content under any name.
-      {"tri.json", gltf_with_buffer("../elsewhere/tri.bin"), outside},
-      {"tri_noext", gltf_with_buffer("../elsewhere/tri.bin"), outside},
+      // assimp reads a glTF by its content under any name; the glTF check
+      // now does too (and refuses these first), but a link is a regular
+      // file to it.
+      {"tri.json", gltf_with_buffer("../elsewhere/tri.bin"), "leaves the glTF's folder"},
+      {"tri_noext", gltf_with_buffer("../elsewhere/tri.bin"), "leaves the glTF's folder"},
       {"link.txt", gltf_with_buffer("out.bin"), outside},
-      {"fifo.dat", gltf_with_buffer("fifo"), fifo},
+      {"link.gltf", gltf_with_buffer("out.bin"), outside},
+      {"fifo.dat", gltf_with_buffer("fifo"), "is not a regular file"},
       // glTF 1.0 (dictionaries) is assimp's alone.
       {"v1.gltf",
        R"({"asset":{"version":"1.0"},"buffers":{"b":{"byteLength":44,"uri":"fifo","type":"arraybuffer"}},)"
@@ -133,7 +135,7 @@ TEST_CASE("import files: outside the folder, through a link out of it, or not a 
     std::ofstream(m / c.file) << c.text;
     const std::string r = refusal(m / c.file);
     CAPTURE(r);
-    CHECK(r.find((m / c.file).string() + ": cannot parse: it refers to '") == 0);
+    CHECK(r.find((m / c.file).string() + ": cannot parse: ") == 0);
     CHECK(r.find(c.refused) != std::string::npos);
     CHECK(r.find("did not finish") == std::string::npos);
   }

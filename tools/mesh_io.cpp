@@ -117,15 +117,6 @@ struct Reader {
   std::string_view bytes;
   std::size_t at = 0;
   template <class T>
-  bool take(std::vector<T>& v) {
-    std::uint64_t n;
-    if (!get(n) || n > (bytes.size() - at) / sizeof(T)) return false;
-    v.resize(n);
-    std::memcpy(v.data(), bytes.data() + at, n * sizeof(T));
-    at += n * sizeof(T);
-    return true;
-  }
-  template <class T>
   bool get(T& v) {
     if (bytes.size() - at < sizeof v) return false;
     std::memcpy(&v, bytes.data() + at, sizeof v);
@@ -147,6 +138,40 @@ struct Reader {
     for (T& r : v)
       if (!one(r)) return false;
     return true;
+  }
+};
+
+// The parent's end of the pipe: exact reads, and length-prefixed arrays no
+// larger than `limit` bytes (too_large says one was).
+struct PipeReader {
+  int fd;
+  std::uint64_t limit;
+  bool too_large = false;
+  bool exact(void* data, std::size_t n) {
+    char* p = static_cast<char*>(data);
+    while (n > 0) {
+      const ssize_t r = ::read(fd, p, n);
+      if (r < 0 && errno == EINTR) continue;
+      if (r <= 0) return false;
+      p += r, n -= std::size_t(r);
+    }
+    return true;
+  }
+  template <class T>
+  bool take(std::vector<T>& v) {
+    std::uint64_t n;
+    if (!exact(&n, sizeof n)) return false;
+    if (n > limit / sizeof(T)) return !(too_large = true);
+    v.resize(std::size_t(n));
+    return exact(v.data(), std::size_t(n) * sizeof(T));
+  }
+  bool at_end() {
+    char c;
+    for (;;) {
+      const ssize_t r = ::read(fd, &c, 1);
+      if (r < 0 && errno == EINTR) continue;
+      return r == 0;
+    }
   }
 };
 
@@ -277,41 +302,40 @@ LoadedMesh import_isolated(const std::string& what, const std::function<Imported
     ::_exit(ok ? 0 : 1);  // no destructors, no atexit handlers of the parent's state
   }
   ::close(fds[1]);
-  std::string bytes;
-  char buffer[1 << 16];
-  for (;;) {
-    const ssize_t r = ::read(fds[0], buffer, sizeof buffer);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) break;
-    bytes.append(buffer, std::size_t(r));
-  }
+  // Read straight into the arrays (no copy of the whole transfer: the
+  // parent held three, 3.4x the child's memory, on a hostile-file probe),
+  // each no larger than the child's own limit. On a short or refused read
+  // the pipe is closed before the wait, so a child still writing ends.
+  PipeReader in{fds[0], import_memory_limit() ? import_memory_limit() : std::numeric_limits<std::uint64_t>::max()};
+  char kind = 0;
+  Imported result;
+  std::vector<char> message, records;
+  bool received = in.exact(&kind, 1);
+  if (received && kind == 'E')
+    received = in.take(message);
+  else if (received && kind == 'M')
+    received = in.take(result.positions) && in.take(result.normals) && in.take(result.has_normal) &&
+               in.take(result.indices) && in.take(result.triangle_material) && in.take(records);
+  received = received && in.at_end();
   ::close(fds[0]);
   int status = 0;
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
+  if (in.too_large)
+    throw MeshError(what + ": cannot parse: the importer's output is larger than its memory limit (" +
+                    std::to_string(import_memory_limit() >> 20) + " MiB, GLINT_IMPORT_MAX_MEMORY_MB)");
   if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
     throw MeshError(what + ": cannot parse: the importer did not finish in " +
                     std::to_string(import_timeout_seconds()) + " s (GLINT_IMPORT_TIMEOUT)");
   if (WIFSIGNALED(status))
     throw MeshError(what + ": cannot parse: the importer crashed on this file (signal " +
                     std::to_string(WTERMSIG(status)) + ")");
-  Reader in{bytes};
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty())
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !received)
     throw MeshError(what + ": cannot parse: the importer failed");
-  if (bytes[0] == 'E') {
-    in.at = 1;
-    std::vector<char> message;
-    in.take(message);
-    throw MeshError(std::string(message.begin(), message.end()));
-  }
-  Imported result;
-  in.at = 1;
-  std::vector<char> records;
-  if (bytes[0] != 'M' || !in.take(result.positions) || !in.take(result.normals) || !in.take(result.has_normal) ||
-      !in.take(result.indices) || !in.take(result.triangle_material) || !in.take(records) ||
-      !unpack_records(std::string_view(records.data(), records.size()), result) || !consistent(result))
+  if (kind == 'E') throw MeshError(std::string(message.begin(), message.end()));
+  if (kind != 'M' || !unpack_records(std::string_view(records.data(), records.size()), result) || !consistent(result))
     throw MeshError(what + ": cannot parse: garbled importer output");
-  bytes = std::string();  // the transfer's copy, before the normals' work
+  records = std::vector<char>();
   return finish(std::move(result));
 }
 

@@ -9,6 +9,7 @@
 // that the tool reports. This walk does all of it in one pass, in double.
 #include "scene_import.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -169,11 +170,35 @@ std::vector<PendingInstance> walk(const aiScene* scene, const std::vector<std::u
   return out;
 }
 
-// Pass 2: one instance's triangles, appended in world space.
-bool append_instance(Imported& out, const aiMesh* mesh, const WorldTransform& p, std::uint32_t material,
-                     const std::string& what) {
+// The vertices a mesh's triangles use, ascending, when it has more than
+// three a triangle; empty (every vertex) otherwise. Each instance copies
+// its mesh's vertices, so a 1 KB glTF whose one triangle sits in a sparse
+// accessor of 2^22 zero vertices, drawn by ten nodes, made 42M vertices
+// (gigabytes in both processes) for 10 triangles; a mesh of at most three
+// vertices a triangle keeps them all, in order, as before.
+std::vector<std::uint32_t> used_vertices(const aiMesh* mesh, std::uint32_t triangles, const std::string& what) {
+  if (std::uint64_t(mesh->mNumVertices) <= 3 * std::uint64_t(triangles)) return {};
+  std::vector<std::uint32_t> used;
+  used.reserve(3 * std::size_t(triangles));
+  for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+    if (is_triangle(mesh->mFaces[f]))
+      for (int k = 0; k < 3; ++k) {
+        if (mesh->mFaces[f].mIndices[k] >= mesh->mNumVertices) throw MeshError(what + ": face index out of range");
+        used.push_back(mesh->mFaces[f].mIndices[k]);
+      }
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  return used;
+}
+
+// Pass 2: one instance's triangles, appended in world space: the vertices
+// `used` lists (all of them when it is empty), in order.
+bool append_instance(Imported& out, const aiMesh* mesh, const std::vector<std::uint32_t>& used,
+                     const WorldTransform& p, std::uint32_t material, const std::string& what) {
   const std::size_t base = out.positions.size();
-  for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+  const std::size_t count = used.empty() ? mesh->mNumVertices : used.size();
+  for (std::size_t u = 0; u < count; ++u) {
+    const unsigned v = used.empty() ? unsigned(u) : used[u];
     const aiVector3D& q = mesh->mVertices[v];
     const glm::vec3 position(p.m * glm::dvec4(q.x, q.y, q.z, 1.0));
     // A finite vertex the matrix sends beyond float range; a vertex the file
@@ -204,8 +229,10 @@ bool append_instance(Imported& out, const aiMesh* mesh, const WorldTransform& p,
     const aiFace& face = mesh->mFaces[f];
     if (!is_triangle(face)) continue;
     for (int k : {0, p.mirrored ? 2 : 1, p.mirrored ? 1 : 2}) {
-      if (face.mIndices[k] >= mesh->mNumVertices) throw MeshError(what + ": face index out of range");
-      out.indices.push_back(std::uint32_t(base + face.mIndices[k]));
+      const std::uint32_t v = face.mIndices[k];
+      if (v >= mesh->mNumVertices) throw MeshError(what + ": face index out of range");
+      const std::size_t at = used.empty() ? v : std::size_t(std::lower_bound(used.begin(), used.end(), v) - used.begin());
+      out.indices.push_back(std::uint32_t(base + at));
     }
     out.triangle_material.push_back(material);
   }
@@ -222,9 +249,15 @@ Imported flatten_scene(const aiScene* scene, const std::string& what, const char
   const std::vector<PendingInstance> pending = walk(scene, triangles, what);
 
   Imported out;
+  std::vector<std::vector<std::uint32_t>> used(scene->mNumMeshes);
+  std::vector<std::uint8_t> used_known(scene->mNumMeshes, 0);
   std::uint64_t total = 0, vertices = 0;
-  for (const PendingInstance& i : pending)
-    if (i.placement.unusable.empty()) total += triangles[i.mesh], vertices += scene->mMeshes[i.mesh]->mNumVertices;
+  for (const PendingInstance& i : pending) {
+    if (!i.placement.unusable.empty()) continue;
+    if (!used_known[i.mesh]) used[i.mesh] = used_vertices(scene->mMeshes[i.mesh], triangles[i.mesh], what), used_known[i.mesh] = 1;
+    total += triangles[i.mesh];
+    vertices += used[i.mesh].empty() ? scene->mMeshes[i.mesh]->mNumVertices : used[i.mesh].size();
+  }
   if (total > max_import_triangles())
     throw MeshError(what + ": its instances expand to " + std::to_string(total) + " triangles, more than " +
                     std::to_string(max_import_triangles()) + " (GLINT_IMPORT_MAX_TRIANGLES)");
@@ -244,7 +277,7 @@ Imported flatten_scene(const aiScene* scene, const std::string& what, const char
     const std::string mesh_name = name_of(mesh->mName, "(unnamed mesh)");
     std::string unusable = i.placement.unusable;
     const std::uint32_t first = std::uint32_t(out.triangle_material.size());
-    if (unusable.empty() && !append_instance(out, mesh, i.placement, mesh->mMaterialIndex, what))
+    if (unusable.empty() && !append_instance(out, mesh, used[i.mesh], i.placement, mesh->mMaterialIndex, what))
       unusable = "it places vertices beyond float range";
     if (!unusable.empty()) {
       out.dropped.push_back({node, mesh_name, triangles[i.mesh], unusable});
