@@ -284,3 +284,26 @@ TEST_CASE("flatten_scene: a mesh of more than three vertices a triangle keeps on
   m->mFaces[1].mIndices[2] = 1000;
   CHECK(error_of(s.get()) == "test: face index out of range");
 }
+
+TEST_CASE("flatten_scene: a vertex the file gives as non-finite passes through as it is") {
+  // Through the matrix, even the identity, 0 x inf made the other
+  // coordinates NaN; a scaled node must not move it either.
+  for (const float scale : {1.0f, 2.0f}) {
+    CAPTURE(scale);
+    auto s = scene_with(1);
+    s->mMeshes[0]->mVertices[1] = aiVector3D(INFINITY, 0.5f, -0.0f);
+    s->mMeshes[0]->mVertices[2] = aiVector3D(0.0f, NAN, 3.0f);
+    aiNode* n = add_child(s->mRootNode, "scaled");
+    n->mTransformation = aiMatrix4x4(scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, 1);
+    draw(n, {0});
+    const Imported out = flatten_scene(s.get(), "test", nullptr);
+    REQUIRE(out.positions.size() == 3);
+    CHECK(out.positions[0] == glm::vec3(0.0f));
+    CHECK(std::isinf(out.positions[1].x));
+    CHECK(out.positions[1].y == 0.5f);
+    CHECK(std::signbit(out.positions[1].z));
+    CHECK(out.positions[2].x == 0.0f);
+    CHECK(std::isnan(out.positions[2].y));
+    CHECK(out.positions[2].z == 3.0f);
+  }
+}

@@ -120,15 +120,15 @@ void print_scene(const std::string& path, const LoadedMesh& m, const ShininessCh
       std::snprintf(from, sizeof from, "%s", choice.source_of(mat).c_str());
     else
       std::snprintf(from, sizeof from, "%s %g", to_string(mat.source), double(mat.parameter));
-    std::printf("  %3zu  %-28s shininess %-10.6g (%s)  %zu triangles\n", k, mat.name.c_str(), choice.of(mat), from,
+    std::printf("  %3zu  %-28s shininess %-10.6g (%s)  %zu triangles\n", k, printable(mat.name).c_str(), choice.of(mat), from,
                 counts[k]);
   }
   std::printf("instances  (node: mesh, material, triangles)\n");
   for (const Instance& i : m.instances)
-    std::printf("  %-32s %s, material %u, %u triangles%s\n", i.node.c_str(), i.mesh.c_str(), i.material, i.triangles,
+    std::printf("  %-32s %s, material %u, %u triangles%s\n", printable(i.node).c_str(), printable(i.mesh).c_str(), i.material, i.triangles,
                 i.mirrored ? ", mirrored" : "");
   for (const DroppedInstance& d : m.dropped)
-    std::printf("  %-32s %s, %u triangles: DROPPED: %s\n", d.node.c_str(), d.mesh.c_str(), d.triangles,
+    std::printf("  %-32s %s, %u triangles: DROPPED: %s\n", printable(d.node).c_str(), printable(d.mesh).c_str(), d.triangles,
                 d.reason.c_str());
 }
 

@@ -21,6 +21,8 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "printable.hpp"
+
 namespace glint::tools {
 
 std::uint64_t max_import_triangles() {
@@ -200,10 +202,12 @@ bool append_instance(Imported& out, const aiMesh* mesh, const std::vector<std::u
   for (std::size_t u = 0; u < count; ++u) {
     const unsigned v = used.empty() ? unsigned(u) : used[u];
     const aiVector3D& q = mesh->mVertices[v];
-    const glm::vec3 position(p.m * glm::dvec4(q.x, q.y, q.z, 1.0));
-    // A finite vertex the matrix sends beyond float range; a vertex the file
-    // itself gives as non-finite passes through, as without a scene graph.
+    // A finite vertex the matrix sends beyond float range drops the
+    // instance; a vertex the file itself gives as non-finite passes through
+    // as the file gives it, as without a scene graph (through the matrix,
+    // even the identity, 0 x inf made its other coordinates NaN).
     const bool finite_in = std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+    const glm::vec3 position = finite_in ? glm::vec3(p.m * glm::dvec4(q.x, q.y, q.z, 1.0)) : glm::vec3(q.x, q.y, q.z);
     if (finite_in && !(std::isfinite(position.x) && std::isfinite(position.y) && std::isfinite(position.z))) {
       out.positions.resize(base), out.normals.resize(base), out.has_normal.resize(base);
       return false;
@@ -302,7 +306,7 @@ Imported flatten_scene(const aiScene* scene, const std::string& what, const char
   for (Instance& i : out.instances) i.material = slot[i.material];
   if (out.indices.empty()) {
     if (!out.dropped.empty())
-      throw MeshError(what + ": no triangles: every instance was dropped (node '" + out.dropped[0].node + "': " +
+      throw MeshError(what + ": no triangles: every instance was dropped (node '" + printable(out.dropped[0].node) + "': " +
                       out.dropped[0].reason + ")");
     throw MeshError(what + ": no triangles");
   }
