@@ -58,7 +58,7 @@ Mesh Mesh::build(std::span<const glm::vec3> positions, std::span<const glm::vec3
                                 " is not a multiple of 3");
   constexpr std::size_t limit = std::numeric_limits<std::uint32_t>::max();
   if (positions.size() >= limit || indices.size() / 3 >= limit)
-    throw std::length_error(std::string(kWho) + ": 2^32 or more vertices or triangles");
+    throw std::length_error(std::string(kWho) + ": 2^32 - 1 or more vertices or triangles");
   for (std::size_t i = 0; i < indices.size(); ++i)
     if (indices[i] >= positions.size())
       throw std::out_of_range(std::string(kWho) + ": index " + std::to_string(indices[i]) + " at position " +

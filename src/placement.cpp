@@ -15,10 +15,10 @@ namespace glint {
 
 double spot_radius(Spot spot) {
   if (!std::isfinite(spot.shininess) || !(spot.shininess > 0.0f))
-    throw std::invalid_argument("glint::place: shininess must be finite and > 0, got " +
+    throw std::invalid_argument("glint::Spot: shininess must be finite and > 0, got " +
                                 std::to_string(spot.shininess));
   if (!(spot.cutoff > 0.0f && spot.cutoff < 1.0f))
-    throw std::invalid_argument("glint::place: cutoff must be in (0, 1), got " + std::to_string(spot.cutoff));
+    throw std::invalid_argument("glint::Spot: cutoff must be in (0, 1), got " + std::to_string(spot.cutoff));
   // cos(rho) = cutoff^(1/n), in (0, 1): rho in (0°, 90°).
   return std::acos(std::pow(double(spot.cutoff), 1.0 / double(spot.shininess)));
 }

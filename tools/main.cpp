@@ -51,9 +51,9 @@ int main(int argc, char** argv) {
   r->add_option("--size", render.size, "image size WxH")->default_val("1280x720");
   auto* lights = r->add_option("--lights", render.lights.text, "number of coloured point lights, 1 to 64 (default 8)");
   r->add_option("--light", render.light, "one white point light at X,Y,Z (instead of --lights)");
-  auto* render_shininess = r->add_option("--shininess", render.shininess,
-                                         "Blinn-Phong exponent n (> 0) for every material; default: each material's own")
-                               ->default_val(128.0);
+  auto* render_shininess = r->add_option(
+      "--shininess", render.shininess,
+      "Blinn-Phong exponent n (> 0) for every material; default: each material's own (docs/materials.md), else 128");
   r->add_option("--eye", render.eye, "eye position X,Y,Z (default: in front of the mesh)");
   auto* threads = r->add_option("--threads", render.threads.text, "oneTBB threads for every stage (default: all cores)");
   auto* frames = r->add_option("--frames", render.frames.text,

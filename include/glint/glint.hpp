@@ -25,10 +25,12 @@
 //   count, a per-triangle H view whose count differs) throw
 //   std::invalid_argument naming the problem, before anything is written.
 // - Every entry point that runs a kernel (detect, place, prepare,
-//   glint::Mesh, NormalIndex) picks its ISA on first use: while
-//   the GLINT_ISA environment variable names an ISA that is unknown or not
-//   supported here, each throws std::runtime_error saying so (until
-//   force_isa() picks one). supported_isas() never throws.
+//   NormalIndex::build and its queries, glint::Mesh's queries on a
+//   non-empty mesh) picks its ISA on first use: while the GLINT_ISA
+//   environment variable names an ISA that is unknown or not supported here,
+//   each throws std::runtime_error saying so (until force_isa() picks one).
+//   Mesh::build runs no dispatched kernel and never throws for it;
+//   supported_isas() never throws.
 // - Results are bit-identical across instruction sets and independent of how
 //   a batch is split. Denormal inputs are honoured unless the caller has set
 //   the FTZ/DAZ bits of MXCSR, which changes every path the same way.
@@ -70,8 +72,9 @@ struct VectorsView {
 };
 
 // Owning SoA storage of triangle normals. Each of the nine arrays is 64-byte
-// aligned and its capacity is padded to a multiple of 16 floats; padding is
-// zero-filled (never read by the kernels, which honour `count`).
+// aligned and its capacity is padded to a multiple of 16 floats; storage is
+// zero-filled when allocated, and entries past size() after clear() keep
+// their old values (the kernels never read past `count`).
 class TriangleNormals {
  public:
   TriangleNormals() = default;

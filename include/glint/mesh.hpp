@@ -104,8 +104,8 @@ class Mesh {
   // normals[indices[3t..3t+2]] (need not be unit length). Throws
   // std::invalid_argument when normals.size() != positions.size() or
   // indices.size() is not a multiple of 3, std::out_of_range for an index >=
-  // positions.size(), std::length_error for 2^32 or more triangles or
-  // vertices. Copies what it needs: the spans may be released afterwards.
+  // positions.size(), std::length_error for 2^32 - 1 or more triangles or
+  // vertices (at most 2^32 - 2 of each). Copies what it needs: the spans may be released afterwards.
   // Threads::all clusters the mesh's pieces (of at most 2^17 triangles:
   // docs/mesh.md §2) and bounds its clusters on oneTBB's workers; the mesh
   // is exactly the one Threads::calling builds.

@@ -229,7 +229,7 @@ threads            -- Threads.calling (default) or Threads.all (oneTBB's
                       workers too); the mesh is the same either way.
 Raises ValueError (normals and positions differ in count, 3t not a multiple
 of 3, bad shapes), IndexError (an index negative or >= v), OverflowError
-(2^32 or more vertices or triangles), TypeError (not real numbers).)")
+(2^32 - 1 or more vertices or triangles), TypeError (not real numbers).)")
       .def("__len__", &Mesh::size, "Triangles.")
       .def_property_readonly("memory_bytes", &Mesh::memory_bytes,
                              "All bytes the mesh holds (per-triangle and per-cluster data, order).")

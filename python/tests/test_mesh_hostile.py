@@ -237,7 +237,7 @@ def test_too_many_vertices_is_an_overflow_error():
     buffer = mmap.mmap(-1, 12 * count, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | no_reserve)
     try:
         points = np.frombuffer(buffer, dtype=np.float32).reshape(count, 3)
-        with pytest.raises(OverflowError, match=re.escape("glint::Mesh::build: 2^32 or more vertices or triangles")):
+        with pytest.raises(OverflowError, match=re.escape("glint::Mesh::build: 2^32 - 1 or more vertices or triangles")):
             glint.Mesh.build(points, points, [])
         del points
     finally:
