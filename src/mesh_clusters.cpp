@@ -23,6 +23,10 @@ namespace {
 constexpr std::size_t kMaxClusterVertices = 3 * mesh::max_cluster_triangles;
 // meshopt's weight of its triangles' face-normal cone against compactness.
 constexpr float kConeWeight = 0.5f;
+// Corners of one vertex under one local number (cluster_piece): a bound on
+// the triangles meshopt scans around a cluster vertex, far above a welded
+// mesh's valence of about 6.
+constexpr std::size_t kMaxLocalUses = 64;
 
 // One piece's clusters: its triangles (ascending), the vertices they use
 // numbered 0, 1, ... in ascending order, given to meshopt, whose clusters
@@ -50,12 +54,25 @@ MeshClusters cluster_piece(std::span<const glm::vec3> positions, std::span<const
     keys.swap(sorted);
   }
   sorted = {};
+  // A vertex gets a new local number every kMaxLocalUses corners (in
+  // triangle order): meshopt scans every triangle around each of a
+  // cluster's vertices at every step, and the triangle lookup below every
+  // triangle whose first corner it is, so one vertex of a high valence made
+  // both quadratic (a fan of 100K triangles around one vertex took 42 s,
+  // the same triangle 100K times 152 s). Meshes whose vertices have at most
+  // kMaxLocalUses corners in a piece (all but such fans) are numbered as
+  // before.
   std::vector<std::uint32_t> local(corners);
   std::vector<glm::vec3> local_positions;
   local_positions.reserve(m);  // (a welded mesh has about half as many vertices as triangles)
+  std::size_t uses = 0;
   for (std::size_t j = 0; j < corners; ++j) {
     const std::uint32_t v = std::uint32_t(keys[j] >> 32);
-    if (j == 0 || v != std::uint32_t(keys[j - 1] >> 32)) local_positions.push_back(positions[v]);
+    if (j == 0 || v != std::uint32_t(keys[j - 1] >> 32) || uses == kMaxLocalUses) {
+      local_positions.push_back(positions[v]);
+      uses = 0;
+    }
+    ++uses;
     local[std::uint32_t(keys[j])] = std::uint32_t(local_positions.size() - 1);
   }
   keys = {};

@@ -331,3 +331,43 @@ TEST_CASE("mesh clusters: padding lanes and hostile triangles' centroids are zer
     CHECK(std::memcmp(d->triangle[0], glint::detail::MeshAccess::data(first)->triangle[0], bytes) == 0);
   }
 }
+
+TEST_CASE("mesh clusters: a vertex of more than 64 corners in a piece gets a new local number every 64") {
+  // meshopt scans every triangle around each of a cluster's vertices at
+  // every step: one vertex of a high valence made the build quadratic (a fan
+  // of 100K triangles around one vertex took 42 s, the same triangle 100K
+  // times 152 s). Expected: meshopt on the mesh whose vertices are copied
+  // that way (the k-th corner of a vertex, in triangle order, on copy k / 64).
+  SceneMesh s{"a fan and one triangle many times", {}, {}, {}};
+  const std::uint32_t fan = glint::test::small_run() ? 700 : 3000, repeats = 300;
+  s.positions.push_back(glm::vec3(0.0f));
+  for (std::uint32_t k = 0; k <= fan; ++k) {
+    const float a = 6.0f * float(k) / float(fan);
+    s.positions.push_back(glm::vec3(std::cos(a), std::sin(a), 0.1f * std::sin(7.0f * a)));
+  }
+  for (std::uint32_t k = 0; k < fan; ++k) s.indices.insert(s.indices.end(), {0u, k + 1, k + 2});
+  const auto base = std::uint32_t(s.positions.size());
+  s.positions.insert(s.positions.end(), {glm::vec3(3, 0, 0), glm::vec3(4, 0, 0), glm::vec3(3, 1, 0)});
+  for (std::uint32_t r = 0; r < repeats; ++r) s.indices.insert(s.indices.end(), {base, base + 1, base + 2});
+  s.normals.assign(s.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+  const std::vector<std::uint32_t> good = every_triangle(s);
+  REQUIRE(good.size() == fan + repeats);
+
+  SceneMesh split{"split", {}, {}, std::vector<std::uint32_t>(s.indices.size())};
+  std::vector<std::uint32_t> uses(s.positions.size(), 0);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> copy;  // (vertex, use / 64) -> new vertex
+  for (std::size_t i = 0; i < s.indices.size(); ++i) {
+    const std::uint32_t v = s.indices[i];
+    const auto [at, fresh] = copy.try_emplace({v, uses[v]++ / 64}, std::uint32_t(split.positions.size()));
+    if (fresh) split.positions.push_back(s.positions[v]), split.normals.push_back(s.normals[v]);
+    split.indices[i] = at->second;
+  }
+  CHECK(split.positions.size() > s.positions.size() + fan / 64);
+  const MeshClusters expected = meshopt_clusters(split, good);
+  const MeshClusters got = cluster_triangles(s.positions, s.indices, good, Threads::calling);
+  CHECK(got.order == expected.order);
+  CHECK(got.first == expected.first);
+  // Unsplit, meshopt clusters otherwise (so this compares the split).
+  const MeshClusters unsplit = meshopt_clusters(s, good);
+  CHECK((unsplit.order != got.order || unsplit.first != got.first));
+}
