@@ -324,8 +324,10 @@ Floats floats_arg(py::handle obj, const char* who, const char* name) {
 Indices indices_arg(py::handle obj, const char* who) {
   const std::string what = std::string(who) + ": indices";
   if (obj.is_none()) throw py::type_error(what + " is None, not an array");
-  py::array a = py::isinstance<py::array>(obj) ? py::reinterpret_borrow<py::array>(obj)
-                                               : py::array(numpy().attr("asarray")(obj));
+  // numpy.asarray: an ndarray subclass as its base class, so that a masked
+  // array's min and max below see every value the copy takes (theirs skip
+  // masked entries: a masked 2^32 + 1 wrapped onto vertex 1).
+  py::array a = numpy().attr("asarray")(obj);
   const py::dtype d = a.dtype();
   // (An empty list becomes a float64 array: nothing to misread.)
   if (d.kind() != 'i' && d.kind() != 'u' && !(a.size() == 0 && d.kind() == 'f'))
@@ -350,10 +352,14 @@ Indices indices_arg(py::handle obj, const char* who) {
                             " does not fit in 32 bits");
     }
   }
-  // Non-negative int32 has the bits of the same uint32: read either in place.
-  const bool in_place = d.itemsize() == 4 && native_order(d) && (a.flags() & py::array::c_style) != 0 &&
-                        reinterpret_cast<std::uintptr_t>(a.data()) % alignof(std::uint32_t) == 0;
-  if (!in_place) a = require(a, "uint32", true);
+  // Always a copy of glint's own, made with the GIL held: the C++ code
+  // checks every index and then reads them again, so an index another
+  // thread writes during the call (the GIL released) read in place passed
+  // the check and then read out of bounds (a review's race crashed
+  // triangle_normals, halfway_at_centroids and Mesh.build). 4 bytes an
+  // index; positions and normals are still read in place (a racing write
+  // there changes answers, never an access: docs/python.md §5).
+  a = numpy().attr("array")(a, py::arg("dtype") = "uint32", py::arg("order") = "C", py::arg("copy") = true);
   return {{static_cast<const std::uint32_t*>(a.data()), std::size_t(a.size())}, a};
 }
 

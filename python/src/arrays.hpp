@@ -108,8 +108,9 @@ Floats floats_arg(py::handle obj, const char* who, const char* name);
 
 // Triangle vertex indices, shape (t, 3) or flat (3t,), any integer dtype:
 // negative values and values above 2^32 - 1 raise IndexError (they cannot be
-// vertex numbers; read as uint32 they would wrap onto valid ones). Read in
-// place when C-contiguous 32-bit; otherwise copied to uint32.
+// vertex numbers; read as uint32 they would wrap onto valid ones). Always
+// copied to uint32 while the GIL is held (a racing write to indices read in
+// place passed the C++ code's check and was then read out of bounds).
 struct Indices {
   std::span<const std::uint32_t> indices;
   py::object keep_alive;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "arrays.hpp"
@@ -19,8 +21,10 @@ namespace glint::python {
 // 36 bytes per triangle of fresh memory, page faults and cache misses. The
 // C++ results do not depend on how a batch is split (glint.hpp), so the
 // bytes are those of one call. When per-triangle h and the normals disagree
-// in count, one call on whole copies lets the C++ contract throw its own
-// error. Call it with the GIL released.
+// in count, the C++ contract's error (`cpp_who`: the C++ function's name)
+// is thrown here, before anything is read (it was one call on whole copies,
+// so that C++ said it: 18 GiB gathered from 36 bytes of broadcast normals,
+// 75 s, for a ValueError). Call it with the GIL released.
 namespace detail {
 
 inline TriangleNormalsView normals_rows(const Normals& tris, std::size_t first, std::size_t m, float* rows,
@@ -48,19 +52,15 @@ inline VectorsView h_rows(const Halfway& h, std::size_t first, std::size_t m, fl
 }  // namespace detail
 
 template <class Kernel>
-void run_batched(const Normals& tris, const Halfway& h, Kernel&& kernel) {
+void run_batched(const Normals& tris, const Halfway& h, const char* cpp_who, Kernel&& kernel) {
   const std::size_t n = tris.view.count;
   if (tris.strided.components == 0 && (h.uniform || h.strided.components == 0)) {
     kernel(tris.view, h.uniform ? nullptr : &h.per_triangle, std::size_t{0});
     return;
   }
-  if (!h.uniform && h.per_triangle.count != n) {  // the contract's error: let C++ say it
-    const std::size_t hn = h.per_triangle.count;
-    std::vector<float> t(9 * n), r(3 * hn);
-    const VectorsView hv = detail::h_rows(h, 0, hn, r.data(), hn);
-    kernel(detail::normals_rows(tris, 0, n, t.data(), n), &hv, std::size_t{0});
-    return;
-  }
+  if (!h.uniform && h.per_triangle.count != n)  // the C++ contract's error, in its words (src/checks.hpp)
+    throw std::invalid_argument(std::string(cpp_who) + ": " + std::to_string(h.per_triangle.count) +
+                                " h vectors for " + std::to_string(n) + " triangles");
   // No larger than the triangles: a small call allocates (and faults in) little.
   const std::size_t batch = std::min<std::size_t>(4096, n);
   std::vector<float> t(tris.strided.components ? 9 * batch : 0), r(h.strided.components ? 3 * batch : 0);

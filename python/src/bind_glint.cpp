@@ -26,7 +26,7 @@ py::array detect_fused(py::handle method, py::handle normals, py::handle h) {
   const std::span<std::uint8_t> bytes(static_cast<std::uint8_t*>(out.mutable_data()), tris.view.count);
   {
     py::gil_scoped_release nogil;
-    run_batched(tris, hv, [&](const TriangleNormalsView& v, const VectorsView* per_triangle, std::size_t first) {
+    run_batched(tris, hv, "glint::detect", [&](const TriangleNormalsView& v, const VectorsView* per_triangle, std::size_t first) {
       const std::span<std::uint8_t> part = bytes.subspan(first, v.count);
       if (per_triangle)
         detect(m, v, *per_triangle, part);
@@ -61,7 +61,7 @@ py::array place_spot(py::handle normals, py::handle h, double shininess, double 
   const std::span<Placement> codes(static_cast<Placement*>(out.mutable_data()), tris.view.count);
   {
     py::gil_scoped_release nogil;
-    run_batched(tris, hv, [&](const TriangleNormalsView& v, const VectorsView* per_triangle, std::size_t first) {
+    run_batched(tris, hv, "glint::place", [&](const TriangleNormalsView& v, const VectorsView* per_triangle, std::size_t first) {
       const std::span<Placement> part = codes.subspan(first, v.count);
       if (per_triangle)
         place(v, *per_triangle, spot, part);
@@ -164,13 +164,14 @@ h       -- one direction, shape (3,), or one per triangle, shape (n, 3)
 Raises ValueError (bad shape, unknown method, h rows != n), TypeError (not
 real numbers). The GIL is released while the kernel runs.)");
 
-  py::class_<Prepared>(m, "Prepared", R"(A method's per-triangle data for a static mesh (glint.hpp: Prepared).
+  py::class_<Prepared> prepared(m, "Prepared", R"(A method's per-triangle data for a static mesh (glint.hpp: Prepared).
 
 Made by glint.prepare(method, normals); holds its own copy of what it needs
 (the normals may change or go away afterwards). p.detect(h) gives exactly the
 bytes glint.detect(p.method, normals, h) gives, on every ISA. Safe to use
-from many threads at once.)")
-      .def(py::init<>(), "An empty Prepared (len 0).")
+from many threads at once.)");
+  construct_on_new(prepared);
+  prepared.def(py::init<>(), "An empty Prepared (len 0).")
       .def("detect", &detect_prepared, py::arg("h"),
            "detect(h) -> bool array of len(self): as glint.detect(self.method, normals, h) for the normals it was "
            "prepared from; h of shape (3,) or (len(self), 3).")

@@ -60,7 +60,7 @@ py::array query_spot(const NormalIndex& index, py::handle h, double shininess, d
 }  // namespace
 
 void bind_index(py::module_& m) {
-  py::class_<NormalIndex>(m, "NormalIndex", R"(An index over normal space for a static mesh (index.hpp: NormalIndex).
+  py::class_<NormalIndex> index(m, "NormalIndex", R"(An index over normal space for a static mesh (index.hpp: NormalIndex).
 
 NormalIndex.build(method, normals) files every triangle by a cap proven to
 hold its accepting region: in the cells of a multi-level cube map, or, where
@@ -72,8 +72,9 @@ say which. Every query answers exactly like the scans:
   index.query(h)                 == numpy.flatnonzero(glint.detect(method, normals, h))
   index.query_spot(h, n, cutoff) == numpy.flatnonzero(glint.place(normals, h, n, cutoff) != 0)
 on every ISA. It holds its own copy of the normals (each distinct one once). Safe to query from many
-threads at once.)")
-      .def(py::init<>(), "An empty index: every query returns no triangles.")
+threads at once.)");
+  construct_on_new(index);
+  index.def(py::init<>(), "An empty index: every query returns no triangles.")
       .def_static("build", &build_index, py::arg("method"), py::arg("normals"), py::arg("resolution") = 0,
                   py::arg("plan") = "automatic",
                   R"(build(method, normals, resolution=0, plan="automatic") -> glint.NormalIndex

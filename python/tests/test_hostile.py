@@ -211,6 +211,10 @@ def test_empty_inputs():
     (np.array([0, 1, 2**32 - 1], np.uint64), IndexError, "4294967295 at position 2 is out of range"),  # C++'s check
     (np.array([0, 1, 3], np.int32), IndexError, "index 3 at position 2 is out of range"),
     (np.array([0, 1, 2, 0], np.uint32), ValueError, "index count 4 is not a multiple of 3"),
+    # A masked array by all its values: its min and max skip masked entries,
+    # and this one wrapped onto vertex 1.
+    (np.ma.array(np.array([0, 1, 2**32 + 1], np.int64), mask=[0, 0, 1]), IndexError, "4294967297 at position 2 does not fit"),
+    (np.ma.array(np.array([0, 1, -2], np.int64), mask=[0, 0, 1]), IndexError, "index -2 at position 2 is negative"),
     (["a", "b", "c"], TypeError, "integers")])
 def test_bad_indices(bad, error, message):
     positions = np.eye(3, dtype=np.float32)
@@ -274,3 +278,36 @@ def test_more_triangles_than_the_cpp_limit_is_an_overflow_error():
 
 def test_still_working_afterwards():
     assert np.array_equal(glint.detect("safe", TRIS, [0, 0, 1]), glint.prepare("safe", TRIS).detect([0, 0, 1]))
+
+
+def test_h_rows_that_disagree_with_strided_normals_fail_before_anything_is_read():
+    """Strided normals and per-triangle h of another count: the C++
+    contract's ValueError at once. It was one call on whole copies so that
+    C++ could say it: 18 GiB gathered from 36 bytes of broadcast normals
+    (2^29 triangles, 75 s); at 2^31 a MemoryError instead. (The 2 GB output
+    is allocated first, never touched.)"""
+    normals = np.broadcast_to(np.eye(3, dtype=np.float32), (2**31, 3, 3))
+    h = np.ones((5, 3), np.float32)
+    with pytest.raises(ValueError, match="glint::detect: 5 h vectors for 2147483648 triangles"):
+        glint.detect("safe", normals, h)
+    with pytest.raises(ValueError, match="glint::place: 5 h vectors for 2147483648 triangles"):
+        glint.place(normals, h, 8.0)
+
+
+@pytest.mark.parametrize("cls", [glint.Prepared, glint.NormalIndex, glint.Mesh])
+def test_new_without_init_is_an_empty_object(cls):
+    """cls.__new__(cls) without __init__ gave an object whose C++ value was
+    allocated but never constructed: len() on it read garbage (UBSan) or
+    crashed. Every instance is now born empty; __init__ after it changes
+    nothing."""
+    obj = cls.__new__(cls)
+    assert type(obj) is cls and len(obj) == 0
+    obj.__init__()
+    assert len(obj) == 0 and obj.memory_bytes >= 0
+    up = np.array([0, 0, 1], np.float32)
+    if cls is glint.Prepared:
+        assert obj.detect(up).shape == (0,)
+    elif cls is glint.NormalIndex:
+        assert obj.query(up).size == 0
+    else:
+        assert obj.specular_masks([glint.Light.point(up)], glint.Eye.at(2 * up), 8.0).shape == (0,)

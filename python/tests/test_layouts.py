@@ -94,10 +94,12 @@ def test_outputs_feed_the_next_call_in_place(tris):
     positions = rng.normal(size=(5000, 3)).astype(np.float32)
     faces = rng.integers(0, 5000, size=(N, 3)).astype(np.uint32)
     peak, normals = peak_allocation(lambda: glint.triangle_normals(vertex_normals, faces))
-    # The storage is the C++ TriangleNormals' (not seen by tracemalloc): no numpy copy of it.
-    assert normals.strides[0] == 4 and peak <= SLACK
+    # The storage is the C++ TriangleNormals' (not seen by tracemalloc): no
+    # numpy copy of it; the indices are always copied (12 bytes a triangle,
+    # docs/python.md §3: read in place, a racing write passed the check).
+    assert normals.strides[0] == 4 and 12 * N <= peak <= 12 * N + SLACK
     peak, h = peak_allocation(lambda: glint.halfway_at_centroids(positions, faces, [9, 9, 9], [0, 0, 5]))
-    assert h.strides[0] == 4 and peak <= 12 * N + SLACK          # positions (C order) and uint32 faces in place
+    assert h.strides[0] == 4 and peak <= 12 * N + 12 * N + SLACK  # positions (C order) in place, the faces copied
     peak, _ = peak_allocation(lambda: glint.detect("safe", normals, h))
     assert peak <= N + SLACK
     peak, _ = peak_allocation(lambda: glint.place(normals, h, 32.0))
@@ -107,6 +109,7 @@ def test_outputs_feed_the_next_call_in_place(tris):
     assert peak <= N + SLACK
     peak, _ = peak_allocation(lambda: glint.halfway_at_centroids(positions, faces.astype(np.int64), [9, 9, 9], [0, 0, 5]))
     assert peak >= 12 * N + 12 * N, "int64 indices are converted to uint32"
+    assert peak <= 12 * N + 24 * N + 12 * N + SLACK  # (numpy's int64 astype, then the uint32 copy)
 
 
 def test_output_dtypes_and_values(tris):

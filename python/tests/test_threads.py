@@ -141,3 +141,45 @@ def test_threads_at_once_give_the_same_bytes(data):
         if got != want[name]:
             errors.append(name)
     assert not errors, f"results differ under threads: {sorted(set(errors))}"
+
+
+@pytest.mark.parametrize("call", ["triangle_normals", "halfway_at_centroids", "Mesh.build"])
+def test_an_index_array_written_during_the_call_is_never_read_out_of_bounds(call):
+    """Another thread writes the last index between 0 and 2^31 - 1 while the
+    call runs with the GIL released. The C++ code checks every index and
+    then reads them again: read in place, an index that passed the check was
+    then read out of bounds (a segfault within a few calls). The binding now
+    copies the indices with the GIL held, so each call sees one state: an
+    answer, or the IndexError of the large index (docs/python.md §3, §5)."""
+    v = 16
+    pts = np.zeros((v, 3), np.float32)
+    pts[:, 2] = 1
+    t = 400_000 if call == "Mesh.build" else 2_000_000
+    idx = np.zeros(3 * t, np.int32)
+    run = {
+        "triangle_normals": lambda: glint.triangle_normals(pts, idx),
+        "halfway_at_centroids": lambda: glint.halfway_at_centroids(pts, idx, [0, 0, 5], [0, 5, 5]),
+        "Mesh.build": lambda: glint.Mesh.build(pts, pts, idx),
+    }[call]
+    stop = threading.Event()
+
+    def writer():
+        while not stop.is_set():
+            idx[-1] = 2**31 - 1
+            idx[-1] = 0
+
+    th = threading.Thread(target=writer, daemon=True)
+    th.start()
+    answers = errors = 0
+    try:
+        for _ in range(40):
+            try:
+                run()
+                answers += 1
+            except IndexError as e:
+                assert "out of range" in str(e)
+                errors += 1
+    finally:
+        stop.set()
+        th.join()
+    assert answers + errors == 40
