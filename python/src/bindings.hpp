@@ -20,7 +20,9 @@ void bind_mesh(pybind11::module_& m);   // glint/mesh.hpp
 // Mesh); their factories (prepare, build) make instances without `__new__`.
 template <class T>
 void construct_on_new(pybind11::class_<T>& cls) {
-  cls.def_static("__new__", [](const pybind11::object&, const pybind11::args&, const pybind11::kwargs&) { return T{}; });
+  cls.def_static(
+      "__new__", [](const pybind11::object&, const pybind11::args&, const pybind11::kwargs&) { return T{}; },
+      "An empty object (what the class's factories and __init__ start from).");
 }
 
 }  // namespace glint::python
