@@ -165,6 +165,22 @@ TEST_CASE("import files: the guard itself") {
     files.Close(read);
   }
   {
+    // assimp tries a relative name against the working directory first and
+    // the model's folder after: a refusal is forgotten once a file of that
+    // name is found inside (a copy of an LWS scene's object in the working
+    // directory failed the import), and kept for any other name.
+    std::ofstream(m / "part.lwo") << "x";
+    std::ofstream(s.dir / "elsewhere" / "part.lwo") << "x";
+    glint::tools::ImportFiles files(m / "a.obj");
+    CHECK_FALSE(files.Exists((s.dir / "elsewhere" / "part.lwo").c_str()));
+    CHECK_FALSE(files.Exists((s.dir / "elsewhere" / "b.obj").c_str()));
+    CHECK(files.refusal().find("part.lwo") != std::string::npos);
+    CHECK(files.Exists((m / "part.lwo").c_str()));
+    CHECK(files.refusal().find("elsewhere/b.obj', which lies outside") != std::string::npos);
+    CHECK(files.Exists((m / "a.obj").c_str()));  // (another name: b.obj's refusal stays)
+    CHECK(files.refusal().find("b.obj") != std::string::npos);
+  }
+  {
     // A model from memory opens no file at all.
     glint::tools::ImportFiles files(std::nullopt);
     CHECK_FALSE(files.Exists((m / "a.obj").c_str()));

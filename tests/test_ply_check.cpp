@@ -65,8 +65,31 @@ std::string binary(bool little, std::uint64_t vertices, const char* count_type, 
 
 TEST_CASE("ply_check: ASCII, one element a line, every count one too large and one too small") {
   CHECK(refusal(ascii("3", "1", kTriangle)) == "");
-  CHECK(refusal(ascii("3", "1", kTriangle + "\n\n  \r\n")) == "");               // trailing blank lines
-  CHECK(refusal(ascii("3", "1", "0 0 0\n\n1 0 0\r\n 0\t1 0 \n\n3 0 1 2")) == "");  // blank lines between, CR LF, no last LF
+  CHECK(refusal(ascii("3", "1", kTriangle + "\n\n  \r\n\f")) == "");               // trailing blank lines
+  CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\r\n 0\t1 0 \r3 0 1 2")) == "");  // LF, CR LF, a lone CR, no last line end
+  std::string cr_only = ascii("3", "1", kTriangle);
+  for (char& c : cr_only) c = c == '\n' ? '\r' : c;
+  CHECK(refusal(cr_only) == "");  // CR-only line ends, header too (assimp imports it)
+  // "PLY" in any case is assimp's magic: checked as "ply" (it skipped every check).
+  std::string upper = ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\n3\n0 1 2\n");
+  upper.replace(0, 3, "PLY");
+  CHECK(refusal(upper).find("face 0 of 1 has 1 values on its line, fewer") != std::string::npos);
+  upper.replace(0, 3, "pLy");
+  CHECK(refusal(upper).find("face 0 of 1 has 1 values") != std::string::npos);
+  // A blank line inside the body: assimp skips one empty line and reads
+  // the next, and a line of spaces, as an element of zeros (two empty lines
+  // aborted its triangulation).
+  for (const char* blank : {"\n", "   \n", "\n\n", "\t\r\n"}) {
+    CAPTURE(blank);
+    CHECK(refusal(ascii("3", "1", std::string("0 0 0\n1 0 0\n") + blank + "0 1 0\n3 0 1 2\n")) ==
+          "t.ply: cannot parse: PLY a blank line where vertex 2 of 3 should be (assimp reads some blank lines as elements of zeros)");
+  }
+  // Form feeds, vertical tabs and NUL bytes: assimp ends a line at a form
+  // feed or NUL and does not take a vertical tab for a space.
+  for (const std::string odd : {std::string("\f"), std::string("\v"), std::string(1, '\0')}) {
+    CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\n3 0 1" + odd + "2\n")).find("face 0 of 1's line holds a form feed, vertical tab or NUL byte") !=
+          std::string::npos);
+  }
   CHECK(refusal(ascii("3", "1", kTriangle).insert(3, "\r")) == "");             // CR LF after "ply"
   // assimp reads one element a line, zeros for what the line lacks and
   // nothing of what it has past that: an element across lines was faces of

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <optional>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -306,7 +307,7 @@ void check_document(const Source& s, std::string_view text) {
   // (RapidJSON) the first, so the check would judge another document than
   // the one imported (a second "asset" or "uri" hid a path out of the
   // folder from it). Refused, with the key.
-  std::vector<std::vector<std::string>> keys;  // per open object
+  std::vector<std::unordered_set<std::string>> keys;  // per open object (a list was quadratic: 200K keys, 21 s)
   std::string duplicate;
   const json::parser_callback_t note_keys = [&](int, json::parse_event_t event, json& parsed) {
     if (event == json::parse_event_t::object_start) {
@@ -314,13 +315,8 @@ void check_document(const Source& s, std::string_view text) {
     } else if (event == json::parse_event_t::object_end) {
       if (!keys.empty()) keys.pop_back();
     } else if (event == json::parse_event_t::key && !keys.empty() && parsed.is_string()) {
-      std::vector<std::string>& seen = keys.back();
       const std::string& key = parsed.get_ref<const std::string&>();
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-        if (duplicate.empty()) duplicate = key;
-      } else {
-        seen.push_back(key);
-      }
+      if (!keys.back().insert(key).second && duplicate.empty()) duplicate = key;
     }
     return true;
   };

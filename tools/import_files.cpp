@@ -27,18 +27,27 @@ bool ImportFiles::allowed(const char* file) const {
   const std::filesystem::path path(file);
   const auto status = std::filesystem::status(path, ec);  // (follows links)
   if (ec || !std::filesystem::exists(status)) return false;
+  const std::string name = path.filename().string();
   const auto refuse = [&](const std::string& why) {
-    if (refusal_.empty()) refusal_ = "it refers to '" + printable(std::string(file)) + "', which " + why;
+    refused_.push_back({name, "it refers to '" + printable(std::string(file)) + "', which " + why});
     return false;
   };
   if (!folder_) return refuse("a model read from memory may not open");
   if (!std::filesystem::is_regular_file(status)) return refuse("is not a regular file");
   const std::filesystem::path target = std::filesystem::canonical(path, ec);
   if (ec) return refuse("cannot be resolved");
-  if (model_ && target == *model_) return true;
-  const auto [f, t] = std::mismatch(folder_->begin(), folder_->end(), target.begin(), target.end());
-  if (f != folder_->end()) return refuse("lies outside the model's folder (after symbolic links resolve)");
+  if (!(model_ && target == *model_)) {
+    const auto [f, t] = std::mismatch(folder_->begin(), folder_->end(), target.begin(), target.end());
+    if (f != folder_->end()) return refuse("lies outside the model's folder (after symbolic links resolve)");
+  }
+  // Found: an earlier probe of the same name elsewhere was not the file.
+  std::erase_if(refused_, [&](const Refused& r) { return r.name == name; });
   return true;
+}
+
+std::string ImportFiles::refusal() const {
+  if (!write_refusal_.empty()) return write_refusal_;
+  return refused_.empty() ? std::string() : refused_.front().why;
 }
 
 bool ImportFiles::Exists(const char* file) const { return allowed(file); }
@@ -46,7 +55,7 @@ bool ImportFiles::Exists(const char* file) const { return allowed(file); }
 Assimp::IOStream* ImportFiles::Open(const char* file, const char* mode) {
   // Reading only (no reader writes; a mode with 'w', 'a' or '+' is refused).
   if (!mode || std::strpbrk(mode, "wa+")) {
-    if (refusal_.empty()) refusal_ = "the importer asked to write '" + printable(file ? std::string(file) : "") + "'";
+    if (write_refusal_.empty()) write_refusal_ = "the importer asked to write '" + printable(file ? std::string(file) : "") + "'";
     return nullptr;
   }
   return allowed(file) ? Assimp::DefaultIOSystem::Open(file, mode) : nullptr;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <assimp/DefaultIOSystem.h>
 
@@ -29,15 +30,23 @@ class ImportFiles : public Assimp::DefaultIOSystem {
 
   // The first file refused, and why ("" when none was): the import fails
   // with it even when assimp went on without the file (an OBJ without its
-  // material library).
-  const std::string& refusal() const { return refusal_; }
+  // material library). A refusal is forgotten once a file of the same name
+  // is found inside the folder: assimp tries a relative name against the
+  // working directory first and the model's folder after (a copy of an LWS
+  // scene's object in the working directory failed the import).
+  std::string refusal() const;
 
  private:
   // Whether `file` may be opened; records the refusal of one that exists.
   bool allowed(const char* file) const;
 
+  struct Refused {
+    std::string name;  // the file name, without its folder
+    std::string why;
+  };
   std::optional<std::filesystem::path> model_, folder_;  // both canonical
-  mutable std::string refusal_;
+  mutable std::vector<Refused> refused_;
+  mutable std::string write_refusal_;
 };
 
 }  // namespace glint::tools

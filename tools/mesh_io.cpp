@@ -310,13 +310,22 @@ LoadedMesh import_isolated(const std::string& what, const std::function<Imported
   char kind = 0;
   Imported result;
   std::vector<char> message, records;
-  bool received = in.exact(&kind, 1);
-  if (received && kind == 'E')
-    received = in.take(message);
-  else if (received && kind == 'M')
-    received = in.take(result.positions) && in.take(result.normals) && in.take(result.has_normal) &&
-               in.take(result.indices) && in.take(result.triangle_material) && in.take(records);
-  received = received && in.at_end();
+  bool received = false;
+  try {
+    received = in.exact(&kind, 1);
+    if (received && kind == 'E')
+      received = in.take(message);
+    else if (received && kind == 'M')
+      received = in.take(result.positions) && in.take(result.normals) && in.take(result.has_normal) &&
+                 in.take(result.indices) && in.take(result.triangle_material) && in.take(records);
+    received = received && in.at_end();
+  } catch (...) {  // (bad_alloc: the parent's memory, not the child's limit) no open pipe, no zombie
+    ::close(fds[0]);
+    ::kill(child, SIGKILL);
+    while (::waitpid(child, nullptr, 0) < 0 && errno == EINTR) {
+    }
+    throw MeshError(what + ": cannot import: out of memory while reading the importer's output");
+  }
   ::close(fds[0]);
   int status = 0;
   while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {

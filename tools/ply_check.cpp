@@ -1,6 +1,7 @@
 #include "ply_check.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +61,26 @@ unsigned type_bytes(std::string_view t) {
 bool is_integer_type(std::string_view t) { return type_bytes(t) && t != "float" && t != "float32" && t != "double" && t != "float64"; }
 bool is_signed_type(std::string_view t) { return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32"; }
 
+// The file starts with assimp's PLY magic: "ply" in any case (it reads
+// only those three letters, so "PLY" skipped every check here).
+bool ply_magic(std::string_view text) {
+  if (text.size() < 3) return false;
+  for (int i = 0; i < 3; ++i)
+    if (std::tolower(static_cast<unsigned char>(text[std::size_t(i)])) != "ply"[i]) return false;
+  return true;
+}
+
+// The line starting at `at`, and where the next one starts: a line ends at
+// LF, CR LF or a lone CR (assimp ends lines at either byte; a file of
+// CR-only line ends imports). nullopt at the end of the text.
+std::optional<std::string_view> next_line(std::string_view text, std::size_t& at) {
+  if (at >= text.size()) return std::nullopt;
+  const std::size_t end = std::min(text.find_first_of("\r\n", at), text.size());
+  const std::string_view line = text.substr(at, end - at);
+  at = end + (end < text.size() && text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n' ? 2 : 1);
+  return line;
+}
+
 std::optional<std::uint64_t> unsigned_number(std::string_view w) {
   if (w.empty() || w.size() > 19) return std::nullopt;
   std::uint64_t v = 0;
@@ -82,11 +103,9 @@ Header parse_header(std::string_view text, const std::string& what) {
   Header h;
   bool format_seen = false;
   std::size_t at = 0, number = 0;
-  while (at < text.size()) {
-    const std::size_t eol = text.find('\n', at);
-    if (eol == std::string_view::npos) break;
-    const std::string_view line = text.substr(at, eol - at);
-    at = eol + 1;
+  while (const auto next = next_line(text, at)) {
+    if (at > text.size()) break;  // (the last line had no line end: no end_header line either)
+    const std::string_view line = *next;
     ++number;
     const auto w = words(line);
     const auto unknown = [&](const std::string& why) {
@@ -94,7 +113,7 @@ Header parse_header(std::string_view text, const std::string& what) {
                        "': " + why);
     };
     if (number == 1) {
-      if (w.size() != 1 || w[0] != "ply") unknown("the first line is not 'ply'");
+      if (w.size() != 1 || !ply_magic(w[0]) || w[0].size() != 3) unknown("the first line is not 'ply'");
       continue;
     }
     if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
@@ -192,7 +211,7 @@ void walk_binary(const Header& h, std::span<const std::uint8_t> bytes, const std
                        " bytes after its last element (a list count or the header's counts are too small)");
 }
 
-// ASCII: one element a line, as assimp 5.2 reads it (blank lines skipped):
+// ASCII: one element a line, as assimp 5.2 reads it:
 // it takes each element from the next line, fills the values the line lacks
 // with zeros and ignores the ones past what its properties need. Walking by
 // words instead let an element span lines, which assimp read as zeros (a
@@ -202,20 +221,26 @@ void walk_ascii(const Header& h, std::span<const std::uint8_t> bytes, const std:
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   std::size_t at = h.body;
   std::vector<std::string_view> w;
-  // The next line that holds a word, as its words; false at the end.
-  const auto next_line = [&]() {
-    while (at < text.size()) {
-      const std::size_t eol = std::min(text.find('\n', at), text.size());
-      w = words(text.substr(at, eol - at));
-      at = eol + 1;
-      if (!w.empty()) return true;
-    }
-    return false;
+  // Element i of e's line, as its words; false at the end of the text. A
+  // blank line (or one of spaces) inside the body is refused: assimp skips
+  // one empty line after a line and reads the next, and lines of spaces, as
+  // elements of zeros (two empty lines in a row aborted its triangulation).
+  // So is a form feed, vertical tab or NUL byte, where readers split lines
+  // differently (assimp ends a line at a form feed or NUL).
+  constexpr std::string_view kOddBytes("\f\v\0", 3);
+  const auto element_line = [&](const Element& e, std::uint64_t i) {
+    const auto line = next_line(text, at);
+    if (!line) return false;
+    if (line->find_first_of(kOddBytes) != std::string_view::npos)
+      refuse(what, where(e, i) + "'s line holds a form feed, vertical tab or NUL byte (readers split its lines differently)");
+    w = words(*line);
+    if (w.empty()) refuse(what, "a blank line where " + where(e, i) + " should be (assimp reads some blank lines as elements of zeros)");
+    return true;
   };
   for (const Element& e : h.elements) {
     if (e.properties.empty()) continue;  // (nothing to read, however many)
     for (std::uint64_t i = 0; i < e.count; ++i) {
-      if (!next_line()) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
+      if (!element_line(e, i)) refuse(what, "body ends inside " + where(e, i) + " (a list count or the header's counts are too large)");
       const auto short_line = [&]() {
         refuse(what, where(e, i) + " has " + std::to_string(w.size()) +
                          " values on its line, fewer than its properties need (one element a line, as assimp reads it)");
@@ -238,13 +263,16 @@ void walk_ascii(const Header& h, std::span<const std::uint8_t> bytes, const std:
                          std::to_string(k) + " its properties take (one element a line, as assimp reads it)");
     }
   }
-  if (next_line()) refuse(what, "body goes on after its last element (a list count or the header's counts are too small)");
+  // After the last element, blank lines only.
+  while (const auto line = next_line(text, at))
+    if (!words(*line).empty())
+      refuse(what, "body goes on after its last element (a list count or the header's counts are too small)");
 }
 
 }  // namespace
 
 void check_ply_header(std::string_view head, const std::string& what) {
-  if (head.substr(0, 3) != "ply") return;
+  if (!ply_magic(head)) return;
   constexpr std::string_view word = "end_header";
   for (std::size_t at = head.find(word); at != std::string_view::npos; at = head.find(word, at + 1)) {
     const std::string_view rest = head.substr(at + word.size());
@@ -258,7 +286,7 @@ void check_ply_header(std::string_view head, const std::string& what) {
 
 void check_ply_body(std::span<const std::uint8_t> bytes, const std::string& what) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  if (text.substr(0, 3) != "ply") return;
+  if (!ply_magic(text)) return;
   const Header header = parse_header(text, what);
   if (header.format == Format::ascii)
     walk_ascii(header, bytes, what);

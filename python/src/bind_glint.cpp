@@ -170,7 +170,7 @@ Made by glint.prepare(method, normals); holds its own copy of what it needs
 (the normals may change or go away afterwards). p.detect(h) gives exactly the
 bytes glint.detect(p.method, normals, h) gives, on every ISA. Safe to use
 from many threads at once.)");
-  construct_on_new(prepared);
+  construct_on_new(prepared, "glint.prepare(method, normals)");
   prepared.def(py::init<>(), "An empty Prepared (len 0).")
       .def("detect", &detect_prepared, py::arg("h"),
            "detect(h) -> bool array of len(self): as glint.detect(self.method, normals, h) for the normals it was "

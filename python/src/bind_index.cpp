@@ -73,7 +73,7 @@ say which. Every query answers exactly like the scans:
   index.query_spot(h, n, cutoff) == numpy.flatnonzero(glint.place(normals, h, n, cutoff) != 0)
 on every ISA. It holds its own copy of the normals (each distinct one once). Safe to query from many
 threads at once.)");
-  construct_on_new(index);
+  construct_on_new(index, "NormalIndex.build(method, normals)");
   index.def(py::init<>(), "An empty index: every query returns no triangles.")
       .def_static("build", &build_index, py::arg("method"), py::arg("normals"), py::arg("resolution") = 0,
                   py::arg("plan") = "automatic",

@@ -215,7 +215,7 @@ Hostile input (non-finite or zero normals, non-finite positions, a light or
 eye inside a triangle's ball, a light opposite the eye) keeps the bit 1 /
 gives Placement.outside_crossing. Every ISA and both Threads give the same
 bytes. Safe to query from many threads at once.)");
-  construct_on_new(mesh);
+  construct_on_new(mesh, "Mesh.build(positions, normals, indices)");
   mesh.def(py::init<>(), "An empty mesh (len 0): every query returns an empty array.")
       .def_static("build", &build_mesh, py::arg("positions"), py::arg("normals"), py::arg("indices"), py::kw_only(),
                   py::arg("threads") = threads_object(Threads::calling),

@@ -311,3 +311,29 @@ def test_new_without_init_is_an_empty_object(cls):
         assert obj.query(up).size == 0
     else:
         assert obj.specular_masks([glint.Light.point(up)], glint.Eye.at(2 * up), 8.0).shape == (0,)
+
+
+@pytest.mark.parametrize("cls", [glint.Prepared, glint.NormalIndex, glint.Mesh])
+def test_constructors_refuse_arguments_and_subclasses_construct_as_before(cls):
+    """The empty constructor takes no arguments (a mistaken Mesh(pos, nrm,
+    idx) must not be an empty mesh); a Python subclass is made by pybind11
+    as before, its __init__ running the base's."""
+    with pytest.raises(TypeError, match=r"takes no arguments \(.* makes one from data\)"):
+        cls(1, x=2)
+    with pytest.raises(TypeError, match="takes no arguments"):
+        cls(np.zeros((3, 3), np.float32))
+
+    class Sub(cls):
+        def __init__(self, tag):
+            super().__init__()
+            self.tag = tag
+
+    s = Sub("mine")
+    assert type(s) is Sub and s.tag == "mine" and len(s) == 0
+
+    class Forgets(cls):
+        def __init__(self):
+            pass
+
+    with pytest.raises(TypeError, match=r"__init__\(\) must be called when overriding __init__"):
+        Forgets()
