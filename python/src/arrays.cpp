@@ -310,6 +310,13 @@ FloatRows float_rows_arg(py::handle obj, const char* who, const char* name, std:
 
 Floats floats_arg(py::handle obj, const char* who, const char* name) {
   const std::string what = std::string(who) + ": " + name;
+  // A Python int past 64 bits is a number as for glint.place, not numpy's
+  // object array (a TypeError for shininess=2**64).
+  if (PyLong_CheckExact(obj.ptr())) {
+    const double d = PyLong_AsDouble(obj.ptr());  // (OverflowError past a double's range)
+    if (d == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+    return {{float_arg(d)}, true};
+  }
   const py::array a = real_array(obj, what);
   if (a.ndim() > 1) throw py::value_error(what + " must be a number or a 1-D array, not shape " + shape_of(a));
   // float64 holds every value of the real dtypes real_array() admits but

@@ -27,11 +27,12 @@ IndexPlan plan_arg(py::handle obj, const char* who) {
                         "' is not one of 'automatic', 'cells', 'culled_scan', 'plain_scan'");
 }
 
-NormalIndex build_index(py::handle method, py::handle normals, py::handle resolution, py::handle plan) {
+NormalIndex build_index(py::handle method, py::handle normals, py::handle resolution, py::handle plan,
+                        py::handle threads) {
   constexpr const char* who = "glint.NormalIndex.build";
   const Method m = method_arg(method, who);
   const Normals tris = normals_arg(normals, who);
-  const IndexOptions options{uint32_arg(resolution, who, "resolution"), plan_arg(plan, who)};
+  const IndexOptions options{uint32_arg(resolution, who, "resolution"), plan_arg(plan, who), threads_arg(threads, who)};
   py::gil_scoped_release nogil;
   return NormalIndex::build(m, tris.view, options);
 }
@@ -76,15 +77,17 @@ threads at once.)");
   construct_on_new(index, "NormalIndex.build(method, normals)");
   index.def(py::init<>(), "An empty index: every query returns no triangles.")
       .def_static("build", &build_index, py::arg("method"), py::arg("normals"), py::arg("resolution") = 0,
-                  py::arg("plan") = "automatic",
-                  R"(build(method, normals, resolution=0, plan="automatic") -> glint.NormalIndex
+                  py::arg("plan") = "automatic", py::kw_only(), py::arg("threads") = threads_object(Threads::calling),
+                  R"(build(method, normals, resolution=0, plan="automatic", *, threads=Threads.calling) -> glint.NormalIndex
 
 method: Method.safe or Method.exact (any other raises ValueError). normals as
 for glint.detect(). resolution: cells per cube-face side, 1 to 4096, or 0 to
 choose from the triangles. plan: "automatic" (index.hpp's rule), "cells",
 "culled_scan" or "plain_scan" (with a nonzero resolution only "automatic" or
-"cells"). Raises ValueError, TypeError; OverflowError for more than 2^32 - 1
-triangles.)")
+"cells"). threads (keyword only): Threads.calling or Threads.all (the filing,
+the records, the shared corners and the culled scan's sort on oneTBB's
+workers too); the index is the same either way. Raises ValueError,
+TypeError; OverflowError for more than 2^32 - 1 triangles.)")
       .def("query", &query, py::arg("h"),
            "query(h) -> uint32 array: the ascending i with glint.detect(self.method, normals, h)[i]; h of shape (3,). "
            "A hostile h (zero, non-finite) rules nothing out: every index.")

@@ -105,3 +105,27 @@ def test_index_plans_answer_as_the_scan():
         glint.NormalIndex.build("safe", tris, plan=3)
     with pytest.raises(ValueError, match="explicit resolution"):
         glint.NormalIndex.build("safe", tris, resolution=3, plan="culled_scan")
+
+
+def test_index_build_on_threads_is_the_same_index():
+    """NormalIndex.build(..., threads=Threads.all): IndexOptions::threads, the
+    same index entry for entry; keyword only, and refused when bad."""
+    import corpus as cp
+    rng = np.random.default_rng(6)
+    tris = np.asfortranarray(cp.random_triangles(rng, 70000))  # (past the build's one-piece sizes)
+    hs = cp.random_units(rng, 16).astype(np.float32)
+    for m in ("safe", "exact"):
+        for plan in ("automatic", "cells", "culled_scan"):
+            one = glint.NormalIndex.build(m, tris, plan=plan)
+            two = glint.NormalIndex.build(m, tris, plan=plan, threads=glint.Threads.all)
+            three = glint.NormalIndex.build(m, tris, plan=plan, threads="all")
+            assert repr(one) == repr(two) == repr(three) and one.memory_bytes == two.memory_bytes
+            for h in hs:
+                np.testing.assert_array_equal(one.query(h), two.query(h))
+                np.testing.assert_array_equal(one.query_spot(h, 32.0), three.query_spot(h, 32.0))
+    with pytest.raises(ValueError, match="'some' is not one of calling, all"):
+        glint.NormalIndex.build("safe", tris, threads="some")
+    with pytest.raises(TypeError, match="must be a glint.Threads"):
+        glint.NormalIndex.build("safe", tris, threads=None)
+    with pytest.raises(TypeError):
+        glint.NormalIndex.build("safe", tris, 0, "automatic", "all")  # keyword only

@@ -242,3 +242,14 @@ def test_too_many_vertices_is_an_overflow_error():
         del points
     finally:
         buffer.close()
+
+
+def test_shininess_as_a_python_int_past_64_bits():
+    """A Python int is a number, as for glint.place: 2**64 as 2.0**64 (it
+    was numpy's object array, a TypeError); past a double, OverflowError."""
+    m = glint.Mesh.build(np.eye(3, dtype=np.float32), np.eye(3, dtype=np.float32), np.array([0, 1, 2], np.uint32))
+    lights, eye = [glint.Light.point([5, 5, 5])], glint.Eye.at([0, 0, 9])
+    np.testing.assert_array_equal(m.specular_masks(lights, eye, 2**64), m.specular_masks(lights, eye, 2.0**64))
+    np.testing.assert_array_equal(m.specular_masks(lights, eye, 64), m.specular_masks(lights, eye, 64.0))
+    with pytest.raises(OverflowError):
+        m.specular_masks(lights, eye, 10**400)
