@@ -69,7 +69,7 @@ TEST_CASE("ply_check: ASCII, one element a line, every count one too large and o
   CHECK(refusal(ascii("3", "1", "0 0 0\n1 0 0\r\n 0\t1 0 \r3 0 1 2")) == "");  // LF, CR LF, a lone CR, no last line end
   std::string cr_only = ascii("3", "1", kTriangle);
   for (char& c : cr_only) c = c == '\n' ? '\r' : c;
-  CHECK(refusal(cr_only) == "");  // CR-only line ends, header too (assimp imports it)
+  CHECK(refusal(cr_only) == "");  // CR-only line ends, header too (the body check; load_mesh's pre-check still wants LF after end_header)
   // "PLY" in any case is assimp's magic: checked as "ply" (it skipped every check).
   std::string upper = ascii("3", "1", "0 0 0\n1 0 0\n0 1 0\n3\n0 1 2\n");
   upper.replace(0, 3, "PLY");

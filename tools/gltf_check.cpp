@@ -200,6 +200,10 @@ unsigned component_bytes(std::uint64_t type) {
   }
 }
 
+// An index component type: unsigned byte, short or int (sparse indices and
+// a primitive's indices).
+bool index_component(std::uint64_t type) { return type == 5121 || type == 5123 || type == 5125; }
+
 const View& view_at(const Source& s, const json& object, const std::string& where, const std::vector<View>& views) {
   const std::uint64_t view = required(s, object, "bufferView", where);
   if (view >= views.size())
@@ -255,7 +259,7 @@ void check_accessor(const Source& s, const json& accessor, std::size_t index, co
     std::uint64_t bytes = element;
     if (std::string_view(part) == "indices") {
       const std::uint64_t index_type = required(s, *it, "componentType", at);
-      if (index_type != 5121 && index_type != 5123 && index_type != 5125)
+      if (!index_component(index_type))
         refuse(s, at, "componentType " + std::to_string(index_type) + " is not an unsigned byte, short or int");
       bytes = component_bytes(index_type);
     }
@@ -295,7 +299,7 @@ void check_primitives(const Source& s, const json& mesh, std::size_t index, cons
           refuse(s, where, std::string(role) + " is a " + printable(type_of(*a)) + " accessor, not a VEC3");
     if (const json* a = accessor_of(primitive, "indices", "indices")) {
       const auto component = integer(s, *a, "componentType", where);
-      if (type_of(*a) != "SCALAR" || !component || (*component != 5121 && *component != 5123 && *component != 5125))
+      if (type_of(*a) != "SCALAR" || !component || !index_component(*component))
         refuse(s, where, "indices are not a SCALAR of unsigned bytes, shorts or ints");
     }
   }
